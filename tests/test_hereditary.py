@@ -9,6 +9,7 @@ from functools import partial
 
 import numpy as np
 import pytest
+import xarray as xr
 from reference_hereditary import richardson
 from scipy.integrate import quad
 
@@ -146,3 +147,24 @@ def test_replication_rows():
     assert set(rows["verdict"]) <= {"agrees", "differs", "range"}
     assert np.all(br["K_full"].values > 2 * br["K_7"].values)
     assert np.all(br["t_full"].values < br["t_7"].values)
+
+
+def test_scattered_grid_gathers_to_the_whole():
+    """Split invariance of the scattered approx7 jobs: the BR grid solved one ball at a time
+    and the one-mode grid one G_1 at a time, gathered, are identical (values, coordinates,
+    attributes) to one call over the whole grid; parts that disagree are refused."""
+    from viscoimpact.approx7 import br_dataset, gather, one_mode_dataset
+
+    kw = {"rtol": 1e-6, "n_steps": 20}
+    whole = br_dataset([0.0064, 0.0254], [0.3], per_decade=1, **kw)
+    parts = [br_dataset([d], [0.3], per_decade=1, **kw) for d in (0.0064, 0.0254)]
+    xr.testing.assert_identical(gather(parts, "diameter"), whole)
+    whole = one_mode_dataset([1e-2, 1.0], [0.3, 3.0], **kw)
+    parts = [one_mode_dataset([1e-2, 1.0], [g], **kw) for g in (0.3, 3.0)]
+    xr.testing.assert_identical(gather(parts, "g1"), whole)
+    with pytest.raises(ValueError, match="part 1 differs from part 0 in attributes"):
+        gather([parts[0], parts[1].assign_attrs(solver_rtol=1e-9)], "g1")
+    with pytest.raises(ValueError):  # a different lambda grid is not the same sweep
+        gather([parts[0], one_mode_dataset([1e-2, 2.0], [3.0], **kw)], "g1")
+    with pytest.raises(ValueError, match="no datasets"):
+        gather([], "g1")

@@ -87,8 +87,9 @@ def test_netcdf_records_version_and_config(pipeline):
         assert attrs["package_version"] == __version__, path
         recorded = json.loads(attrs["config"])
         assert recorded, path
-        for section, values in recorded.items():
-            assert values == EFFECTIVE[section], (path, section)
+        for section, values in recorded.items():  # the section, or the keys the rule takes
+            assert values and values == {k: EFFECTIVE[section][k] for k in values}, (path,
+                                                                                    section)
 
 
 def _png_chunks(data: bytes):
@@ -186,33 +187,49 @@ def test_dry_run_after_complete_run_has_nothing_to_do(reports):
 JOB = re.compile(r"^\s*(?:local)?rule (\w+):\n(?:.*\n)*?\s*reason: (.*)$", re.MULTILINE)
 
 
-def _rules_reading(section: str) -> set[str]:
-    """Rules whose params take config[section], read from the rule files."""
+def _rules_reading(section: str, key: str) -> set[str]:
+    """Rules whose params take config[section] whole, or the entry ``key`` of it through
+    ``config_keys("section", X_KEYS)`` (common.smk) with ``key`` in the tuple X_KEYS, read from
+    the rule files."""
     out = set()
     for smk in (REPO / "workflow" / "rules").glob("*.smk"):
-        blocks = re.split(r"^rule (\w+):", smk.read_text(), flags=re.MULTILINE)
+        text = smk.read_text()
+        tuples = {m.group(1): set(re.findall(r'"(\w+)"', m.group(2)))
+                  for m in re.finditer(r"^(\w+_KEYS) = \((.*?)\)\n", text, re.S | re.M)}
+        blocks = re.split(r"^rule (\w+):", text, flags=re.MULTILINE)
         for name, body in zip(blocks[1::2], blocks[2::2], strict=True):
             params = re.search(r"^    params:\n((?:        .*\n)+)", body, flags=re.MULTILINE)
-            if params and f'config["{section}"]' in params.group(1):
+            if not params:
+                continue
+            if f'config["{section}"]' in params.group(1):
                 out.add(name)
+            for t in re.findall(rf'config_keys\("{section}", (\w+_KEYS)\)', params.group(1)):
+                assert t in tuples, f"{smk.name}: rule {name} names {t}, not defined there"
+                if key in tuples[t]:
+                    out.add(name)
     return out
 
 
 @pytest.mark.parametrize("change", config_changes(), ids=_change_id)
 def test_config_change_reruns_only_its_stage(reports, change):
     """Snakemake 9 reruns a job whose params changed (rerun-triggers include params by
-    default): a changed value of section S reruns exactly the rules whose params take
-    config[S] ("Params have changed"), and beyond them only jobs downstream of their outputs
-    ("Input files updated by another job")."""
-    section = change[0]
+    default): a changed value S.k reruns every rule whose params take config[S] or its key k
+    (config_keys), some for "Params have changed", and beyond them only jobs downstream of
+    their outputs ("Input files updated by another job"); no other rule."""
+    section, key = change[:2]
     proc = reports["changes"][_change_id(change)]
     out = proc.stdout + proc.stderr
     jobs = {name: reason for name, reason in JOB.findall(out) if name != "all"}
     in_run = {row["rule"] for row in reports["summary"]}
-    expected = _rules_reading(section) & in_run  # bench, per-dataset rules: not in rule all
+    expected = _rules_reading(section, key) & in_run  # bench, per-dataset rules: not in rule all
     by_params = {n for n, r in jobs.items() if "Params have changed" in r}
-    assert by_params == expected, (by_params, out)
-    if not expected:
+    # a rule that takes the value reruns: for its params, or, if an upstream job reruns too,
+    # as that job's consumer (Snakemake then names only that reason)
+    assert by_params <= expected, (by_params, out)
+    assert expected <= set(jobs), (expected, out)
+    if expected:
+        assert by_params, out
+    else:
         assert not jobs, out
     for name, reason in jobs.items():
         if name not in by_params:

@@ -34,17 +34,32 @@ pytestmark = [
 
 PROFILE = REPO / "profiles" / "slurm"
 
-#: name: (snakemake targets, config merged over SMALL, result files not compared (globs)).
-#: One line per sweep; the results of each must not depend on where its jobs ran.
+#: name: (snakemake targets, config merged over SMALL, result files not compared (globs),
+#: NetCDF variables not compared (wall times)).  The results of each sweep must not depend on
+#: where its jobs ran.  "hereditary" scatters the approx7 grids over two balls and two one-mode
+#: solids; "bench_stability" runs one job per method on a small grid (methods and settings that
+#: stay far from the wall-time limit, so no status depends on the machine's speed).
 SWEEPS = {
-    "figures": (["all"], {}, []),
+    "figures": (["all"], {}, [], []),
+    "hereditary": (
+        ["results/models/approx7_rows.csv"],
+        {"hereditary": {"diameters": [0.0064, 0.0254], "one_mode_g1": [0.3, 1.0]}}, [], []),
+    "bench_stability": (
+        ["results/bench/stability.nc"],
+        {"bench": {"work_precision": {"n_s": 2},
+                   "stability": {"n_s": 5, "s_min": 1.0e-4, "s_max": 1.0e+4,
+                                 "methods": ["rk2_nan", "rk45", "taylor", "interpolant", "eq11"],
+                                 "settings": {"rk2": [0.1, 0.01], "rk45": [1.0e-3, 1.0e-6],
+                                              "taylor": [1.0e-8, 1.0e-15]}}}},
+        [], ["seconds"]),
 }
 
 
 def _merge(base: dict, over: dict) -> dict:
-    out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
+    """``over`` merged into ``base`` recursively (dicts merged, anything else replaced)."""
+    out = dict(base)
     for k, v in over.items():
-        out[k] = {**out.get(k, {}), **v} if isinstance(v, dict) else v
+        out[k] = _merge(out.get(k, {}), v) if isinstance(v, dict) else v
     return out
 
 
@@ -105,7 +120,7 @@ def _planned(out: str) -> dict[str, int]:
 
 @pytest.mark.parametrize("name", sorted(SWEEPS))
 def test_slurm_run_equals_local_run(name, slurm_cluster, tmp_path):
-    targets, override, ignore = SWEEPS[name]
+    targets, override, ignore, timings = SWEEPS[name]
     snakefile = copy_workflow(tmp_path / "wf")
     cfg = write_config(tmp_path / "config.yaml", _merge(SMALL, override))
 
@@ -138,6 +153,8 @@ def test_slurm_run_equals_local_run(name, slurm_cluster, tmp_path):
     differ = [f for f in files if (local / f).read_bytes() != (slurm / f).read_bytes()]
     for f in differ:
         assert f.endswith(".nc"), f"{f} differs between the local and the Slurm run"
-        xr.testing.assert_identical(read_netcdf(local / f), read_netcdf(slurm / f))
+        a, b = (read_netcdf(w / f) for w in (local, slurm))
+        xr.testing.assert_identical(a.drop_vars(timings, errors="ignore"),
+                                    b.drop_vars(timings, errors="ignore"))
     print(f"{name}: {len(files)} result files, {len(files) - len(differ)} byte-identical, "
           f"{len(differ)} NetCDF identical in values; {len(ids)} Slurm jobs")

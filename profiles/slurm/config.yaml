@@ -22,8 +22,13 @@ default-resources:
   mem_mb: 1000
   runtime: 30
   cpus_per_task: 1
-# per rule, e.g. a heavy sweep's jobs:
+# per rule, e.g. a heavy sweep's jobs, and the work-precision timing (which runs on one core
+# of its own allocation unless given more, here a whole 8-core node):
 # set-resources:
-#   bench_stability:
+#   bench_stability_method:
 #     runtime: 120
 #     mem_mb: 4000
+#   bench_work_precision:
+#     cpus_per_task: 8
+# set-threads:
+#   bench_work_precision: 8

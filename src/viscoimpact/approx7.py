@@ -59,6 +59,27 @@ def br_material(materials: dict | None = None, nu: float = 0.5,
     }
 
 
+def br_grid(hereditary: dict, materials: dict | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The (diameter, speed) grid of the BR comparison from config['hereditary']: its
+    ``diameters`` (m) or, for ``"fig4b"``, the six balls of Fig. 4b; ``n_speeds`` log-spaced
+    speeds over the experiments' range (data/materials.yaml)."""
+    m = load_materials() if materials is None else materials
+    ball = "experiments.southern_thomas_1972"
+    lo, hi = quantity(m, f"{ball}.speed_range")
+    speeds = np.logspace(np.log10(lo), np.log10(hi), int(hereditary["n_speeds"]))
+    d = hereditary["diameters"]
+    diameters = quantity(m, f"{ball}.ball_diameters_fig4b") if d == "fig4b" else d
+    return np.asarray(diameters, dtype=float), speeds
+
+
+def one_mode_grid(hereditary: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The (G_1/G_inf, lambda/t0) grid of the one-mode comparison from config['hereditary']."""
+    lam = np.logspace(np.log10(hereditary["one_mode_lam_min"]),
+                      np.log10(hereditary["one_mode_lam_max"]),
+                      int(hereditary["one_mode_n_lam"]))
+    return np.asarray(hereditary["one_mode_g1"], dtype=float), lam
+
+
 def br_prony(C: float, T: float, q: float, lam_min: float, lam_max: float, per_decade: int,
              dashpot: bool = True) -> Prony:
     """Prony series of the BR relaxation modulus C [+ C T delta] + int H e^{-t/lam} dln lam."""
@@ -216,6 +237,23 @@ def one_mode_dataset(lam_over_t0, g1s, rtol: float = 1e-8, n_steps: int = 100) -
                "package_version": __version__},
     )
     return ds
+
+
+def gather(parts, dim: str) -> xr.Dataset:
+    """Join datasets computed on disjoint pieces of a grid (the scattered jobs of
+    approx7_compute: one BR diameter or one one-mode G_1 each) along ``dim``, in the order
+    given.  The attributes must agree (same solver, settings, material); the result is the
+    dataset a single call over the whole grid gives."""
+    parts = list(parts)
+    if not parts:
+        raise ValueError(f"gather: no datasets to join along {dim!r}")
+    first = parts[0].attrs
+    for i, p in enumerate(parts[1:], start=1):
+        if p.attrs != first:
+            diff = sorted(k for k in set(first) | set(p.attrs) if first.get(k) != p.attrs.get(k))
+            raise ValueError(f"gather: part {i} differs from part 0 in attributes {diff}")
+    return xr.concat(parts, dim=dim, combine_attrs="override", data_vars="all",
+                     coords="different", compat="equals", join="exact")
 
 
 def _verdict(rel: float, tol: float) -> str:

@@ -42,6 +42,18 @@ def check_bench_config(cfg):
 check_bench_config(config)
 
 
+def _all_cores():
+    """Every core of a local run (--cores); 1 where a cluster executor leaves the total
+    undefined: there each job has its own allocation (set-threads or cpus_per_task to widen)."""
+    try:
+        return workflow.cores
+    except WorkflowError:
+        return 1
+
+
+BENCH_TIMING_THREADS = _all_cores()
+
+
 rule bench_reference:
     """The 30-digit mpmath reference at every point of the benchmark, computed once."""
     input:
@@ -67,7 +79,7 @@ rule bench_work_precision:
     params:
         bench=BENCH,
     # all cores: no other job runs beside the timing
-    threads: workflow.cores
+    threads: BENCH_TIMING_THREADS
     log:
         "logs/bench_work_precision.log",
     script:

@@ -52,6 +52,16 @@ def pkg_deps(*names):
     return sorted(pkg_module(m) for m in seen)
 
 
+def config_keys(section, keys):
+    """The entries ``keys`` of config[section], for a rule's params: the rule then reruns when
+    one of these changes and not for the section's other keys (tests/test_reproducibility.py
+    reads the call and the ``*_KEYS`` tuple it names)."""
+    missing = [k for k in keys if k not in config[section]]
+    if missing:
+        raise WorkflowError(f"config_keys: {section} has no key(s) {missing}")
+    return {k: config[section][k] for k in keys}
+
+
 def _looks_numeric(x):
     try:
         return isinstance(x, str) and float(x) == float(x)

@@ -45,20 +45,80 @@ rule models_plot:
 ALL.extend([*rules.models_compute.output, *rules.models_plot.output])
 
 
-rule approx7_compute:
-    """The full hereditary impact, Eqs. (1)-(6), against approximation (7): steel balls on the
-    paper's butyl rubber (Prony series of its spectrum) and a one-mode solid; rows for the
-    replication table."""
+# The hereditary grids are scattered: one job per BR ball diameter and one per one-mode G_1
+# (a few seconds each), gathered by approx7_compute; each job's params hold only the keys it
+# uses, so that changing the one-mode grid does not re-solve the BR balls and vice versa.
+BR_KEYS = ("diameters", "n_speeds", "lam_min", "lam_max", "per_decade", "dashpot", "rtol",
+           "n_steps")
+ONE_MODE_KEYS = ("one_mode_g1", "one_mode_lam_min", "one_mode_lam_max", "one_mode_n_lam",
+                 "rtol", "n_steps")
+APPROX7_SRC = pkg_deps("approx7", "hereditary", "spectrum", "scales", "model", "materials", "io")
+
+
+def _approx7_sizes(cfg):
+    """Number of BR diameters and of one-mode G_1 values: the scatter widths."""
+    from viscoimpact.approx7 import br_grid, one_mode_grid
+    from viscoimpact.materials import load_materials
+
+    materials = load_materials(data_path(cfg, "materials", "data_file"))
+    diameters, _ = br_grid(cfg["hereditary"], materials)
+    g1, _ = one_mode_grid(cfg["hereditary"])
+    return diameters.size, g1.size
+
+
+N_DIAMETERS, N_G1 = _approx7_sizes(config)
+
+
+rule approx7_br_part:
+    """Full hereditary impact, Eqs. (1)-(6), and approximation (7) for one steel ball (the
+    {i}-th diameter) on the paper's butyl rubber at every speed."""
     input:
-        materials=str(Path(workflow.basedir).resolve() / "data" / "materials.yaml"),
-        src=pkg_deps("hereditary", "approx7", "spectrum", "scales", "model", "materials", "io"),
+        materials=data_path(config, "materials", "data_file"),
+        src=APPROX7_SRC,
+    output:
+        "results/models/approx7/br_{i}.nc",
+    wildcard_constraints:
+        i=r"\d+",
+    params:
+        hereditary=config_keys("hereditary", BR_KEYS),
+        materials=config["materials"],
+    log:
+        "logs/approx7_br_part/{i}.log",
+    script:
+        "../scripts/approx7_br_part.py"
+
+
+rule approx7_one_mode_part:
+    """Full hereditary impact against approximation (7) for the one-mode solid with the {j}-th
+    G_1/G_inf over the lambda grid."""
+    input:
+        src=APPROX7_SRC,
+    output:
+        "results/models/approx7/one_mode_{j}.nc",
+    wildcard_constraints:
+        j=r"\d+",
+    params:
+        hereditary=config_keys("hereditary", ONE_MODE_KEYS),
+    log:
+        "logs/approx7_one_mode_part/{j}.log",
+    script:
+        "../scripts/approx7_one_mode_part.py"
+
+
+rule approx7_compute:
+    """Gather the scattered hereditary grids (BR balls, one-mode solids) and write the rows
+    for the replication table."""
+    input:
+        br=expand(rules.approx7_br_part.output[0], i=range(N_DIAMETERS)),
+        one=expand(rules.approx7_one_mode_part.output[0], j=range(N_G1)),
+        src=APPROX7_SRC,
     output:
         br="results/models/approx7_br.nc",
         one="results/models/approx7_one_mode.nc",
         rows="results/models/approx7_rows.csv",
     params:
+        tolerance=config["hereditary"]["tolerance"],
         hereditary=config["hereditary"],
-        materials=config["materials"],
     log:
         "logs/approx7_compute.log",
     script:
