@@ -240,8 +240,10 @@ def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
             "t_hertz": _v("X", hertz_duration(Ge, X_grid, nu),
                           "Hertz (elastic) t_i for the BR shear minute modulus G_e", "s"),
             "t_hertz_legend_as_shear": _v("X", hertz_duration(legend_G, X_grid, nu),
-                                          "Hertz t_i if the legend's G = 1.4e6 Pa were the "
-                                          "shear modulus", "s"),
+                                          f"Hertz t_i if the legend's G = {legend_G:g} Pa "
+                                          "were the shear modulus", "s"),
+            "G_legend": _v((), legend_G, "modulus G printed in the legend of the paper's "
+                           "Fig. 4a", "Pa"),
             "ball_diameter": _v("ball", d_ball, "steel ball diameter (Fig. 4b legend)", "m"),
             "ball_in_fig4a": _v("ball", np.isin(np.round(d_ball, 6), np.round(d_4a, 6))
                                 .astype(np.int8), "1 if the ball is in Fig. 4a", "1"),
@@ -265,6 +267,8 @@ def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
                        "(eta_i/G_i)/t_i", "1"),
             "nr_eta_over_G": _v("nr_case", lam, "NR eta_i/G_i (printed range)", "s"),
             "t_experiments": _v("end", t_exp, "durations of the experiments (printed)", "s"),
+            "speed_experiments": _v("end", np.array([u_lo, u_hi]),
+                                    "impact speeds of the experiments (printed)", "m s-1"),
             "K_BR_at_t_experiments": _v("end", K_ends, "BR K at the ends of t_experiments",
                                         "1"),
             # quasi-static condition
@@ -276,7 +280,7 @@ def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
                                               "as rubber_dynamic_head with the tensile "
                                               "modulus", "1"),
             "G_e": _v((), Ge, "BR shear minute modulus", "Pa"),
-            "C": _v((), C, "C = 0.87 G_e", "Pa"),
+            "C": _v((), C, f"C = {C / Ge:g} G_e", "Pa"),
             "density_steel": _v((), rho_steel, "steel density (config)", "kg m-3"),
         },
         coords={

@@ -616,6 +616,7 @@ def spectrum_dataset(imp: Impacts, nu: float, n_grid: int = 200, paper: dict | N
             "source_file": str(imp.path),
             "synthetic": synthetic,
             "paper_T_s": bT, "paper_q": bq, "paper_C_Pa": bC, "paper_poisson_ratio": bnu,
+            "paper_G_e_Pa": float(br.get("G_e", np.nan)),
             "package_version": __version__,
         },
     )
