@@ -149,3 +149,224 @@ def fig2_numbers(ds: xr.Dataset, validity: pd.DataFrame) -> str:
         "verdict12": verdict(large),
     }
     return substitutions(values)
+
+
+def span(lo: float, hi: float, digits: int = 3) -> str:
+    """The range ``lo``-``hi`` as "lo-hi", each to ``digits`` significant digits (one number
+    when they print alike): span(0.03, 1.7) -> "0.03-1.7"."""
+    a, b = number(lo, digits), number(hi, digits)
+    return a if a == b else f"{a}-{b}"
+
+
+def _log_crossings(x: np.ndarray, d: np.ndarray) -> list[float]:
+    """The x where the piecewise-linear (in ln x) function d changes sign."""
+    lx = np.log(x)
+    out = []
+    for i in np.flatnonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0):
+        f = d[i] / (d[i] - d[i + 1])
+        out.append(float(np.exp(lx[i] + f * (lx[i + 1] - lx[i]))))
+    return out
+
+
+def _join(items: Sequence[str]) -> str:
+    items = list(items)
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def eq13_error_range(u0: np.ndarray, err: np.ndarray, lo: float,
+                     hi: float) -> tuple[float, float] | None:
+    """Smallest and largest relative error of Eq. (13) over speeds [lo, hi], ``err`` taken as
+    piecewise linear in ln U0 on the grid ``u0`` (the interval is cut to the grid); None if
+    the grid misses it."""
+    lo, hi = max(lo, float(u0[0])), min(hi, float(u0[-1]))
+    if lo > hi:
+        return None
+    inside = err[(u0 > lo) & (u0 < hi)]
+    ends = np.interp(np.log([lo, hi]), np.log(u0), err)
+    vals = np.concatenate([ends, inside])
+    return float(vals.min()), float(vals.max())
+
+
+def eq13_valid_below(u0: np.ndarray, err: np.ndarray, tolerance: float) -> float:
+    """The speed up to which |err| <= tolerance from the start of the grid on (``err``
+    piecewise linear in ln U0): inf if over the whole grid, 0 if not even at its first speed."""
+    a = np.abs(err)
+    bad = np.flatnonzero(~(a <= tolerance))
+    if bad.size == 0:
+        return math.inf
+    i = int(bad[0])
+    if i == 0:
+        return 0.0
+    f = (tolerance - a[i - 1]) / (a[i] - a[i - 1])
+    return float(np.exp(np.log(u0[i - 1]) + f * np.log(u0[i] / u0[i - 1])))
+
+
+def fig3_numbers(ds: xr.Dataset, tolerance: float) -> str:
+    """Fragment for the caption of Fig. 3 (results/fig3/fig3_energy.nc): the spheres, the
+    published laws I, II and line III of Okuda & Choi (materials.yaml, as carried by the
+    dataset), the coefficient of Eq. (13) from the solver, (c1/2)(2/pi)^(2/5), and what
+    panel (c) shows: the error of Eq. (13) against the full solution of Eqs. (8)-(9) over the
+    speeds of the data, and the speed below which it is within ``tolerance``."""
+    u0 = ds["U0"].values
+    mats = [str(m) for m in ds["material"].values]
+    smat = ds["sample_material"].values.astype(str)
+    err = ds["eq13_rel_error"].values
+    pu = ds["point_U0"].values
+    lo, hi = float(pu.min()), float(pu.max())
+    values = {
+        "coeff13": number(ds["coeff_eq13"], 4),
+        "law3": f"E_d = {number(ds['law_III_c'], 4)} U0^2.2",
+        "u_data": span(lo, hi),
+        "u_grid": span(u0[0], u0[-1]),
+        "eq13_tolerance": percent(tolerance, 2),
+    }
+    ranges, below = [], []
+    for m, mat in enumerate(mats):
+        samples = np.flatnonzero(smat == mat)
+        key = mat.lower()
+        values[f"d_{key}"] = ", ".join(number(ds["sample_diameter"][k], 4) for k in samples)
+        values[f"law_{key}"] = (f"E_d = {number(ds['published_c'][m], 4)} "
+                                f"U0^{number(ds['published_n'][m], 4)}")
+        r = [eq13_error_range(u0, err[k], lo, hi) for k in samples]
+        r = [x for x in r if x is not None]
+        ranges.append((mat, (min(x[0] for x in r), max(x[1] for x in r)) if r else None))
+        below.append((mat, min(eq13_valid_below(u0, err[k], tolerance) for k in samples)))
+
+    def error_clause(mat, r):
+        if r is None:
+            return f"is not evaluated at the speeds of the data ({mat}: outside the grid)"
+        a, b = r
+        if a > 0:
+            return f"overestimates the loss by {span(100 * a, 100 * b)} % ({mat})"
+        if b < 0:
+            return f"underestimates the loss by {span(-100 * b, -100 * a)} % ({mat})"
+        return f"is off by {number(100 * a)} to {number(100 * b)} % ({mat})"
+
+    clauses = [error_clause(mat, r) for mat, r in ranges]
+    verbs = {c.split(" by ")[0] for c in clauses}
+    if len(verbs) == 1 and " by " in clauses[0]:
+        verb = verbs.pop()
+        values["eq13_error"] = f"{verb} by " + _join([c.split(" by ", 1)[1] for c in clauses])
+    else:
+        values["eq13_error"] = "; ".join(clauses)
+    tol = values["eq13_tolerance"]
+    if all(0 < u < math.inf for _, u in below):
+        values["eq13_valid"] = (f"it is within {tol} only below about "
+                                + _join([f"{number(u, 2)} m/s ({mat})" for mat, u in below]))
+    else:
+        def valid_clause(mat, u):
+            if u == math.inf:
+                return f"it is within {tol} over the whole grid ({mat})"
+            if u == 0:
+                return f"it exceeds {tol} from the smallest speed of the grid on ({mat})"
+            return f"it is within {tol} only below about {number(u, 2)} m/s ({mat})"
+        values["eq13_valid"] = "; ".join(valid_clause(mat, u) for mat, u in below)
+    return substitutions(values)
+
+
+def fig4_numbers(impact: xr.Dataset, spectrum: xr.Dataset) -> str:
+    """Fragment for the caption of Fig. 4 and of the BR spectrum (results/fig4/fig4_impact.nc,
+    br_spectrum.nc): the paper's BR constants (E, T, q, C/G_e of Eq. 10, as carried by the
+    datasets), the ranges of the experiments, where the Hertz line with the legend's modulus
+    taken as a shear modulus crosses the viscoelastic curve of Eq. (14), the NR eta_i/G_i of
+    Eq. (11), and the paper's BR numbers beside Eq. (10) with the exponent (1-q)/q."""
+    t = impact["t"].values
+    Xv = impact["X_viscoelastic"].values
+    X = impact["X"].values
+    inside = (Xv >= X.min()) & (Xv <= X.max())
+    d = (np.interp(np.log(Xv[inside]), np.log(X), np.log(impact["t_hertz_legend_as_shear"].values))
+         - np.log(t[inside]))
+    cross = _log_crossings(t[inside], d)
+    if cross:
+        legend = ("would cross the viscoelastic curve near t_i = "
+                  + _join([f"{number(1e3 * c, 2)} ms" for c in cross]) + ", against the text")
+    elif inside.any():
+        side = "above" if d[0] > 0 else "below"
+        legend = (f"would stay {side} the viscoelastic curve over t_i = "
+                  f"{span(1e3 * t[inside].min(), 1e3 * t[inside].max(), 2)} ms")
+    else:
+        legend = "would not meet the viscoelastic curve on the X grid"
+    E, Ge = float(spectrum["E_minute"]), float(spectrum["G_e"])
+    lam = impact["nr_eta_over_G"].values
+    t_exp = impact["t_experiments"].values
+    k_exp = impact["K_BR_at_t_experiments"].values
+    tc = spectrum["t_check"].values
+    values = {
+        "e_tensile": number(E, 4),
+        "e_over_ge": number(E / Ge, 4),
+        "g_e": number(Ge, 3),
+        "g_legend": number(impact["G_legend"], 4),
+        "legend_crossing": legend,
+        "br_t": number(spectrum["T"], 4),
+        "br_q": number(spectrum["q"], 4),
+        "c_over_ge": number(float(spectrum["C"]) / Ge, 4),
+        "speeds": span(*impact["speed_experiments"].values),
+        "nr_eta_over_g": f"{number(lam.min(), 3)} to {number(lam.max(), 3)}",
+        "t_exp": span(1e3 * t_exp.min(), 1e3 * t_exp.max()),
+        "k_exp": span(k_exp.min(), k_exp.max(), 2),
+        "t_check": span(1e3 * tc.min(), 1e3 * tc.max()),
+        "paper_g_ratio": ", ".join(number(v, 3) for v in spectrum["G_ratio_reported_at"].values),
+        "paper_eta": ", ".join(number(v, 3) for v in spectrum["eta_reported_at"].values),
+        "g_ratio": ", ".join(number(v, 3) for v in spectrum["G_ratio_at"].values),
+        "eta": ", ".join(number(v, 3) for v in spectrum["eta_closed_at"].values),
+        "h_slope": number(spectrum["H_chord_slope"], 3),
+        "paper_h_slope": number(spectrum["H_slope_reported"], 3),
+    }
+    return substitutions(values)
+
+
+def approx7_numbers(br: xr.Dataset, one: xr.Dataset) -> str:
+    """Fragment for the caption of the approximation-(7) figure (results/models/approx7_br.nc,
+    approx7_one_mode.nc): the balls and speeds of the BR comparison, the ranges of
+    K_full/K_7 and t_full/t_7 (the full hereditary impact, Eqs. 1-6, over approximation 7
+    with Eqs. 8-9), and the largest error of (7) in K for the one-mode solid."""
+    speed = br["speed"].values
+    k_ratio = (br["K_full"] / br["K_7"]).values
+    t_ratio = (br["t_full"] / br["t_7"]).values
+    dk = np.abs(one["dK"].values)
+    i = np.unravel_index(np.nanargmax(dk), dk.shape)
+    values = {
+        "diameters": ", ".join(number(100 * d, 3) for d in br["diameter"].values),
+        "n_speeds": str(speed.size),
+        "speeds": span(speed.min(), speed.max()),
+        "k_ratio": span(np.nanmin(k_ratio), np.nanmax(k_ratio)),
+        "t_ratio": span(np.nanmin(t_ratio), np.nanmax(t_ratio)),
+        "one_mode_max": number(dk[i], 2),
+        "one_mode_at": number(one["lam_over_ti"].values[i], 2),
+    }
+    return substitutions(values)
+
+
+def measurements_numbers(ds: xr.Dataset, boot: xr.Dataset | None = None) -> str:
+    """Fragment for the caption of an inverted measurement (results/measurements/<name>/
+    spectrum.nc): the fitted beta = (T/t_i)^q and C of Eq. (10) with their standard errors
+    (covariance; bootstrap ones from bootstrap.nc when given), and the paper's BR law
+    (T, q, C = (C/G_e) G_e with G_e = E/(2(1+nu)), as carried by the dataset's attributes)."""
+    a = ds.attrs
+    Ge = float(a["paper_G_e_Pa"])
+    values = {
+        "fit_t": number(1e3 * a["T_s"], 4),
+        "fit_t_se": number(1e3 * a["T_s_stderr"], 2),
+        "fit_q": number(a["q"], 4),
+        "fit_q_se": number(a["q_stderr"], 2),
+        "fit_c": number(a["C_Pa"], 4),
+        "fit_c_se": number(a["C_Pa_stderr"], 2),
+        "n_impacts": str(int(a["n_impacts"])),
+        "n_fit": str(int(a["n_fit"])),
+        "paper_t": number(1e3 * a["paper_T_s"], 4),
+        "paper_q": number(a["paper_q"], 4),
+        "paper_c": number(a["paper_C_Pa"], 4),
+        "paper_c_over_ge": number(a["paper_C_Pa"] / Ge, 4),
+        "paper_ge": number(Ge, 4),
+        "paper_e": number(2.0 * (1.0 + float(a["paper_poisson_ratio"])) * Ge, 4),
+        "paper_nu": number(a["paper_poisson_ratio"], 3),
+    }
+    if boot is not None:
+        b = boot.attrs
+        values["bootstrap"] = (
+            f"pairs bootstrap ({int(b['n_resamples'])} resamples): standard errors "
+            f"{number(1e3 * b['T_s_boot_stderr'], 2)} ms, {number(b['q_boot_stderr'], 2)}, "
+            f"{number(b['C_Pa_boot_stderr'], 2)} Pa")
+    else:
+        values["bootstrap"] = "no bootstrap"
+    return substitutions(values)
