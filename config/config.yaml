@@ -15,7 +15,8 @@ fig2:
   # local relative tolerance of the Taylor-series solver (viscoimpact.model.DEFAULT_RTOL)
   rtol: 1.0e-15
   # relative deviation of an asymptote, Eq. (11) or (12), from the solver's K within which it
-  # counts as valid; the paper: "with an accuracy of the order of 10%"
+  # counts as valid; the paper: "with an accuracy of the order of 10%" (also the bound of the
+  # low-viscosity law (13) in Fig. 3c and its caption)
   validity_tolerance: 0.1
   # relative error in K of the curve served by the cheapest adequate model (Eq. 11, Eq. 12,
   # interpolant or solver), stored beside the solver's K in k_beta.nc

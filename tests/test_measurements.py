@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import re
 
 import numpy as np
 import pytest
@@ -431,3 +432,43 @@ def test_outputs_are_in_all_and_restyling_does_not_recompute(pipeline):
     all_inputs = out[out.index("rule all:"):]
     for f in ("spectrum.nc", "bootstrap.nc", "spectrum.png", "spectrum.pdf"):
         assert f"results/measurements/br_synthetic/{f}" in all_inputs, f
+
+
+@pytest.mark.slow
+def test_caption_numbers_come_from_the_results(pipeline, tmp_path):
+    """The report's caption of the inverted data: the fit as spectrum.nc and bootstrap.nc
+    have it, the paper's BR law as data/materials.yaml prints it (read here with yaml)."""
+    import yaml
+    from test_report import _after, _text, build_report
+
+    d = "results/measurements/br_synthetic"
+    results, _, _ = build_report(pipeline, tmp_path / "report.html",
+                                 *(f"{d}/{f}" for f in ("spectrum.png", "spectrum.pdf")))
+    text = _text(results[f"{d}/spectrum.png"]["caption"])
+    a = read_netcdf(pipeline["work"] / f"{d}/spectrum.nc").attrs
+    b = read_netcdf(pipeline["work"] / f"{d}/bootstrap.nc").attrs
+    num = r"([0-9]+(?:\.[0-9]+)?(?:e-?[0-9]+)?)"
+    fit = re.search(rf"T = {num} \+- {num} ms, q = {num} \+- {num}, C = {num} \+- {num} Pa",
+                    text)
+    assert fit, text
+    np.testing.assert_allclose([float(x) for x in fit.groups()[::2]],
+                               [1e3 * a["T_s"], a["q"], a["C_Pa"]], rtol=1e-3)
+    np.testing.assert_allclose([float(x) for x in fit.groups()[1::2]],
+                               [1e3 * a["T_s_stderr"], a["q_stderr"], a["C_Pa_stderr"]],
+                               rtol=6e-2)
+    assert f"{a['n_fit']} impacts with K < 1 (of {a['n_impacts']})" in text
+    assert f"pairs bootstrap ({b['n_resamples']} resamples)" in text
+    boot = re.search(rf"standard errors {num} ms, {num}, {num} Pa", text)
+    assert boot, text
+    np.testing.assert_allclose([float(x) for x in boot.groups()],
+                               [1e3 * b["T_s_boot_stderr"], b["q_boot_stderr"],
+                                b["C_Pa_boot_stderr"]], rtol=6e-2)
+    br = yaml.safe_load((REPO / "data/materials.yaml").read_text())["materials"]["BR"]
+    paper = text[text.index("the paper's BR law"):]
+    E, ratio = br["tensile_modulus_minute"]["value"], br["C_over_Ge"]["value"]
+    assert _after(paper, "T =") == pytest.approx(1e3 * br["beta_T"]["value"])
+    assert _after(paper, "q =") == pytest.approx(br["beta_q"]["value"])
+    assert _after(paper, "C =") == pytest.approx(ratio)
+    assert _after(paper, "G_e =") == pytest.approx(ratio * E / 3, rel=1e-3)
+    assert _after(paper, "E/(2(1+nu)) =") == pytest.approx(E / 3, rel=1e-3)
+    assert _after(paper, "with E =") == pytest.approx(E)

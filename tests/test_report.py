@@ -14,11 +14,13 @@ import html
 import json
 import re
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import SMALL, copy_workflow, proc_output, run_snakemake
+import yaml
+from conftest import REPO, SMALL, copy_workflow, proc_output, run_snakemake
 from scipy.special import beta as beta_fn
 
 from viscoimpact.io import read_netcdf
@@ -63,6 +65,20 @@ def _after(text: str, prefix: str) -> float:
     m = re.search(re.escape(prefix) + r"\s*([-+0-9.eE]+|inf)", text)
     assert m, f"{prefix!r} not in caption: {text}"
     return float(m.group(1))
+
+
+def _range(text: str, prefix: str) -> tuple[float, float]:
+    """The range "lo-hi" (or a single number) that follows ``prefix`` in ``text``."""
+    num = r"[0-9]+(?:\.[0-9]+)?(?:e-?[0-9]+)?"
+    m = re.search(re.escape(prefix) + rf"\s*({num})(?:-({num}))?", text)
+    assert m, f"{prefix!r} not in caption: {text}"
+    lo = float(m.group(1))
+    return lo, float(m.group(2)) if m.group(2) else lo
+
+
+def _materials() -> dict:
+    """data/materials.yaml read here with yaml, not with viscoimpact.materials."""
+    return yaml.safe_load((REPO / "data/materials.yaml").read_text())
 
 
 def _table(caption_html: str) -> list[list[str]]:
@@ -127,6 +143,162 @@ def test_fig2_caption_numbers_come_from_the_results(pipeline, report):
                                                        rel=1e-5)
     ds = read_netcdf(work / "results/fig2/k_beta.nc")
     assert _after(text, "K falls from") == pytest.approx(100 * float(ds["K"].max()), rel=1e-3)
+
+
+def _dense_log(x, y, lo, hi, n=20001):
+    """y (tabulated at x) on a dense log grid over [lo, hi], linear in ln x."""
+    xs = np.geomspace(lo, hi, n)
+    return xs, np.interp(np.log(xs), np.log(x), y)
+
+
+def test_fig3_caption_numbers_come_from_the_results(pipeline, report):
+    results, _, _ = report
+    work = pipeline["work"]
+    text = _text(results["results/fig3/fig3_energy.png"]["caption"])
+    mat = _materials()["materials"]
+    # the spheres and the published laws, as data/materials.yaml has them
+    d_ps = ", ".join(f"{d:g}" for d in mat["PS"]["sphere_diameter"]["value"])
+    assert f"spheres of {mat['PMMA']['sphere_diameter']['value']:g} mm (PMMA) and {d_ps} mm" in text
+    for key, law in (("PMMA", "I"), ("PS", "II")):
+        c, n = (mat[key]["Ed_fit_okuda_choi"]["value"][k] for k in ("c", "n"))
+        assert f"{law}, E_d = {c:g} U0^{n:g}" in text, key
+    assert f"line III, E_d = {mat['PMMA']['Ed_fit_law_III']['value']['c']:g} U0^2.2" in text
+    # the coefficient of Eq. (13), (c1/2)(2/pi)^(2/5), c1 = 3 (4/5)^(2/5) B(3/2, 3/5)
+    coeff = 1.5 * (4 / 5) ** 0.4 * beta_fn(1.5, 0.6) * (2 / np.pi) ** 0.4
+    assert _after(text, "Eq. (13), E_d =") == pytest.approx(coeff, rel=5e-4)
+    # the speeds of the data, from the E_d table
+    table = pd.read_csv(REPO / "data/okuda_choi_1979_Ed.csv", comment="#")
+    assert _range(text, "(shaded,") == (table["speed_m_s"].min(), table["speed_m_s"].max())
+    # panel (c): Ed(13)/Ed(full) - 1, sampled densely over the speeds of the data and searched
+    # for the first speed where it leaves the tolerance
+    ds = read_netcdf(work / "results/fig3/fig3_energy.nc")
+    u0 = ds["U0"].values
+    err = ds["Ed_eq13"].values / ds["Ed_full"].values - 1.0
+    tol = SMALL["fig2"]["validity_tolerance"]
+    assert f"within {100 * tol:g} % only below about" in text
+    for name in ("PMMA", "PS"):
+        rows = np.flatnonzero(ds["sample_material"].values == name)
+        dense = [_dense_log(u0, err[k], table["speed_m_s"].min(), table["speed_m_s"].max())[1]
+                 for k in rows]
+        lo, hi = min(d.min() for d in dense), max(d.max() for d in dense)
+        assert lo > 0  # Eq. (13) overestimates the loss over the data
+        m = re.search(rf"([0-9.]+)-([0-9.]+) % \({name}\)", text)
+        assert m, (name, text)
+        np.testing.assert_allclose([float(m.group(1)), float(m.group(2))],
+                                   [100 * lo, 100 * hi], rtol=5e-3)
+        edges = []
+        for k in rows:
+            xs, ys = _dense_log(u0, err[k], u0[0], u0[-1])
+            edges.append(xs[np.argmax(np.abs(ys) > tol)])
+        shown = re.search(rf"([0-9.e-]+) m/s \({name}\)", text)
+        assert shown, (name, text)
+        assert float(shown.group(1)) == pytest.approx(min(edges), rel=3e-2)
+    assert "overestimates the loss by" in text
+
+
+def test_fig4_caption_numbers_come_from_the_results(pipeline, report):
+    results, _, _ = report
+    work = pipeline["work"]
+    text = _text(results["results/fig4/fig4_impact.png"]["caption"])
+    assert _text(results["results/fig4/br_spectrum.png"]["caption"]) == text  # one caption
+    data = _materials()
+    br, nr = data["materials"]["BR"], data["materials"]["NR"]
+    st = data["experiments"]["southern_thomas_1972"]
+    nu = SMALL.get("materials", {}).get("poisson_ratio_rubber", 0.5)
+    E = br["tensile_modulus_minute"]["value"]
+    assert _after(text, "of the printed tensile modulus E =") == pytest.approx(E)
+    assert _after(text, "E/(2(1+nu)) = E/") == pytest.approx(2 * (1 + nu))
+    assert _after(text, f"E/{2 * (1 + nu):g} =") == pytest.approx(E / (2 * (1 + nu)), rel=2e-3)
+    assert _after(text, "prints G =") == pytest.approx(br["fig4a_elastic_modulus_legend"]["value"])
+    assert _after(text, "T =") == pytest.approx(br["beta_T"]["value"])
+    assert _after(text, "q =") == pytest.approx(br["beta_q"]["value"])
+    assert _after(text, "C =") == pytest.approx(br["C_over_Ge"]["value"])
+    assert _range(text, "the paper's speeds") == tuple(st["speed_range"]["value"])
+    lam = nr["eta_over_G"]["value"]
+    assert _after(text, "eta_i/G_i =") == pytest.approx(lam[0])
+    assert _after(text, f"eta_i/G_i = {lam[0] * 1e5:g}e-5 to") == pytest.approx(lam[1])
+    t_exp = st["duration_range"]["value"]
+    assert _range(text, "the durations") == pytest.approx([1e3 * t for t in t_exp])
+    assert f"G_i/G_e = {', '.join(f'{v:g}' for v in br['G_over_Ge_reported']['value'])}" in text
+    assert f"eta_i = {', '.join(f'{v:g}' for v in br['eta_i_reported']['value'])} Pa s" in text
+    assert f"(paper -{br['H_log_slope_reported']['value']:g})" in text
+    # computed: BR K at the durations, G/G_e and eta_i at 2 and 20 ms, the slope of H
+    impact = read_netcdf(work / "results/fig4/fig4_impact.nc")
+    spectrum = read_netcdf(work / "results/fig4/br_spectrum.nc")
+    np.testing.assert_allclose(_range(text, "where BR has K ="),
+                               impact["K_BR_at_t_experiments"].values, rtol=0.06)
+    m = re.search(r"against ([0-9.]+), ([0-9.]+) and ([0-9.]+), ([0-9.]+) Pa s", text)
+    assert m, text
+    np.testing.assert_allclose([float(g) for g in m.groups()],
+                               [*spectrum["G_ratio_at"].values, *spectrum["eta_closed_at"].values],
+                               rtol=5e-3)
+    assert _after(text, "over 2-20 ms, -") == pytest.approx(float(spectrum["H_chord_slope"]),
+                                                            rel=2e-3)
+    # the legend's G as a shear modulus: Hertz t_i scales as G^(-2/5), so its ratio to the
+    # viscoelastic t_i at the same X is hertz_ratio (G_e/G)^(2/5); where it passes 1
+    ratio = impact["hertz_ratio"].values * (float(impact["G_e"]) / E) ** 0.4
+    lt, lr = np.log(impact["t"].values), np.log(ratio)
+    i = np.flatnonzero(np.diff(np.sign(lr)) != 0)
+    assert i.size == 1, ratio
+    i = int(i[0])
+    t_cross = np.exp(lt[i] - lr[i] * (lt[i + 1] - lt[i]) / (lr[i + 1] - lr[i]))
+    assert "against the text" in text
+    assert _after(text, "cross the viscoelastic curve near t_i =") == pytest.approx(
+        1e3 * t_cross, rel=0.05)
+
+
+def test_approx7_caption_numbers_come_from_the_results(pipeline, report):
+    results, _, _ = report
+    work = pipeline["work"]
+    text = _text(results["results/models/approx7.png"]["caption"])
+    cfg = SMALL["hereditary"]
+    assert f"diameter {', '.join(f'{100 * d:g}' for d in cfg['diameters'])} cm" in text
+    speeds = _materials()["experiments"]["southern_thomas_1972"]["speed_range"]["value"]
+    assert f"at {cfg['n_speeds']} speeds in {speeds[0]:g}-{speeds[1]:g} m/s" in text
+    br = read_netcdf(work / "results/models/approx7_br.nc")
+    for name, var in (("K_full/K_7 =", "K"), ("t_full/t_7 =", "t")):
+        r = (br[f"{var}_full"] / br[f"{var}_7"]).values
+        np.testing.assert_allclose(_range(text, name), [r.min(), r.max()], rtol=5e-3)
+    one = read_netcdf(work / "results/models/approx7_one_mode.nc")
+    err = np.abs(one["K_full"].values / one["K_7"].values - 1)
+    k = np.unravel_index(np.argmax(err), err.shape)
+    assert _after(text, "reaches") == pytest.approx(err[k], rel=5e-2)
+    assert _after(text, "at lambda/t_i =") == pytest.approx(one["lam_over_ti"].values[k],
+                                                             rel=5e-2)
+
+
+#: the paper's numbers that the captions used to type (issue #6): they come from the results
+TYPED = ["1.517e-3", "0.362", "0.87", "1.4e6", "9.8 mm", "9.85", "8.09", "0.0439", "2.35",
+         "0.146", "2.18", "0.0831", "1.444", "23-55", "0.6 m/s", "0.05 m/s", "0.03-1.7",
+         "4.3-4.9", "4.3e-5", "4.9e-5", "1-20 ms", "2-20 ms", "2.7", "1.6", "2.3e3",
+         "5.7e3", "0.47"]
+
+
+def typed_numbers(text: str, typed=TYPED) -> list[str]:
+    """The entries of ``typed`` that occur in ``text`` as a number (not inside a longer one:
+    "2.7" is not in "12.75"), a Jinja or reST expression included."""
+    found = []
+    for t in typed:
+        if re.search(rf"(?<![0-9.]){re.escape(t)}(?![0-9])", text):
+            found.append(t)
+    return found
+
+
+def test_typed_numbers_finds_what_the_captions_used_to_type():
+    old = ("T = 1.517e-3 s, q = 0.362, C = 0.87 G_e. speeds 0.03-1.7 m/s, eta_i/G_i = "
+           "4.3-4.9e-5 s; overestimates the loss by 23-55 %; within 10 % only below about "
+           "0.6 m/s (PMMA) and 0.05 m/s (PS); numbers 2.7, 1.6, 2.3e3, 5.7e3 Pa s")
+    assert set(typed_numbers(old)) >= {"1.517e-3", "0.362", "0.87", "0.03-1.7", "4.3-4.9",
+                                       "23-55", "0.6 m/s", "0.05 m/s", "2.7", "1.6", "2.3e3",
+                                       "5.7e3"}
+    assert typed_numbers("U0 from 12.75 to 0.3625 m/s, 10.146 and 1.4e60") == []
+
+
+@pytest.mark.parametrize("caption", sorted(p.name for p in (REPO / "workflow/report").glob(
+    "*.rst")))
+def test_no_caption_types_the_papers_numbers(caption):
+    text = Path(REPO / "workflow/report" / caption).read_text(encoding="utf-8")
+    assert typed_numbers(text) == [], caption
 
 
 def test_fig1_caption_table_matches_the_dataset(pipeline, report):

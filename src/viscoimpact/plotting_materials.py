@@ -48,9 +48,11 @@ def _plain_log_ticks(ax, ticks, axis: str = "x") -> None:
     a.set_minor_formatter(matplotlib.ticker.NullFormatter())
 
 
-def plot_fig3(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
+def plot_fig3(ds: xr.Dataset, stem: str | os.PathLike,
+              validity_tolerance: float = 0.1) -> list[Path]:
     """Fig. 3: E_d(U0) for PMMA (a) and PS (b) with the paper's laws, the fits, Eq. (13) and
-    the full solver; (c) the error of Eq. (13) against the full solver over the whole U0 grid.
+    the full solver; (c) the error of Eq. (13) against the full solver over the whole U0 grid,
+    with a line at ``validity_tolerance`` (config fig2.validity_tolerance in the pipeline).
     """
     u0 = ds["U0"].values
     mats = list(ds["material"].values)
@@ -116,8 +118,9 @@ def plot_fig3(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
                 k0 = np.flatnonzero(smat == mat)[0]
                 ax_c.plot(u0, 100 * ds["eq13_rel_error"][k0], color=_C.get(mat, "k"),
                           label=rf"{mat}, $\eta_i$ = {float(ds['eta_i'][k0]):.3g} Pa s")
-            ax_c.axhline(10.0, color="0.3", ls=":", lw=1.0)
-            ax_c.text(u0[0] * 1.3, 11.0, "10 %", fontsize=7, color="0.3")
+            tol_pc = 100.0 * validity_tolerance
+            ax_c.axhline(tol_pc, color="0.3", ls=":", lw=1.0)
+            ax_c.text(u0[0] * 1.3, 1.1 * tol_pc, f"{tol_pc:g} %", fontsize=7, color="0.3")
             lo, hi = ds["point_U0"].values.min(), ds["point_U0"].values.max()
             ax_c.axvspan(lo, hi, color="0.85", zorder=0, label="speeds of the data [10]")
             ax_c.set_xscale("log")

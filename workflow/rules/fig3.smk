@@ -24,16 +24,20 @@ rule fig3_compute:
 
 
 rule fig3_plot:
-    """Draw Fig. 3 from the computed data (restyling reruns only this rule)."""
+    """Draw Fig. 3 from the computed data (restyling reruns only this rule), and write the
+    numbers its caption quotes."""
     input:
         nc=rules.fig3_compute.output.nc,
-        src=pkg_deps("plotting_materials", "plotting", "io"),
+        src=pkg_deps("plotting_materials", "plotting", "report", "io"),
     output:
         png=report("results/fig3/fig3_energy.png", caption="../report/fig3.rst",
                    category="Fig. 3"),
         pdf="results/fig3/fig3_energy.pdf",
+        numbers="results/fig3/fig3_numbers.rst",
     params:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
+        # the tolerance of the asymptotes, applied to Eq. (13) in panel (c) and the caption
+        validity_tolerance=config["fig2"]["validity_tolerance"],
     log:
         "logs/fig3_plot.log",
     script:

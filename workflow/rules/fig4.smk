@@ -23,11 +23,12 @@ rule fig4_compute:
 
 
 rule fig4_plot:
-    """Draw Fig. 4 and the BR spectrum from the computed data."""
+    """Draw Fig. 4 and the BR spectrum from the computed data, and write the numbers their
+    caption (one for both figures) quotes."""
     input:
         spectrum=rules.fig4_compute.output.spectrum,
         impact=rules.fig4_compute.output.impact,
-        src=pkg_deps("plotting_materials", "plotting", "io"),
+        src=pkg_deps("plotting_materials", "plotting", "report", "io"),
     output:
         png=report("results/fig4/fig4_impact.png", caption="../report/fig4.rst",
                    category="Fig. 4"),
@@ -35,6 +36,7 @@ rule fig4_plot:
         spectrum_png=report("results/fig4/br_spectrum.png", caption="../report/fig4.rst",
                             category="Fig. 4"),
         spectrum_pdf="results/fig4/br_spectrum.pdf",
+        numbers="results/fig4/fig4_numbers.rst",
     params:
         fig4_stem=lambda wildcards, output: output.png.removesuffix(".png"),
         spectrum_stem=lambda wildcards, output: output.spectrum_png.removesuffix(".png"),

@@ -97,10 +97,10 @@ rule measurements_bootstrap:
 
 rule measurements_plot:
     """Draw the user's impacts, the fitted law and the paper's BR law (restyling reruns only
-    this rule)."""
+    this rule), and write the numbers its caption quotes."""
     input:
         unpack(_plot_inputs),
-        src=pkg_deps("measurements_plot", "plotting", "io"),
+        src=pkg_deps("measurements_plot", "plotting", "report", "io"),
     output:
         png=report(
             "results/measurements/{name}/spectrum.png",
@@ -114,6 +114,7 @@ rule measurements_plot:
             category="Bring your own impact data",
             subcategory="{name}",
         ),
+        numbers="results/measurements/{name}/spectrum_numbers.rst",
     wildcard_constraints:
         name=MEASUREMENT_NAME,
     params:
@@ -126,6 +127,7 @@ rule measurements_plot:
 
 for _name, _entry in MEASUREMENTS.items():
     _dir = f"results/measurements/{_name}"
-    ALL.extend([f"{_dir}/spectrum.nc", f"{_dir}/spectrum.png", f"{_dir}/spectrum.pdf"])
+    ALL.extend([f"{_dir}/spectrum.nc", f"{_dir}/spectrum.png", f"{_dir}/spectrum.pdf",
+                f"{_dir}/spectrum_numbers.rst"])
     if _entry["bootstrap_resamples"] > 0:
         ALL.append(f"{_dir}/bootstrap.nc")

@@ -66,11 +66,12 @@ rule approx7_compute:
 
 
 rule approx7_plot:
-    """Draw approximation (7) against the full model (no re-solve)."""
+    """Draw approximation (7) against the full model (no re-solve), and write the numbers its
+    caption quotes."""
     input:
         br=rules.approx7_compute.output.br,
         one=rules.approx7_compute.output.one,
-        src=pkg_deps("model_plots", "plotting", "io"),
+        src=pkg_deps("model_plots", "plotting", "report", "io"),
     output:
         png=report(
             "results/models/approx7.png",
@@ -82,6 +83,7 @@ rule approx7_plot:
             caption="../report/approx7.rst",
             category="Beyond the paper",
         ),
+        numbers="results/models/approx7_numbers.rst",
     params:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:

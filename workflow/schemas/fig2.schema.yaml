@@ -31,7 +31,9 @@ properties:
   validity_tolerance:
     description: >
       Relative deviation |K_asymptote - K| / K within which an asymptote counts as valid
-      (the paper: "with an accuracy of the order of 10%").
+      (the paper: "with an accuracy of the order of 10%").  Also the bound for the
+      low-viscosity law (13) in E_d drawn in Fig. 3c and quoted in its caption (fig3_plot
+      only: changing it does not solve again).
     type: number
     exclusiveMinimum: 0
     exclusiveMaximum: 1
