@@ -172,7 +172,8 @@ def test_data_file_change_reruns(pipeline):
     ("module", "expected", "not_expected"),
     [("plotting", ["fig2_plot", "fig3_plot", "fig4_plot"], ["fig2_compute", "fig3_compute"]),
      ("replication", ["replication"], ["fig3_compute", "fig4_compute", "fig3_plot"]),
-     ("report", ["fig1_plot", "fig2_plot"], ["fig1_compute", "fig2_compute"]),
+     ("report", ["fig1_plot", "fig2_plot", "fig3_plot", "fig4_plot", "approx7_plot"],
+      ["fig1_compute", "fig2_compute", "fig3_compute", "fig4_compute", "approx7_compute"]),
      ("model", ["fig2_compute", "fig2_plot"], []),
      ("curve", ["fig2_compute", "fig2_plot"], [])],
 )

@@ -186,14 +186,17 @@ def test_dry_run_after_complete_run_has_nothing_to_do(reports):
 JOB = re.compile(r"^\s*(?:local)?rule (\w+):\n(?:.*\n)*?\s*reason: (.*)$", re.MULTILINE)
 
 
-def _rules_reading(section: str) -> set[str]:
-    """Rules whose params take config[section], read from the rule files."""
+def _rules_reading(section: str, key: str) -> set[str]:
+    """Rules whose params take config[section] (or config[section][key] alone), read from the
+    rule files."""
     out = set()
+    whole = re.compile(rf'config\["{section}"\](?!\[)')
     for smk in (REPO / "workflow" / "rules").glob("*.smk"):
         blocks = re.split(r"^rule (\w+):", smk.read_text(), flags=re.MULTILINE)
         for name, body in zip(blocks[1::2], blocks[2::2], strict=True):
             params = re.search(r"^    params:\n((?:        .*\n)+)", body, flags=re.MULTILINE)
-            if params and f'config["{section}"]' in params.group(1):
+            if params and (whole.search(params.group(1))
+                           or f'config["{section}"]["{key}"]' in params.group(1)):
                 out.add(name)
     return out
 
@@ -204,12 +207,12 @@ def test_config_change_reruns_only_its_stage(reports, change):
     default): a changed value of section S reruns exactly the rules whose params take
     config[S] ("Params have changed"), and beyond them only jobs downstream of their outputs
     ("Input files updated by another job")."""
-    section = change[0]
+    section, key = change[0], change[1]
     proc = reports["changes"][_change_id(change)]
     out = proc.stdout + proc.stderr
     jobs = {name: reason for name, reason in JOB.findall(out) if name != "all"}
     in_run = {row["rule"] for row in reports["summary"]}
-    expected = _rules_reading(section) & in_run  # bench, per-dataset rules: not in rule all
+    expected = _rules_reading(section, key) & in_run  # bench, per-dataset rules: not in rule all
     by_params = {n for n, r in jobs.items() if "Params have changed" in r}
     assert by_params == expected, (by_params, out)
     if not expected:
@@ -218,7 +221,9 @@ def test_config_change_reruns_only_its_stage(reports, change):
         if name not in by_params:
             assert reason.startswith("Input files updated by another job"), (name, reason)
     if section == "fig2":  # every fig2 setting feeds the solve, and the plot reads its output
-        assert set(jobs) == {"fig2_compute", "fig2_plot", "replication"}
+        # (Fig. 3c draws fig2.validity_tolerance, and only fig3_plot takes it: no re-solve)
+        extra = {"fig3_plot"} if key == "validity_tolerance" else set()
+        assert set(jobs) == {"fig2_compute", "fig2_plot", "replication"} | extra
 
 
 def _imports(path: Path, package: str = "viscoimpact") -> set[str]:
