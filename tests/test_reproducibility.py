@@ -188,10 +188,11 @@ JOB = re.compile(r"^\s*(?:local)?rule (\w+):\n(?:.*\n)*?\s*reason: (.*)$", re.MU
 
 
 def _rules_reading(section: str, key: str) -> set[str]:
-    """Rules whose params take config[section] whole, or the entry ``key`` of it through
-    ``config_keys("section", X_KEYS)`` (common.smk) with ``key`` in the tuple X_KEYS, read from
-    the rule files."""
+    """Rules whose params take config[section] whole, its entry config[section][key] alone,
+    or ``config_keys("section", X_KEYS)`` (common.smk) with ``key`` in the tuple X_KEYS, read
+    from the rule files."""
     out = set()
+    whole = re.compile(rf'config\["{section}"\](?!\[)')
     for smk in (REPO / "workflow" / "rules").glob("*.smk"):
         text = smk.read_text()
         tuples = {m.group(1): set(re.findall(r'"(\w+)"', m.group(2)))
@@ -201,7 +202,7 @@ def _rules_reading(section: str, key: str) -> set[str]:
             params = re.search(r"^    params:\n((?:        .*\n)+)", body, flags=re.MULTILINE)
             if not params:
                 continue
-            if f'config["{section}"]' in params.group(1):
+            if whole.search(params.group(1)) or f'config["{section}"]["{key}"]' in params.group(1):
                 out.add(name)
             for t in re.findall(rf'config_keys\("{section}", (\w+_KEYS)\)', params.group(1)):
                 assert t in tuples, f"{smk.name}: rule {name} names {t}, not defined there"
@@ -235,7 +236,9 @@ def test_config_change_reruns_only_its_stage(reports, change):
         if name not in by_params:
             assert reason.startswith("Input files updated by another job"), (name, reason)
     if section == "fig2":  # every fig2 setting feeds the solve, and the plot reads its output
-        assert set(jobs) == {"fig2_compute", "fig2_plot", "replication"}
+        # (Fig. 3c draws fig2.validity_tolerance, and only fig3_plot takes it: no re-solve)
+        extra = {"fig3_plot"} if key == "validity_tolerance" else set()
+        assert set(jobs) == {"fig2_compute", "fig2_plot", "replication"} | extra
 
 
 def _imports(path: Path, package: str = "viscoimpact") -> set[str]:
