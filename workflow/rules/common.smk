@@ -1,4 +1,6 @@
 # Helpers shared by the Snakefile and the rule files.
+import functools
+import re
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
@@ -20,22 +22,27 @@ def pkg_module(name):
     return str(PKG_DIR / f"{name}.py")
 
 
-def _pkg_imports(name):
-    """Modules of the package that src/viscoimpact/<name>.py imports (relative or absolute)."""
-    import ast
+_FROM_IMPORT = re.compile(
+    r"^[ \t]*from[ \t]+(\.[\w.]*|viscoimpact(?:\.[\w.]+)?)[ \t]+import[ \t]+(\([^)]*\)|.*)$",
+    re.MULTILINE)
+_IMPORT = re.compile(r"^[ \t]*import[ \t]+(.*)$", re.MULTILINE)
 
+
+@functools.cache
+def _pkg_imports(name):
+    """Modules of the package that src/viscoimpact/<name>.py imports (relative or absolute),
+    at any depth of the file; read once per parse.  A regular expression, not ast: 22 rules
+    ask for some 170 modules at each start (tests/test_reproducibility.py checks the result
+    against an ast reading)."""
+    text = (PKG_DIR / f"{name}.py").read_text()
     found = set()
-    for node in ast.walk(ast.parse((PKG_DIR / f"{name}.py").read_text())):
-        if isinstance(node, ast.ImportFrom):
-            mod = node.module or ""
-            if node.level == 1 or mod == "viscoimpact" or mod.startswith("viscoimpact."):
-                mod = mod.removeprefix("viscoimpact").lstrip(".")
-                if mod:
-                    found.add(mod.split(".")[0])
-                found |= {a.name for a in node.names if (PKG_DIR / f"{a.name}.py").is_file()}
-        elif isinstance(node, ast.Import):
-            found |= {a.name.split(".")[1] for a in node.names
-                      if a.name.startswith("viscoimpact.")}
+    for mod, names in _FROM_IMPORT.findall(text):
+        mod = mod.removeprefix("viscoimpact").lstrip(".")
+        if mod:
+            found.add(mod.split(".")[0])
+        found |= set(re.findall(r"\w+", names.split("#")[0] if "(" not in names else names))
+    for names in _IMPORT.findall(text):
+        found |= {m.split(".")[1] for m in re.findall(r"viscoimpact\.\w+", names)}
     return {m for m in found if (PKG_DIR / f"{m}.py").is_file()}
 
 
