@@ -15,20 +15,13 @@ from scipy.optimize import brentq
 from . import __version__
 from .asymptotics import k_large_beta, k_small_beta
 from .model import DEFAULT_RTOL, ORDER, solve_impact
+from .paper import PAPER, PAPER_BOUNDS, PAPER_CLAIMS  # noqa: F401 - PAPER re-exported
 
-PAPER = (
-    "Collision of polymer particle with rigid barrier, Inzh.-Fiz. Zh. 51(6), 909-916 (1986), "
-    "Belorussian Polytechnic Institute"
-)
 SOLVER = (
     f"viscoimpact.solve_impact: Taylor series of order {ORDER} in the contact radius "
     "p = sqrt(y) and time dtau = 2 p dsigma (polynomial right-hand sides), Jorba-Zou step "
     "control per component, events u = 0 and y_e = 0 as roots of the step polynomial"
 )
-#: paper's claimed ranges of validity (~10 %) of the asymptotes, text after Eq. (12)
-PAPER_CLAIMS = {"small_beta": "K >= 0.7", "large_beta": "K <= 0.02"}
-#: K at the edge of each claimed range
-PAPER_BOUNDS = {"small_beta": 0.7, "large_beta": 0.02}
 
 _LS_TABLE = np.linspace(np.log(1e-9), np.log(1e9), 181)
 

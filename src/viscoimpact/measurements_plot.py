@@ -41,14 +41,15 @@ def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
     """Six panels against t_i: (a) K, (b) beta, (c) G_i/C, (d) eta_i, (e) H, (f) t_i against
     X = (M^2/(R U0))^{1/5} (Eq. 14, Fig. 4a).  User's impacts as points, the fitted law as a
     line with its 95 % band (bootstrap percentiles if ``boot`` is given, else the covariance
-    band of beta), the paper's BR law (T = 1.517e-3 s, q = 0.362, C = 0.87 G_e) dashed."""
+    band of beta), the paper's BR law (T, q, C of the dataset's paper_* attributes) dashed."""
     a = ds.attrs
     t = ds["contact_time"].values
     tg = ds["t_i"].values
     C, Cp = float(a["C_Pa"]), float(a["paper_C_Pa"])
     name = a.get("measurement", Path(str(a["source_file"])).stem)
     fit_label = "fit to these impacts"
-    paper_label = "paper's BR (T = 1.517 ms, q = 0.362)"
+    paper_label = (f"paper's BR (T = {1e3 * float(a['paper_T_s']):.4g} ms, "
+                   f"q = {float(a['paper_q']):.3g})")
     band = None
     if boot is not None:
         band = {k: (boot[f"{k}_lo"].values, boot[f"{k}_hi"].values)

@@ -14,10 +14,12 @@ import matplotlib.ticker
 import numpy as np
 import xarray as xr
 
+from .paper import PAPER_BOUNDS
 from .plotting import STYLE, save_figure
 
-#: the x range of Fig. 3 (a), (b), m/s: the data (35-200 m/s) with a margin
-FIG3_DATA_XLIM = (25.0, 300.0)
+#: the x range of Fig. 3 (a), (b): the speeds of the data, widened by these factors below
+#: and above (35-200 m/s -> 25-300 m/s)
+FIG3_DATA_MARGIN = (1.4, 1.5)
 _C = {"PMMA": "tab:blue", "PS": "tab:orange", "full": "tab:red", "NR": "tab:blue",
       "BR": "tab:red"}
 
@@ -63,7 +65,9 @@ def plot_fig3(ds: xr.Dataset, stem: str | os.PathLike,
         axes = [fig.add_subplot(gs[0, 0]), fig.add_subplot(gs[0, 1])]
         ax_c = fig.add_subplot(gs[1, :])
         try:
-            dx = (u0 >= FIG3_DATA_XLIM[0]) & (u0 <= FIG3_DATA_XLIM[1])
+            u_data = ds["point_U0"].values
+            xlim = (u_data.min() / FIG3_DATA_MARGIN[0], u_data.max() * FIG3_DATA_MARGIN[1])
+            dx = (u0 >= xlim[0]) & (u0 <= xlim[1])
             laws = {"PMMA": "I", "PS": "II"}
             for ax, mat, tag in zip(axes, mats, ("(a)", "(b)"), strict=True):
                 m = mats.index(mat)
@@ -105,7 +109,7 @@ def plot_fig3(ds: xr.Dataset, stem: str | os.PathLike,
                         label=r"full solver at the same $\eta_i$: $(1-K)\,U_0^2/2$")
                 ax.set_xscale("log")
                 ax.set_yscale("log")
-                ax.set_xlim(*FIG3_DATA_XLIM)
+                ax.set_xlim(*xlim)
                 _plain_log_ticks(ax, [30, 50, 100, 200, 300])
                 ax.set_xlabel(r"impact speed $U_0$ (m/s)")
                 ax.set_ylabel(r"specific dissipated energy $E_d$ (J/kg)")
@@ -149,9 +153,10 @@ def plot_fig4(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
             ax_a.plot(X, 1e3 * ds["t_hertz"], color="0.3",
                       label=rf"Hertz, elastic, $G_e$ = E/3 = ${_sci(Ge, 3)}$ Pa")
             ax_a.plot(X, 1e3 * ds["t_hertz_legend_as_shear"], color="0.6", ls="--", lw=0.9,
-                      label=r"Hertz with $G = 1.4\times10^6$ Pa (legend) as shear")
+                      label=rf"Hertz with $G$ = ${_sci(float(ds['G_legend']), 3)}$ Pa (legend) "
+                            "as shear")
             ax_a.plot(ds["X_viscoelastic"], t_ms, color=_C["BR"], lw=1.6,
-                      label=r"BR, Eq. (14) with $G_i(t_i)$, $C = 0.87\,G_e$")
+                      label=rf"BR, Eq. (14) with $G_i(t_i)$, $C$ = {float(ds['C']) / Ge:.3g} $G_e$")
             ymin = 0.3
             n_b = ds.sizes["ball"]
             for b in range(n_b):
@@ -161,8 +166,9 @@ def plot_fig4(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
                           color="tab:green", lw=2.2 if ds["ball_in_fig4a"][b] else 1.0)
                 ax_a.text(float(ds["X_max"][b]) * 1.05, y, f"{d_cm:g} cm", fontsize=5.5,
                           va="center", color="tab:green")
+            u_lo, u_hi = (float(u) for u in ds["speed_experiments"].values)
             ax_a.plot([], [], color="tab:green", lw=2.0,
-                      label="X of the balls at 0.03-1.7 m/s (thick: in Fig. 4a)")
+                      label=f"X of the balls at {u_lo:g}-{u_hi:g} m/s (thick: in Fig. 4a)")
             ax_a.set_xscale("log")
             ax_a.set_yscale("log")
             ax_a.set_xlim(X[0], X[-1] * 1.6)
@@ -185,8 +191,10 @@ def plot_fig4(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
                 ax_b.plot(t_ms, ds["K_NR"][i], color=_C["NR"], lw=1.0,
                           label=(rf"NR, Eq. (11), $\eta_i/G_i$ = {lam[0] * 1e5:g}-"
                                  rf"{lam[-1] * 1e5:g}$\times10^{{-5}}$ s" if i == 0 else None))
-            ax_b.axhline(0.02, color="0.4", ls=":", lw=0.9)
-            ax_b.text(t_ms[0] * 1.05, 0.021, "K = 0.02: paper's edge of Eq. (12)", fontsize=6,
+            k12 = PAPER_BOUNDS["large_beta"]
+            ax_b.axhline(k12, color="0.4", ls=":", lw=0.9)
+            ax_b.text(t_ms[0] * 1.05, 1.05 * k12, f"K = {k12:g}: paper's edge of Eq. (12)",
+                      fontsize=6,
                       color="0.3", va="bottom")
             ax_b.set_xscale("log")
             ax_b.set_yscale("log")
