@@ -30,6 +30,7 @@ from scipy.optimize import brentq
 from . import __version__
 from .curve import PAPER
 from .hereditary import Prony, prony_from_spectrum, solve_hereditary
+from .io import progress
 from .materials import load_materials, quantity
 from .scales import impact as _impact_89
 from .scales import mass_speed_variable, sphere_mass
@@ -109,9 +110,10 @@ def impact_approx7(G_i, eta_i, M: float, R: float, U0: float, nu: float) -> dict
 def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
                per_decade: int = 3, rtol: float = 1e-8, n_steps: int = 100,
                dashpot: bool = True, materials: dict | None = None, nu: float = 0.5,
-               rho_steel: float = 7.8e3) -> xr.Dataset:
+               rho_steel: float = 7.8e3, log=None) -> xr.Dataset:
     """Full hereditary model and approximation (7) for steel balls on BR, over diameter x
-    speed: K, t_i of both, their relative differences, beta of (7)."""
+    speed: K, t_i of both, their relative differences, beta of (7).  ``log``: a logger for
+    progress lines (:func:`viscoimpact.io.progress`)."""
     mat = br_material(materials, nu=nu, rho_steel=rho_steel)
     C, T, q, nu = mat["C"], mat["T"], mat["q"], mat["nu"]
     prony = br_prony(C, T, q, lam_min, lam_max, per_decade, dashpot)
@@ -126,17 +128,17 @@ def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
     shape = (d.size, v.size)
     out = {k: np.empty(shape) for k in ("K_full", "t_full", "K_7", "t_7", "beta_7", "s_7",
                                         "hm_full", "hend_full", "constraint")}
-    for i, di in enumerate(d):
-        R = di / 2
+    pairs = [(i, j) for i in range(d.size) for j in range(v.size)]
+    for i, j in pairs if log is None else progress(pairs, log, desc="BR impacts"):
+        R = d[i] / 2
         M = float(sphere_mass(R, mat["rho_steel"]))
-        for j, vj in enumerate(v):
-            a7 = impact_approx7(G_i, eta_i, M, R, float(vj), nu)
-            h = solve_hereditary(prony, M, R, float(vj), nu, rtol=rtol, n_steps=n_steps)
-            out["K_full"][i, j], out["t_full"][i, j] = h.K, h.t_i
-            out["hm_full"][i, j], out["hend_full"][i, j] = h.h_m, h.h_end
-            out["constraint"][i, j] = h.constraint
-            out["K_7"][i, j], out["t_7"][i, j] = a7["K"], a7["t_i"]
-            out["beta_7"][i, j], out["s_7"][i, j] = a7["beta"], a7["s"]
+        a7 = impact_approx7(G_i, eta_i, M, R, float(v[j]), nu)
+        h = solve_hereditary(prony, M, R, float(v[j]), nu, rtol=rtol, n_steps=n_steps)
+        out["K_full"][i, j], out["t_full"][i, j] = h.K, h.t_i
+        out["hm_full"][i, j], out["hend_full"][i, j] = h.h_m, h.h_end
+        out["constraint"][i, j] = h.constraint
+        out["K_7"][i, j], out["t_7"][i, j] = a7["K"], a7["t_i"]
+        out["beta_7"][i, j], out["s_7"][i, j] = a7["beta"], a7["s"]
     meta = {
         "K_full": ("restitution coefficient, full hereditary model, Eqs. (1)-(6)", "1"),
         "t_full": ("impact duration, full hereditary model", "s"),
@@ -186,10 +188,12 @@ def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
     return ds
 
 
-def one_mode_dataset(lam_over_t0, g1s, rtol: float = 1e-8, n_steps: int = 100) -> xr.Dataset:
+def one_mode_dataset(lam_over_t0, g1s, rtol: float = 1e-8, n_steps: int = 100,
+                     log=None) -> xr.Dataset:
     """One-mode solid G = G_inf (1 + g1 exp(-t/lambda)): full K, tau_i, and the two limits of
     (7), viscous (G_i = G_inf, eta_i = G_inf g1 lambda) and elastic (G_i = G_inf (1 + g1)),
-    with (7)'s choice at the full t_i: viscous where lambda < t_i, elastic otherwise."""
+    with (7)'s choice at the full t_i: viscous where lambda < t_i, elastic otherwise.
+    ``log``: a logger for progress lines."""
     from .model import solve_impact
 
     M, R, U0, nu, g_inf = 0.0343, 0.0127, 0.3, 0.5, 1.0e6  # any: the problem is dimensionless
@@ -200,11 +204,11 @@ def one_mode_dataset(lam_over_t0, g1s, rtol: float = 1e-8, n_steps: int = 100) -
     shape = (g1a.size, lam_r.size)
     K = np.empty(shape)
     tau = np.empty(shape)
-    for i, g1 in enumerate(g1a):
-        for j, lr in enumerate(lam_r):
-            h = solve_hereditary(Prony(g_inf, [g1 * g_inf], [lr * t0]), M, R, U0, nu,
-                                 rtol=rtol, n_steps=n_steps)
-            K[i, j], tau[i, j] = h.K, h.tau_i
+    pairs = [(i, j) for i in range(g1a.size) for j in range(lam_r.size)]
+    for i, j in pairs if log is None else progress(pairs, log, desc="one-mode impacts"):
+        h = solve_hereditary(Prony(g_inf, [g1a[i] * g_inf], [lam_r[j] * t0]), M, R, U0, nu,
+                             rtol=rtol, n_steps=n_steps)
+        K[i, j], tau[i, j] = h.K, h.tau_i
     visc = solve_impact(1.0, g1a[:, None] * lam_r[None, :])
     elas = solve_impact(1.0 + g1a[:, None] + 0 * lam_r[None, :], 0.0)
     use_visc = lam_r[None, :] < tau

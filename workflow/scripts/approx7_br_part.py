@@ -19,7 +19,7 @@ with script_log(smk.log[0]) as log:
                     rtol=float(cfg["rtol"]), n_steps=int(cfg["n_steps"]),
                     dashpot=bool(cfg["dashpot"]), materials=materials,
                     nu=float(smk.params.materials["poisson_ratio_rubber"]),
-                    rho_steel=float(smk.params.materials["density_steel"]))
+                    rho_steel=float(smk.params.materials["density_steel"]), log=log)
     log.info("K_full/K_7 - 1 from %.3g to %.3g", float(br["dK"].min()), float(br["dK"].max()))
     write_netcdf(br, smk.output[0], config={"hereditary": cfg})
     log.info("wrote %s", smk.output[0])
