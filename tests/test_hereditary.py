@@ -132,8 +132,9 @@ def test_replication_rows():
     from viscoimpact.approx7 import approx7_rows, br_dataset, one_mode_dataset
 
     br = br_dataset([0.0254], [0.03, 1.7], rtol=1e-7, n_steps=50)
+    alt = br_dataset([0.0254], [0.03, 1.7], rtol=1e-7, n_steps=50, dashpot=False)
     one = one_mode_dataset([1e-2, 1.0], [1.0], rtol=1e-7, n_steps=50)
-    rows = approx7_rows(br, one, tol=0.1)
+    rows = approx7_rows(br, one, tol=0.1, br_alt=alt)
     assert list(rows.columns) == ["id", "quantity", "paper_value", "reproduced_value", "unit",
                                   "rel_diff", "verdict", "note"]
     assert rows["id"].is_unique
@@ -145,8 +146,15 @@ def test_replication_rows():
                                rows.loc[finite, "reproduced_value"]
                                / rows.loc[finite, "paper_value"] - 1, rtol=1e-12)
     assert set(rows["verdict"]) <= {"agrees", "differs", "range"}
-    assert np.all(br["K_full"].values > 2 * br["K_7"].values)
-    assert np.all(br["t_full"].values < br["t_7"].values)
+    # the finding holds with either reading of the Newtonian part C T, and the row says so
+    for ds in (br, alt):
+        assert np.all(ds["K_full"].values > 2 * ds["K_7"].values)
+        assert np.all(ds["t_full"].values < ds["t_7"].values)
+    assert (br.attrs["newtonian_part"], alt.attrs["newtonian_part"]) == ("kept", "dropped")
+    other = rows[rows["id"] == "approx7.K.max_over_range.other_dashpot"].iloc[0]
+    assert other["reproduced_value"] == pytest.approx(float(np.abs(alt["dK"]).max()), rel=1e-15)
+    assert other["verdict"] == "differs" and "does not depend" in other["note"]
+    assert "C T dropped" in other["note"]
 
 
 def test_scattered_grid_gathers_to_the_whole():

@@ -183,6 +183,7 @@ def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
                     f"nu = {nu:g}; Newtonian part C T {'kept' if dashpot else 'dropped'}; "
                     f"steel density {mat['rho_steel']:g} kg/m^3",
         "prony_modes": int(prony.G.size),
+        "newtonian_part": "kept" if dashpot else "dropped",
         "package_version": __version__,
     }
     return ds
@@ -260,12 +261,22 @@ def gather(parts, dim: str) -> xr.Dataset:
                      coords="different", compat="equals", join="exact")
 
 
+ALT_VARIANT = (
+    "sensitivity run: the BR grid with the other reading of Eq. (10)'s viscosity at t -> 0 "
+    "(Newtonian part C T kept or dropped; attribute newtonian_part) than config "
+    "hereditary.dashpot, for the replication row approx7.K.max_over_range.other_dashpot"
+)
+
+
 def _verdict(rel: float, tol: float) -> str:
     return "agrees" if abs(rel) <= tol else "differs"
 
 
-def approx7_rows(br: xr.Dataset, one: xr.Dataset, tol: float = 0.1) -> pd.DataFrame:
-    """Rows for the replication table: (7) (the paper's method) against the full model."""
+def approx7_rows(br: xr.Dataset, one: xr.Dataset, tol: float = 0.1,
+                 br_alt: xr.Dataset | None = None) -> pd.DataFrame:
+    """Rows for the replication table: (7) (the paper's method) against the full model; with
+    ``br_alt`` (the BR grid with the other reading of the Newtonian part C T), a row saying
+    whether the verdict depends on that reading."""
     rows = []
     d = br["diameter"].values
     v = br["speed"].values
@@ -294,6 +305,22 @@ def approx7_rows(br: xr.Dataset, one: xr.Dataset, tol: float = 0.1) -> pd.DataFr
         "note": "paper: 'The results of numerical calculations ... presented in [4] confirm the "
                 "applicability of assumption (7)'; reproduced_value is the max over the grid",
     })
+    if br_alt is not None:
+        ratio, ratio_alt = dk + 1, br_alt["dK"].values + 1
+        worst = float(np.nanmax(np.abs(br_alt["dK"].values)))
+        same = _verdict(worst, tol) == _verdict(np.nanmax(np.abs(dk)), tol)
+        rows.append({
+            "id": "approx7.K.max_over_range.other_dashpot",
+            "quantity": "max |K_full/K_7 - 1| as approx7.K.max_over_range, with the Newtonian "
+                        f"part C T of Eq. (10) {br_alt.attrs['newtonian_part']} (the other "
+                        "reading of eta_i -> C T as t -> 0)",
+            "paper_value": np.nan, "reproduced_value": worst, "unit": "1", "rel_diff": worst,
+            "verdict": _verdict(worst, tol),
+            "note": f"K_full/K_7 = {np.nanmin(ratio_alt):.3g}-{np.nanmax(ratio_alt):.3g} with "
+                    f"C T {br_alt.attrs['newtonian_part']}, {np.nanmin(ratio):.3g}-"
+                    f"{np.nanmax(ratio):.3g} with it {br.attrs['newtonian_part']}: the verdict "
+                    f"on (7) {'does not depend' if same else 'depends'} on that reading",
+        })
     lam_ti = one["lam_over_ti"].values
     ok = np.abs(one["dK"].values) <= tol
     for i, g1 in enumerate(one["g1"].values):

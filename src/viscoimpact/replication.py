@@ -461,7 +461,7 @@ def replication_table(paper: dict[str, PaperNumber],
 
 
 #: rows from beyond-the-paper stages that test an assertion of the paper (results/models)
-EXTRA_ROW_IDS = ("approx7.K.max_over_range",)
+EXTRA_ROW_IDS = ("approx7.K.max_over_range", "approx7.K.max_over_range.other_dashpot")
 
 
 def with_extra_rows(df: pd.DataFrame, extra: pd.DataFrame) -> pd.DataFrame:

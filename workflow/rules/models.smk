@@ -48,8 +48,11 @@ ALL.extend([*rules.models_compute.output, *rules.models_plot.output])
 # The hereditary grids are scattered: one job per BR ball diameter and one per one-mode G_1
 # (a few seconds each), gathered by approx7_compute; each job's params hold only the keys it
 # uses, so that changing the one-mode grid does not re-solve the BR balls and vice versa.
-BR_KEYS = ("diameters", "n_speeds", "lam_min", "lam_max", "per_decade", "dashpot", "rtol",
-           "n_steps")
+# The BR balls are solved with both readings of Eq. (10)'s viscosity at t -> 0 (the Newtonian
+# part C T kept or dropped): hereditary.dashpot picks the one of the figure, the other one
+# tells whether the verdict on approximation (7) depends on that choice.
+BR_KEYS = ("diameters", "n_speeds", "lam_min", "lam_max", "per_decade", "rtol", "n_steps")
+NEWTONIAN = {True: "kept", False: "dropped"}
 ONE_MODE_KEYS = ("one_mode_g1", "one_mode_lam_min", "one_mode_lam_max", "one_mode_n_lam",
                  "rtol", "n_steps")
 APPROX7_SRC = pkg_deps("approx7", "hereditary", "spectrum", "scales", "model", "materials", "io")
@@ -71,19 +74,21 @@ N_DIAMETERS, N_G1 = _approx7_sizes(config)
 
 rule approx7_br_part:
     """Full hereditary impact, Eqs. (1)-(6), and approximation (7) for one steel ball (the
-    {i}-th diameter) on the paper's butyl rubber at every speed."""
+    {i}-th diameter) on the paper's butyl rubber at every speed, the Newtonian part C T of
+    Eq. (10) {newtonian}."""
     input:
         materials=data_path(config, "materials", "data_file"),
         src=APPROX7_SRC,
     output:
-        "results/models/approx7/br_{i}.nc",
+        "results/models/approx7/br_{newtonian}_{i}.nc",
     wildcard_constraints:
+        newtonian="kept|dropped",
         i=r"\d+",
     params:
         hereditary=config_keys("hereditary", BR_KEYS),
         materials=config["materials"],
     log:
-        "logs/approx7_br_part/{i}.log",
+        "logs/approx7_br_part/{newtonian}_{i}.log",
     script:
         "../scripts/approx7_br_part.py"
 
@@ -106,14 +111,19 @@ rule approx7_one_mode_part:
 
 
 rule approx7_compute:
-    """Gather the scattered hereditary grids (BR balls, one-mode solids) and write the rows
-    for the replication table."""
+    """Gather the scattered hereditary grids (BR balls with the configured and the other
+    reading of the Newtonian part, one-mode solids) and write the rows for the replication
+    table."""
     input:
-        br=expand(rules.approx7_br_part.output[0], i=range(N_DIAMETERS)),
+        br=expand(rules.approx7_br_part.output[0], i=range(N_DIAMETERS),
+                  newtonian=NEWTONIAN[config["hereditary"]["dashpot"]]),
+        br_alt=expand(rules.approx7_br_part.output[0], i=range(N_DIAMETERS),
+                      newtonian=NEWTONIAN[not config["hereditary"]["dashpot"]]),
         one=expand(rules.approx7_one_mode_part.output[0], j=range(N_G1)),
         src=APPROX7_SRC,
     output:
         br="results/models/approx7_br.nc",
+        br_alt="results/models/approx7_br_alt.nc",
         one="results/models/approx7_one_mode.nc",
         rows="results/models/approx7_rows.csv",
     params:

@@ -12,12 +12,13 @@ with script_log(smk.log[0]) as log:
     i = int(smk.wildcards.i)
     materials = load_materials(smk.input.materials)
     diameters, speeds = br_grid(cfg, materials)
-    log.info("BR ball %d of %d: diameter %g m, %d speeds; settings %s", i + 1, diameters.size,
-             diameters[i], speeds.size, cfg)
+    dashpot = smk.wildcards.newtonian == "kept"
+    log.info("BR ball %d of %d: diameter %g m, %d speeds, Newtonian part C T %s; settings %s",
+             i + 1, diameters.size, diameters[i], speeds.size, smk.wildcards.newtonian, cfg)
     br = br_dataset(diameters[i:i + 1], speeds, lam_min=float(cfg["lam_min"]),
                     lam_max=float(cfg["lam_max"]), per_decade=int(cfg["per_decade"]),
                     rtol=float(cfg["rtol"]), n_steps=int(cfg["n_steps"]),
-                    dashpot=bool(cfg["dashpot"]), materials=materials,
+                    dashpot=dashpot, materials=materials,
                     nu=float(smk.params.materials["poisson_ratio_rubber"]),
                     rho_steel=float(smk.params.materials["density_steel"]), log=log)
     log.info("K_full/K_7 - 1 from %.3g to %.3g", float(br["dK"].min()), float(br["dK"].max()))

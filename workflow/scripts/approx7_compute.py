@@ -1,7 +1,7 @@
 """Snakemake adapter for rule approx7_compute: gather the scattered hereditary grids and write
 the replication rows.  The science is in viscoimpact.approx7."""
 
-from viscoimpact.approx7 import approx7_rows, gather
+from viscoimpact.approx7 import ALT_VARIANT, approx7_rows, gather
 from viscoimpact.io import read_netcdf, script_log, write_csv, write_netcdf
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
@@ -9,13 +9,19 @@ smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 with script_log(smk.log[0]) as log:
     cfg = dict(smk.params.hereditary)
     br = gather([read_netcdf(p) for p in smk.input.br], "diameter")
+    br_alt = gather([read_netcdf(p) for p in smk.input.br_alt], "diameter")
     one = gather([read_netcdf(p) for p in smk.input.one], "g1")
     log.info("BR: K_full/K_7 - 1 from %.3g to %.3g, t_full/t_7 - 1 from %.3g to %.3g",
              float(br["dK"].min()), float(br["dK"].max()), float(br["dt"].min()),
              float(br["dt"].max()))
-    rows = approx7_rows(br, one, tol=float(smk.params.tolerance))
+    rows = approx7_rows(br, one, tol=float(smk.params.tolerance), br_alt=br_alt)
     log.info("rows:\n%s", rows[["id", "paper_value", "reproduced_value", "verdict"]].to_string())
     write_netcdf(br, smk.output.br, config={"hereditary": cfg})
+    # the other reading of dashpot: the config it ran with is the section but that key
+    alt_cfg = {k: v for k, v in cfg.items() if k != "dashpot"}
+    write_netcdf(br_alt.assign_attrs(variant=ALT_VARIANT), smk.output.br_alt,
+                 config={"hereditary": alt_cfg})
     write_netcdf(one, smk.output.one, config={"hereditary": cfg})
     write_csv(rows, smk.output.rows)
-    log.info("wrote %s, %s, %s", smk.output.br, smk.output.one, smk.output.rows)
+    log.info("wrote %s, %s, %s, %s", smk.output.br, smk.output.br_alt, smk.output.one,
+             smk.output.rows)
