@@ -259,6 +259,12 @@ def test_approx7_caption_numbers_come_from_the_results(pipeline, report):
     for name, var in (("K_full/K_7 =", "K"), ("t_full/t_7 =", "t")):
         r = (br[f"{var}_full"] / br[f"{var}_7"]).values
         np.testing.assert_allclose(_range(text, name), [r.min(), r.max()], rtol=5e-3)
+    alt = read_netcdf(work / "results/models/approx7_br_alt.nc")
+    r = (alt["K_full"] / alt["K_7"]).values
+    assert f"has this Newtonian part {br.attrs['newtonian_part']} " in text
+    assert f"With it {alt.attrs['newtonian_part']} (" in text
+    np.testing.assert_allclose(_range(text, "approx7_br_alt.nc), K_full/K_7 ="),
+                               [r.min(), r.max()], rtol=5e-3)
     one = read_netcdf(work / "results/models/approx7_one_mode.nc")
     err = np.abs(one["K_full"].values / one["K_7"].values - 1)
     k = np.unravel_index(np.argmax(err), err.shape)

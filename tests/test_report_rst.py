@@ -220,6 +220,11 @@ def test_approx7_numbers():
     assert _sub(text, "n_speeds") == "2" and _sub(text, "speeds") == "0.03-1.7"
     assert _sub(text, "k_ratio") == "2.5-3.2" and _sub(text, "t_ratio") == "0.72-0.9"
     assert _sub(text, "one_mode_max") == "26" and _sub(text, "one_mode_at") == "0.97"
+    alt = br.assign(K_full=br["K_7"] * [[4.0, 4.7], [2.8, 3.0]])
+    text = _render(approx7_numbers(br.assign_attrs(newtonian_part="kept"), one,
+                                   alt.assign_attrs(newtonian_part="dropped")))
+    assert _sub(text, "newtonian") == "kept" and _sub(text, "newtonian_alt") == "dropped"
+    assert _sub(text, "k_ratio_alt") == "2.8-4.7"
 
 
 @pytest.mark.parametrize("with_boot", [False, True])

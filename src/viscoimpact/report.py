@@ -315,11 +315,13 @@ def fig4_numbers(impact: xr.Dataset, spectrum: xr.Dataset) -> str:
     return substitutions(values)
 
 
-def approx7_numbers(br: xr.Dataset, one: xr.Dataset) -> str:
+def approx7_numbers(br: xr.Dataset, one: xr.Dataset, br_alt: xr.Dataset | None = None) -> str:
     """Fragment for the caption of the approximation-(7) figure (results/models/approx7_br.nc,
     approx7_one_mode.nc): the balls and speeds of the BR comparison, the ranges of
     K_full/K_7 and t_full/t_7 (the full hereditary impact, Eqs. 1-6, over approximation 7
-    with Eqs. 8-9), and the largest error of (7) in K for the one-mode solid."""
+    with Eqs. 8-9), and the largest error of (7) in K for the one-mode solid; with ``br_alt``
+    (approx7_br_alt.nc) the reading of Eq. (10)'s Newtonian part C T of each grid and the
+    K_full/K_7 range of the other one."""
     speed = br["speed"].values
     k_ratio = (br["K_full"] / br["K_7"]).values
     t_ratio = (br["t_full"] / br["t_7"]).values
@@ -334,6 +336,11 @@ def approx7_numbers(br: xr.Dataset, one: xr.Dataset) -> str:
         "one_mode_max": number(dk[i], 2),
         "one_mode_at": number(one["lam_over_ti"].values[i], 2),
     }
+    if br_alt is not None:
+        alt = (br_alt["K_full"] / br_alt["K_7"]).values
+        values["newtonian"] = str(br.attrs["newtonian_part"])
+        values["newtonian_alt"] = str(br_alt.attrs["newtonian_part"])
+        values["k_ratio_alt"] = span(np.nanmin(alt), np.nanmax(alt))
     return substitutions(values)
 
 

@@ -140,6 +140,7 @@ rule approx7_plot:
     caption quotes."""
     input:
         br=rules.approx7_compute.output.br,
+        br_alt=rules.approx7_compute.output.br_alt,
         one=rules.approx7_compute.output.one,
         src=pkg_deps("model_plots", "plotting", "report", "io"),
     output:

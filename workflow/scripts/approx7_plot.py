@@ -10,5 +10,6 @@ smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 with script_log(smk.log[0]) as log:
     br, one = read_netcdf(smk.input.br), read_netcdf(smk.input.one)
     paths = plot_approx7(br, one, smk.params.stem)
-    paths.append(write_fragment([approx7_numbers(br, one)], smk.output.numbers))
+    br_alt = read_netcdf(smk.input.br_alt)
+    paths.append(write_fragment([approx7_numbers(br, one, br_alt)], smk.output.numbers))
     log.info("wrote %s", ", ".join(map(str, paths)))
