@@ -64,13 +64,11 @@ def br_grid(hereditary: dict, materials: dict | None = None) -> tuple[np.ndarray
     """The (diameter, speed) grid of the BR comparison from config['hereditary']: its
     ``diameters`` (m) or, for ``"fig4b"``, the six balls of Fig. 4b; ``n_speeds`` log-spaced
     speeds over the experiments' range (data/materials.yaml)."""
-    m = load_materials() if materials is None else materials
-    ball = "experiments.southern_thomas_1972"
-    lo, hi = quantity(m, f"{ball}.speed_range")
+    mat = br_material(materials)
+    lo, hi = mat["speed_range"]
     speeds = np.logspace(np.log10(lo), np.log10(hi), int(hereditary["n_speeds"]))
     d = hereditary["diameters"]
-    diameters = quantity(m, f"{ball}.ball_diameters_fig4b") if d == "fig4b" else d
-    return np.asarray(diameters, dtype=float), speeds
+    return np.asarray(mat["diameters"] if d == "fig4b" else d, dtype=float), speeds
 
 
 def one_mode_grid(hereditary: dict) -> tuple[np.ndarray, np.ndarray]:
