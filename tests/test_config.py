@@ -145,6 +145,12 @@ CASES = {**BAD, **schema_cases()}
 MISSING = missing_cases()
 
 
+#: a real run (not -n); the workflow profile (cores, rerun-incomplete) has no bearing on a
+#: config that stops at parse time, and not looking it up halves the cost of each of the ~270
+#: runs (0.34 s -> 0.18 s)
+BAD_RUN_ARGS = ("--cores", "1", "--workflow-profile", "none")
+
+
 @pytest.fixture(scope="module")
 def bad_runs(pipeline, tmp_path_factory):
     """Every bad config run for real (not -n) in a copy of a finished run's directory."""
@@ -154,7 +160,7 @@ def bad_runs(pipeline, tmp_path_factory):
         work = clone_run(pipeline, root / f"w{i}")
         cfg = write_config(root / f"c{i}.yaml", override)
         runs.append({"snakefile": REPO / "Snakefile", "workdir": work, "configfile": cfg,
-                     "args": ("--cores", "1")})
+                     "args": BAD_RUN_ARGS})
         names.append(name)
     for i, (name, key) in enumerate(MISSING.items()):
         wf = copy_workflow(root / f"m{i}wf").parent
@@ -165,7 +171,7 @@ def bad_runs(pipeline, tmp_path_factory):
         del parent[key[-1]]
         write_config(wf / "config" / "config.yaml", cfg)
         runs.append({"snakefile": wf / "Snakefile", "workdir": clone_run(pipeline, root / f"m{i}"),
-                     "args": ("--cores", "1")})
+                     "args": BAD_RUN_ARGS})
         names.append(name)
     before = [snapshot(r["workdir"]) for r in runs]
     procs = run_snakemake_many(runs)

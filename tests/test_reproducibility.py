@@ -126,11 +126,14 @@ def reports(pipeline, tmp_path_factory):
     tmp = tmp_path_factory.mktemp("changes")
     base = {"snakefile": pipeline["snakefile"], "workdir": pipeline["work"],
             "configfile": pipeline["config"]}
-    runs = [dict(base, args=("--detailed-summary",)), dict(base, args=("-n",))]
+    # the profile (cores, rerun-incomplete) does not change what a dry run plans; not
+    # looking it up saves 0.16 s of each of the ~60 runs
+    quick = ("--workflow-profile", "none")
+    runs = [dict(base, args=("--detailed-summary", *quick)), dict(base, args=("-n", *quick))]
     changes = config_changes()
     for i, (section, key, value) in enumerate(changes):
         over = write_config(tmp / f"change{i}.yaml", _merge(SMALL, {section: {key: value}}))
-        runs.append(dict(base, configfile=over, args=("-n",)))
+        runs.append(dict(base, configfile=over, args=("-n", *quick)))
     procs = run_snakemake_many(runs)
     for p in procs:
         assert p.returncode == 0, proc_output(p)
