@@ -7,7 +7,8 @@ moment it is about to move the finished temporary file of that output into place
 viscoimpact.io.atomic_path) to wait there.  The test then kills the run, reruns it with the
 plain command (no --rerun-incomplete, no --unlock: the workflow profile and the Snakefile must
 handle that), and checks that no temporary file is left in results/, every output is readable,
-and the results are byte-identical to the uninterrupted run.
+and the results are byte-identical to the uninterrupted run.  The cases run concurrently
+(fixture ``killed_runs``), each on its own copy.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import signal
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -81,8 +83,25 @@ def _group_gone(pgid: int, timeout: float = 30.0) -> bool:
     return False
 
 
+@pytest.fixture(scope="module")
+def killed_runs(pipeline, tmp_path_factory):
+    """Every case of CASES run at once, each in a thread of its own (each case is its own
+    copy of the finished run, and most of a case's time is spent waiting on its processes):
+    case -> the Future of :func:`_kill_and_recover`, whose assertions its test re-raises."""
+    with ThreadPoolExecutor(max_workers=len(CASES)) as pool:
+        yield {case: pool.submit(_kill_and_recover, pipeline,
+                                 tmp_path_factory.mktemp(f"kill{i}"), case)
+               for i, case in enumerate(CASES)}
+
+
 @pytest.mark.parametrize("case", list(CASES))
-def test_killed_run_recovers(pipeline, tmp_path, case):
+def test_killed_run_recovers(killed_runs, case):
+    killed_runs[case].result(timeout=900)
+
+
+def _kill_and_recover(pipeline, tmp_path, case):
+    """One case: hold the job at the output's move into place, send the signal, check the
+    state left behind, rerun with the plain command and check the results."""
     sig, whom, target = CASES[case]
     assert target in pipeline["digests"], f"{target} is no longer an output"
     work = clone_run(pipeline, tmp_path / "work")
