@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import os
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -153,17 +154,25 @@ def test_restyling_does_not_resolve(pipeline):
         assert f"rule {rule}:" not in out, rule
 
 
-def test_data_file_change_reruns(pipeline):
-    path = pipeline["snakefile"].parent / "data" / "okuda_choi_1979_Ed.csv"
+def _dry_run_with_edit(pipeline, path: Path, comment: str) -> str:
+    """The dry run of the shared run with ``comment`` appended to the workflow copy's
+    ``path``, made newer than the outputs (an hour from now: the checkout itself may be older);
+    the file, content and time stamps, is restored afterwards.  Snakemake reruns on a newer
+    input only if its content changed (it keeps checksums), hence the edit."""
     text, st = path.read_text(), path.stat()
-    path.write_text(text + "# edited\n")
-    later = time.time() + 3600  # newer than the outputs, however old the checkout is
+    path.write_text(text + comment)
+    later = time.time() + 3600
     os.utime(path, (later, later))
     try:
-        out = _dry_run(pipeline)
+        return _dry_run(pipeline)
     finally:
         path.write_text(text)
         os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
+
+
+def test_data_file_change_reruns(pipeline):
+    path = pipeline["snakefile"].parent / "data" / "okuda_choi_1979_Ed.csv"
+    out = _dry_run_with_edit(pipeline, path, "# edited\n")
     assert "rule fig3_compute:" in out and "rule replication:" in out
     assert "rule fig4_compute:" not in out
 
@@ -178,18 +187,8 @@ def test_data_file_change_reruns(pipeline):
      ("curve", ["fig2_compute", "fig2_plot"], [])],
 )
 def test_source_change_reruns(pipeline, module, expected, not_expected):
-    # Snakemake reruns on a newer input only if its content changed (it keeps checksums)
     path = pipeline["snakefile"].parent / "src" / "viscoimpact" / f"{module}.py"
-    text, st = path.read_text(), path.stat()
-    path.write_text(text + "\n# edited\n")
-    # newer than the outputs: an hour from now (the checkout itself may be older than that)
-    later = time.time() + 3600
-    os.utime(path, (later, later))
-    try:
-        out = _dry_run(pipeline)
-    finally:
-        path.write_text(text)
-        os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
+    out = _dry_run_with_edit(pipeline, path, "\n# edited\n")
     for rule in expected:
         assert f"rule {rule}:" in out, (module, rule)
     for rule in not_expected:

@@ -190,18 +190,33 @@ def test_dry_run_after_complete_run_has_nothing_to_do(reports):
 JOB = re.compile(r"^\s*(?:local)?rule (\w+):\n(?:.*\n)*?\s*reason: (.*)$", re.MULTILINE)
 
 
+def _rule_files() -> list[tuple[Path, str]]:
+    """(path, text) of every rule file."""
+    return [(smk, smk.read_text()) for smk in (REPO / "workflow" / "rules").glob("*.smk")]
+
+
+def _rule_blocks(text: str) -> list[tuple[str, str]]:
+    """(name, body) of every rule of a rule file's text."""
+    blocks = re.split(r"^rule (\w+):", text, flags=re.MULTILINE)
+    return list(zip(blocks[1::2], blocks[2::2], strict=True))
+
+
+def _named_strings(text: str, pattern: str) -> dict[str, set[str]]:
+    """Module-level constants of a rule file matched by ``pattern`` (groups: name, value) ->
+    the quoted names in their value (``BR_KEYS = ("a", "b")``, ``X_SRC = pkg_deps("m")``)."""
+    return {m.group(1): set(re.findall(r'"(\w+)"', m.group(2)))
+            for m in re.finditer(pattern, text, re.S | re.M)}
+
+
 def _rules_reading(section: str, key: str) -> set[str]:
     """Rules whose params take config[section] whole, its entry config[section][key] alone,
     or ``config_keys("section", X_KEYS)`` (common.smk) with ``key`` in the tuple X_KEYS, read
     from the rule files."""
     out = set()
     whole = re.compile(rf'config\["{section}"\](?!\[)')
-    for smk in (REPO / "workflow" / "rules").glob("*.smk"):
-        text = smk.read_text()
-        tuples = {m.group(1): set(re.findall(r'"(\w+)"', m.group(2)))
-                  for m in re.finditer(r"^(\w+_KEYS) = \((.*?)\)\n", text, re.S | re.M)}
-        blocks = re.split(r"^rule (\w+):", text, flags=re.MULTILINE)
-        for name, body in zip(blocks[1::2], blocks[2::2], strict=True):
+    for smk, text in _rule_files():
+        tuples = _named_strings(text, r"^(\w+_KEYS) = \((.*?)\)\n")
+        for name, body in _rule_blocks(text):
             params = re.search(r"^    params:\n((?:        .*\n)+)", body, flags=re.MULTILINE)
             if not params:
                 continue
@@ -287,12 +302,9 @@ def _rules() -> dict[str, tuple[Path | None, set[str] | None]]:
     rules outside the default target, e.g. per-dataset or bench ones, are checked too); names
     held in a module-level constant (``X_SRC = ...``) are followed."""
     rules = {}
-    for smk in (REPO / "workflow" / "rules").glob("*.smk"):
-        text = smk.read_text()
-        consts = {m.group(1): set(re.findall(r'"(\w+)"', m.group(2)))
-                  for m in re.finditer(r"^(\w+_SRC) = (.*?)\n\n", text, re.S | re.M)}
-        blocks = re.split(r"^rule (\w+):", text, flags=re.MULTILINE)
-        for name, body in zip(blocks[1::2], blocks[2::2], strict=True):
+    for smk, text in _rule_files():
+        consts = _named_strings(text, r"^(\w+_SRC) = (.*?)\n\n")
+        for name, body in _rule_blocks(text):
             script = re.search(r'^\s+script:\s*\n?\s*"([^"]+)"', body, flags=re.MULTILINE)
             src = re.search(r"^\s+src=(.*)$", body, flags=re.MULTILINE)
             named = None
