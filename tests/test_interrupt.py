@@ -18,6 +18,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -81,6 +82,17 @@ def _group_gone(pgid: int, timeout: float = 30.0) -> bool:
             return True
         time.sleep(0.05)
     return False
+
+
+#: the netCDF-C/HDF5 libraries are not thread-safe: two threads reading NetCDF files at once
+#: crash the process (a segmentation fault, seen here); the cases read their results in turn
+_READ_LOCK = threading.Lock()
+
+
+def _assert_all_readable(work: Path) -> None:
+    with _READ_LOCK:
+        for path in result_files(work):
+            assert_readable(work / path)
 
 
 @pytest.fixture(scope="module")
@@ -147,16 +159,14 @@ def _kill_and_recover(pipeline, tmp_path, case):
     else:
         # a terminated job cleans up after itself; what is there is complete
         assert _temps(work) == [], result_files(work)
-        for path in result_files(work):
-            assert_readable(work / path)
+        _assert_all_readable(work)
 
     rerun = run_snakemake(pipeline["snakefile"], work, "--cores", "2",
                           configfile=pipeline["config"])
     assert rerun.returncode == 0, proc_output(rerun)
     assert "workflow specific profile" in rerun.stderr, rerun.stderr
     assert result_files(work) == sorted(pipeline["digests"]), "temporary or missing files"
-    for path in result_files(work):
-        assert_readable(work / path)
+    _assert_all_readable(work)
     assert digests(work) == pipeline["digests"]
     if sig == signal.SIGKILL:
         after = run_snakemake(pipeline["snakefile"], work, "-n", configfile=pipeline["config"])
