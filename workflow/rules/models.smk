@@ -127,7 +127,6 @@ rule approx7_compute:
         one="results/models/approx7_one_mode.nc",
         rows="results/models/approx7_rows.csv",
     params:
-        tolerance=config["hereditary"]["tolerance"],
         hereditary=config["hereditary"],
     log:
         "logs/approx7_compute.log",

@@ -14,7 +14,7 @@ with script_log(smk.log[0]) as log:
     log.info("BR: K_full/K_7 - 1 from %.3g to %.3g, t_full/t_7 - 1 from %.3g to %.3g",
              float(br["dK"].min()), float(br["dK"].max()), float(br["dt"].min()),
              float(br["dt"].max()))
-    rows = approx7_rows(br, one, tol=float(smk.params.tolerance), br_alt=br_alt)
+    rows = approx7_rows(br, one, tol=float(cfg["tolerance"]), br_alt=br_alt)
     log.info("rows:\n%s", rows[["id", "paper_value", "reproduced_value", "verdict"]].to_string())
     write_netcdf(br, smk.output.br, config={"hereditary": cfg})
     # the other reading of dashpot: the config it ran with is the section but that key
