@@ -5,7 +5,7 @@ BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 CORES   ?= all
 
-.PHONY: results report test test-slurm lint clean venv bench
+.PHONY: results report test test-unit test-slurm lint clean venv bench
 
 venv: $(STAMP)
 
@@ -30,14 +30,20 @@ report: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) bench
 
+# everything CI runs: ruff, the unit tests and the pipeline runs (tests/integration)
 test: $(STAMP)
 	$(BIN)/ruff check src tests workflow
 	$(BIN)/python -m pytest
 
+# the inner loop (< 1 min): ruff and the unit tests without those marked slow
+test-unit: $(STAMP)
+	$(BIN)/ruff check src tests workflow
+	$(BIN)/python -m pytest tests/unit -m "not slow" -q
+
 # the pipeline on a one-node Slurm cluster brought up on this machine (root: installs slurm-wlm
 # and munge if missing), against a local run; not part of `make test`
 test-slurm: $(STAMP)
-	VISCOIMPACT_TEST_SLURM=1 $(BIN)/python -m pytest -v -rP tests/test_slurm.py
+	VISCOIMPACT_TEST_SLURM=1 $(BIN)/python -m pytest -v -rP tests/integration/test_slurm.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests workflow

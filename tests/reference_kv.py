@@ -35,14 +35,7 @@ import math
 
 from mpmath import mp, mpf
 
-from viscoimpact.reference import (
-    _band_step,
-    _conv,
-    _horner,
-    _sqrt_next,
-    _stage1,
-    _step_size,
-)
+from viscoimpact.reference import _band_step, _conv, _horner, _sqrt_next, _stage1, _step_size
 
 MAX_STEPS = 20000
 

@@ -23,12 +23,13 @@ import snakemake.parser  # noqa: F401
 import snakemake.utils  # noqa: F401
 import snakemake.workflow  # noqa: F401
 
+import viscoimpact.materials  # noqa: F401, E402
+import viscoimpact.measurements.read  # noqa: F401, E402
+
 # what the rule files import at parse time (about 1.2 s of each short run: numba, scipy,
 # xarray); imported once, before the forks
-import viscoimpact.approx7  # noqa: F401, E402
-import viscoimpact.materials  # noqa: F401, E402
-import viscoimpact.measurements  # noqa: F401, E402
-import viscoimpact.replication  # noqa: F401, E402
+import viscoimpact.replication.approx7  # noqa: F401, E402
+import viscoimpact.replication.table  # noqa: F401, E402
 
 # the slow part of a short run, done once before the forks: imports, plugin discovery
 snakemake.cli.get_argument_parser()

@@ -1,5 +1,13 @@
-"""viscoimpact: replication of 'Collision of polymer particle with rigid barrier' (1986)."""
+"""viscoimpact: replication of 'Collision of polymer particle with rigid barrier' (1986).
 
+The public API, imported on first use (a job that only plots or writes files does not pay for
+numba and the solver, ~0.3 s a process).  ``viscoimpact.<name>`` for each name of
+:data:`__all__`; the table says which module holds it.  Units: the solver and the universal
+curve are dimensionless (Eqs. 8-9); :func:`impact`, :func:`solve_hereditary` and the
+measurements take SI units.
+"""
+
+from importlib import import_module
 from importlib.metadata import PackageNotFoundError, version
 
 try:
@@ -7,14 +15,39 @@ try:
 except PackageNotFoundError:  # pragma: no cover - running from a source tree without install
     __version__ = "0+unknown"
 
-__all__ = ["ImpactResult", "__version__", "solve_impact"]
+#: public name -> module of the package that defines it
+API = {
+    # Eqs. (8)-(9): the two-stage impact in the paper's dimensionless variables
+    "solve_impact": "model", "ImpactResult": "model", "trajectory": "model",
+    # the universal curve of Fig. 2 (interpolated; *_exact: the solver itself)
+    "k_of_s": "universal", "tau_i_of_s": "universal", "s_of_beta": "universal",
+    "k_of_beta": "universal", "s_of_k": "universal", "k_to_tolerance": "universal",
+    "s_of_beta_exact": "universal", "k_of_beta_exact": "universal",
+    "beta_of_k_exact": "universal", "validity_edges": "universal",
+    # the asymptotes, Eqs. (11) and (12)
+    "k_small_beta": "asymptotics", "k_large_beta": "asymptotics",
+    # physical units: scales after Eq. (9), Eq. (14)
+    "impact": "scales", "DimensionalImpact": "scales", "impact_duration": "scales",
+    # beyond the paper: Kelvin-Voigt (DEM codes) and the full hereditary model, Eqs. (1)-(6)
+    "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary", "Prony": "hereditary",
+    "prony_from_spectrum": "hereditary",
+    # your own impact data
+    "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
+    # the independent high-precision reference of Eqs. (8)-(9)
+    "reference_impact": "reference",
+}
+
+__all__ = ["__version__", *API]
 
 
 def __getattr__(name: str):
-    """``viscoimpact.solve_impact`` and ``ImpactResult``, imported on first use: a job that
-    only plots or writes files does not pay for numba and the solver (0.3 s a process)."""
-    if name in ("ImpactResult", "solve_impact"):
-        from .model import ImpactResult, solve_impact
+    module = API.get(name)
+    if module is None:
+        raise AttributeError(f"module 'viscoimpact' has no attribute {name!r}")
+    value = getattr(import_module(f".{module}", __name__), name)
+    globals()[name] = value  # later look-ups skip this function
+    return value
 
-        return {"ImpactResult": ImpactResult, "solve_impact": solve_impact}[name]
-    raise AttributeError(f"module 'viscoimpact' has no attribute {name!r}")
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})

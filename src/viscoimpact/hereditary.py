@@ -45,7 +45,7 @@ interpolated by cubic splines in the angle
 ``theta = atan2(x, sqrt(x_m^2 - x^2))``, in which ``tau_L`` and ``Q_k`` are smooth at both ends
 of the loading branch; ``x_m^2 - x^2`` is accumulated from the loading speed (no cancellation
 near ``x_m``).  Stage 2 carries ``q = x_m - x`` for the same reason and starts from its
-two-term Taylor expansion a short way after ``tau_m``.  Accuracy (tests/test_hereditary.py):
+two-term Taylor expansion a short way after ``tau_m``.  Accuracy (tests/unit/test_hereditary.py):
 convergence in step and tolerance (BR spectrum, 37 modes: default settings within 1e-10 of
 rtol 1e-11), the limits (elastic spectrum: Hertz to 1e-13; one fast mode: Eqs. (8)-(9) with an
 error 0.5 lambda/t0), and an independent brute-force solution of Eqs. (1)-(6) as printed

@@ -7,7 +7,7 @@ interrupted job leaves either the old file or none, never a half-written one.
 NetCDF output is byte-reproducible: two writes of the same Dataset give identical files.  The
 netCDF-C library turns off HDF5's object time stamps and its ``_NCProperties`` attribute holds
 only library versions, so nothing time- or path-dependent is embedded (checked by
-``tests/test_io.py``).
+``tests/unit/test_io.py``).
 """
 
 from __future__ import annotations

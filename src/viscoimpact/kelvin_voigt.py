@@ -30,7 +30,7 @@ own (``de/dsigma = 2 g1 p u - 3 g2 p^2 e``, in the step control too), which keep
 well conditioned when the impact is strongly damped.  After ``u = 0`` both ``u`` and ``p``
 decrease monotonically in sigma, so each event is the first sign change.  Measured against an
 independent 20-digit reference (tests/reference_kv.py, which integrates in tau with the event
-variables as independent variables; tests/test_kelvin_voigt.py): relative error <= 5e-15 in K
+variables as independent variables; tests/unit/test_kelvin_voigt.py): relative error <= 5e-15 in K
 and tau_c for s in [1e-6, 1e6] (force) and [1e-6, 10] (contact).
 
 Mapping to the DEM literature (derived in the module's tests and in :func:`v_star`): the DEM

@@ -58,6 +58,13 @@ S_MAX = 1e30
 #: Bound on the number of Taylor steps per stage: no input can hang the solver.
 MAX_STEPS = 20000
 
+#: how the solver works, for the provenance attributes of the results
+SOLVER = (
+    f"viscoimpact.solve_impact: Taylor series of order {ORDER} in the contact radius "
+    "p = sqrt(y) and time dtau = 2 p dsigma (polynomial right-hand sides), Jorba-Zou step "
+    "control per component, events u = 0 and y_e = 0 as roots of the step polynomial"
+)
+
 _OK, _MAXSTEPS, _BADROOT = 0, 1, 2
 
 

@@ -155,16 +155,6 @@ def time_of_local_slope(m, T, q) -> np.ndarray:
     return T * b ** (-1.0 / q)
 
 
-def similarity_of_beta(beta) -> np.ndarray:
-    """s(beta), the inverse of beta(s) = s/tau_i(1, s) (universal-curve interpolant)."""
-    return s_of_beta(np.asarray(beta, float))
-
-
-def restitution_of_beta(beta) -> np.ndarray:
-    """K(beta), the universal relation of Fig. 2 (universal-curve interpolant)."""
-    return k_of_beta(np.asarray(beta, float))
-
-
 def linear_law_restitution(t, eta_over_G) -> np.ndarray:
     """NR line of Fig. 4b, Eq. (11): K = 1 - c11 (eta_i/G_i)/t_i, c11 = 11.136 from the solver."""
     return 1.0 - eq11_coefficient() * np.asarray(eta_over_G, float) / np.asarray(t, float)
@@ -184,10 +174,10 @@ def linear_law_estimates(eta_over_G, G_i, t_i) -> tuple[np.ndarray, np.ndarray]:
 def fig4a_viscoelastic(t, T, q, C, nu) -> np.ndarray:
     """X = (M^2/(R U0))^{1/5} giving duration t_i on the BR curve of Fig. 4a (Eq. 14):
     [8 G_i(t_i)/(3(1-nu))]^{2/5} t_i / tau_i(1, s(beta(t_i)))."""
-    s = similarity_of_beta(beta_power_law(t, T, q))
+    s = s_of_beta(beta_power_law(t, T, q))
     return eq14_mass_speed(tau_i_of_s(s), relaxation_modulus(t, T, q, C), t, nu)
 
 
 def fig4b_viscoelastic(t, T, q) -> np.ndarray:
     """K(beta(t_i)) for beta = (T/t_i)^q, the BR curve of Fig. 4b."""
-    return restitution_of_beta(beta_power_law(t, T, q))
+    return k_of_beta(beta_power_law(t, T, q))

@@ -12,6 +12,7 @@ off-node points against the solver, is below ``INTERP_RTOL``.
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 
 import numpy as np
@@ -20,7 +21,7 @@ from numpy.polynomial import chebyshev as C
 from scipy.optimize import brentq
 
 from .asymptotics import k_large_beta, k_small_beta
-from .model import solve_impact
+from .model import DEFAULT_RTOL, S_MAX, solve_impact
 
 S_RANGE = (1e-6, 1e6)
 #: certified bound of the interpolant's relative error in K and tau_i over S_RANGE
@@ -152,7 +153,7 @@ def s_of_beta(beta) -> np.ndarray:
     inside = (b >= lo) & (b <= hi)
     out[inside] = np.exp(_interpolants()["x_of_lnbeta"](np.log(b[inside])))
     if np.any(~inside):
-        out[~inside] = s_of_beta_solver(b[~inside])
+        out[~inside] = s_of_beta_exact(b[~inside])
     return out
 
 
@@ -223,31 +224,146 @@ def s_of_k(K) -> np.ndarray:
     return out
 
 
+# --- exact: the solver itself, no interpolant ------------------------------------------------
+
+_LS_TABLE = np.linspace(np.log(1e-9), np.log(1e9), 181)
+
+
+def _log_beta(log_s: np.ndarray, rtol: float) -> np.ndarray:
+    r = solve_impact(1.0, np.exp(log_s), rtol=rtol)
+    return np.log(r.beta)
+
+
+def s_of_beta_exact(beta, rtol: float = DEFAULT_RTOL) -> np.ndarray:
+    """s = g2/g1^{3/5} at which the solver gives ``beta``: Newton on log beta(log s).
+
+    beta must lie in the range covered by s in [1e-9, 1e9] (about 3e-10 to 1e10).
+    """
+    b = np.asarray(beta, dtype=float)
+    lb_table = _log_beta(_LS_TABLE, rtol)
+    lb = np.log(b)
+    if not np.all(np.isfinite(lb)) or np.any(lb < lb_table[0]) or np.any(lb > lb_table[-1]):
+        raise ValueError(
+            f"beta must lie in [{np.exp(lb_table[0]):.3g}, {np.exp(lb_table[-1]):.3g}]"
+        )
+    x = np.interp(lb, lb_table, _LS_TABLE)
+    dx = 1e-5
+    for _ in range(8):
+        f = _log_beta(x, rtol) - lb
+        d = (_log_beta(x + dx, rtol) - _log_beta(x - dx, rtol)) / (2 * dx)
+        step = f / d
+        x = x - step
+        if np.all(np.abs(step) < 1e-15 * np.maximum(1.0, np.abs(x))):
+            break
+    return np.exp(x)
+
+
+def k_of_beta_exact(beta, rtol: float = DEFAULT_RTOL) -> np.ndarray:
+    """K(beta) by the solver at s = s_of_beta_exact(beta) (the universal curve, Fig. 2)."""
+    return solve_impact(1.0, s_of_beta_exact(beta, rtol), rtol=rtol).K
+
+
+def beta_of_k_exact(k: float, rtol: float = DEFAULT_RTOL) -> float:
+    """beta at which the universal curve has restitution coefficient ``k`` (0 < k < 1)."""
+    if not 0 < k < 1:
+        raise ValueError(f"k must lie in (0, 1); got {k}")
+    def f(ls):
+        return float(solve_impact(1.0, np.exp(ls), rtol=rtol).K) - k
+    ls = brentq(f, np.log(1e-12), np.log(1e9), xtol=1e-14, rtol=1e-15)
+    return float(solve_impact(1.0, np.exp(ls), rtol=rtol).beta)
+
+
+def _crossing(err, lo: float, hi: float, tol: float) -> float:
+    """beta in [lo, hi] where the relative error crosses ``tol`` (bisection in log beta)."""
+    return float(np.exp(brentq(lambda lb: err(np.exp(lb)) - tol, np.log(lo), np.log(hi),
+                               xtol=1e-12, rtol=1e-12)))
+
+
+def _rel_err(asym, rtol: float):
+    def err(b):
+        ka = float(asym(b))
+        k = float(k_of_beta_exact(np.array([b]), rtol)[0])
+        return abs(ka - k) / k if np.isfinite(ka) else np.inf
+
+    return err
+
+
+_SCAN = np.logspace(-8, 9, 69)
+
+
+def validity_edges(tolerance: float, rtol: float = DEFAULT_RTOL) -> tuple[float, float]:
+    """Edges of the beta ranges in which Eq. (11) and Eq. (12) are within ``tolerance`` in K.
+
+    Returns ``(beta_small_max, beta_large_min)``: Eq. (11) is within tolerance on
+    ``(0, beta_small_max]`` and Eq. (12) on ``[beta_large_min, inf)`` (the largest such intervals
+    reaching the asymptotic ends).  A scan over beta in [1e-8, 1e9] brackets each edge, which is
+    then located to 1e-12 by root-finding on the solver; ``inf`` where (12) misses the tolerance
+    over the whole scan, ``0`` where (11) does.
+    """
+    if not 0 < tolerance < 1:
+        raise ValueError(f"tolerance must lie in (0, 1); got {tolerance}")
+    k = solve_impact(1.0, s_of_beta_exact(_SCAN, rtol), rtol=rtol).K
+    with np.errstate(invalid="ignore"):
+        e_small = np.abs(k_small_beta(_SCAN) - k) / k
+        e_large = np.abs(k_large_beta(_SCAN) - k) / k
+    bad = np.flatnonzero(~(e_small <= tolerance))
+    if bad[0] == 0:
+        b_small = 0.0
+    else:
+        b_small = _crossing(_rel_err(k_small_beta, rtol), _SCAN[bad[0] - 1], _SCAN[bad[0]],
+                            tolerance)
+    bad = np.flatnonzero(~(e_large <= tolerance))
+    if bad[-1] == _SCAN.size - 1:
+        b_large = np.inf
+    else:
+        b_large = _crossing(_rel_err(k_large_beta, rtol), _SCAN[bad[-1]], _SCAN[bad[-1] + 1],
+                            tolerance)
+    return b_small, b_large
+
+
+def _s_of_k_scalar(K: float) -> float:
+    if K == 1.0:
+        return 0.0
+    target = math.log(K)
+
+    def f(x: float) -> float:
+        return float(np.log(k_of_s(np.array([math.exp(x)]))[0])) - target
+
+    lo, hi = math.log(S_RANGE[0]), math.log(S_RANGE[1])
+    while f(lo) < 0:  # K closer to 1 than K(1e-6): go left (the solver serves there)
+        hi, lo = lo, lo - 4.0
+    while f(hi) > 0:
+        if hi > math.log(S_MAX) - 4.0:
+            raise ValueError(f"K = {K!r} is below K(s = {S_MAX:g}) of the universal curve")
+        lo, hi = hi, hi + 4.0
+    return math.exp(brentq(f, lo, hi, xtol=1e-13, rtol=4 * np.finfo(float).eps))
+
+
+def s_of_k_brent(K) -> np.ndarray:
+    """s with K(1, s) = K on the universal curve (K falls from 1 at s = 0 to 0): Brent's
+    method on ln k_of_s in ln s.  Private: the lead may swap in universal.s_of_k."""
+    k = np.asarray(K, float)
+    if np.any(~np.isfinite(k) | (k <= 0) | (k > 1)):
+        raise ValueError("K must lie in (0, 1]")
+    return np.vectorize(_s_of_k_scalar, otypes=[float])(k)
+
+
 #: names of the models that :func:`k_to_tolerance` may serve a point with, by code
 MODELS = ("eq11", "eq12", "interpolant", "solver")
-#: relative error bound of the solver at its default tolerance (tests/test_accuracy.py)
+#: relative error bound of the solver at its default tolerance (tests/unit/test_accuracy.py)
 SOLVER_ERROR_BOUND = 1e-12
 
 
 @lru_cache(maxsize=64)
-def _edges(tol: float) -> tuple[float, float]:
-    from .curve import validity_edges  # curve builds on this module's neighbours; import late
-
-    return validity_edges(tol)
+def _edges(tol: float, rtol: float) -> tuple[float, float]:
+    return validity_edges(tol, rtol)
 
 
-def s_of_beta_solver(beta) -> np.ndarray:
-    """s(beta) by Newton iteration on the solver itself (no interpolant)."""
-    from .curve import s_of_beta
-
-    return s_of_beta(beta)
-
-
-def k_to_tolerance(beta, tol: float) -> dict[str, np.ndarray]:
+def k_to_tolerance(beta, tol: float, rtol: float = DEFAULT_RTOL) -> dict[str, np.ndarray]:
     """K(beta) from the cheapest model whose error is within ``tol``; records which served.
 
     Eq. (11) serves beta up to, and Eq. (12) beta from, the measured edges where their relative
-    error in K reaches ``tol`` (:func:`viscoimpact.curve.validity_edges`); the interpolant serves
+    error in K reaches ``tol`` (:func:`validity_edges`, solver at ``rtol``); the interpolant serves
     the rest when ``tol >= INTERP_RTOL``, the solver otherwise or outside the interpolant.
     Returns ``K``, ``model`` (codes into ``MODELS``) and ``bound`` (relative error bound).
     """
@@ -256,7 +372,7 @@ def k_to_tolerance(beta, tol: float) -> dict[str, np.ndarray]:
     b = np.asarray(beta, dtype=float)
     if np.any(~np.isfinite(b) | (b <= 0)):
         raise ValueError("beta must be finite and > 0")
-    b_small, b_large = _edges(float(tol))
+    b_small, b_large = _edges(float(tol), float(rtol))
     lo, hi = beta_range()
     model = np.full(b.shape, 3, dtype=np.int8)
     model[(b >= lo) & (b <= hi) & (tol >= INTERP_RTOL)] = 2
@@ -268,7 +384,8 @@ def k_to_tolerance(beta, tol: float) -> dict[str, np.ndarray]:
         (0, k_small_beta, tol),
         (1, k_large_beta, tol),
         (2, k_of_beta, INTERP_RTOL),
-        (3, lambda x: solve_impact(1.0, s_of_beta_solver(x)).K, SOLVER_ERROR_BOUND),
+        (3, lambda x: solve_impact(1.0, s_of_beta_exact(x, rtol), rtol=rtol).K,
+         SOLVER_ERROR_BOUND),
     ):
         m = model == code
         if np.any(m):

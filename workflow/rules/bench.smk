@@ -5,59 +5,14 @@
 # stability sweep is one job per method (wildcard), gathered afterwards.
 
 BENCH = config["bench"]
-BENCH_SRC = pkg_deps("bench", "io")
-
-
-def check_bench_config(cfg):
-    """Checks of config['bench'] the schema cannot express; WorkflowError naming the key."""
-    b = cfg["bench"]
-    for part in ("work_precision", "speed", "stability"):
-        lo, hi = b[part]["s_min"], b[part]["s_max"]
-        if not lo < hi:
-            raise WorkflowError(
-                f"invalid config: bench.{part}.s_min must be smaller than bench.{part}.s_max;"
-                f" got bench.{part}.s_min={lo!r}, bench.{part}.s_max={hi!r}"
-            )
-    for part in ("work_precision", "stability"):
-        for method, values in b[part]["settings"].items():
-            if list(values) != sorted(values, reverse=True) or len(set(values)) != len(values):
-                raise WorkflowError(
-                    f"invalid config: bench.{part}.settings.{method} must be strictly "
-                    f"decreasing (loose to tight); got {values!r}"
-                )
-    ints = [("reference_dps",), ("seed",), ("limits", "max_steps"), ("limits", "max_nfev")]
-    ints += [("work_precision", k) for k in ("n_s", "repeats", "vector_n")]
-    ints += [("speed", k) for k in ("batch_n", "repeats", "dop853_n", "fresh_n", "fresh_runs")]
-    ints += [("stability", "n_s")]
-    for path in ints:
-        v = b
-        for k in path:
-            v = v[k]
-        if not isinstance(v, int) or isinstance(v, bool):  # JSON Schema counts 9.0 as integer
-            raise WorkflowError(
-                f"invalid config: bench.{'.'.join(path)} must be an integer; got {v!r}"
-            )
-
-
-check_bench_config(config)
-
-
-def _all_cores():
-    """Every core of a local run (--cores); 1 where a cluster executor leaves the total
-    undefined: there each job has its own allocation (set-threads or cpus_per_task to widen)."""
-    try:
-        return workflow.cores
-    except WorkflowError:
-        return 1
-
-
-BENCH_TIMING_THREADS = _all_cores()
+# all cores: no other job runs beside the timing (1 on a cluster executor)
+BENCH_TIMING_THREADS = all_cores()
 
 
 rule bench_reference:
     """The 30-digit mpmath reference at every point of the benchmark, computed once."""
     input:
-        src=pkg_deps("reference", "bench", "io"),
+        src=pkg_deps("bench.methods", "bench.reference_set", "io"),
     output:
         "results/bench/reference.nc",
     params:
@@ -73,7 +28,7 @@ rule bench_work_precision:
     fresh-process timings of solve_impact and its ratio to DOP853."""
     input:
         ref=rules.bench_reference.output[0],
-        src=BENCH_SRC + pkg_deps("model", "universal", "asymptotics"),
+        src=pkg_deps("bench.reference_set", "bench.work_precision", "bench.summary", "io"),
     output:
         "results/bench/work_precision.nc",
     params:
@@ -91,7 +46,7 @@ rule bench_stability_method:
     did not finish, error above tolerance)."""
     input:
         ref=rules.bench_reference.output[0],
-        src=BENCH_SRC + pkg_deps("model", "universal", "asymptotics"),
+        src=pkg_deps("bench.methods", "bench.reference_set", "bench.stability", "io"),
     output:
         "results/bench/stability/{method}.nc",
     wildcard_constraints:
@@ -109,7 +64,7 @@ rule bench_stability:
     input:
         parts=expand(rules.bench_stability_method.output[0],
                      method=BENCH["stability"]["methods"]),
-        src=BENCH_SRC,
+        src=pkg_deps("bench.stability", "io"),
     output:
         "results/bench/stability.nc",
     params:
@@ -125,7 +80,7 @@ rule bench_plot_work_precision:
     """Work-precision chart: error against time per solve, one line per method."""
     input:
         nc=rules.bench_work_precision.output[0],
-        src=pkg_deps("benchplots", "plotting"),
+        src=pkg_deps("plots.bench", "io"),
     output:
         png=report("results/bench/work_precision.png", caption="../report/bench.rst",
                    category="Benchmark"),
@@ -143,7 +98,7 @@ rule bench_plot_stability:
     """Stability map: status of every method over s and its settings."""
     input:
         nc=rules.bench_stability.output[0],
-        src=pkg_deps("benchplots", "plotting"),
+        src=pkg_deps("plots.bench", "io"),
     output:
         png=report("results/bench/stability.png", caption="../report/bench_stability.rst",
                    category="Benchmark"),
@@ -163,7 +118,7 @@ rule bench_summary:
     input:
         wp=rules.bench_work_precision.output[0],
         stab=rules.bench_stability.output[0],
-        src=BENCH_SRC,
+        src=pkg_deps("bench.summary", "io"),
     output:
         "results/bench/summary.txt",
     params:

@@ -4,7 +4,7 @@
 rule fig1_compute:
     """Trajectories of Eqs. (8)-(9) for a few s, resampled on t/t_i, with t_1(t)."""
     input:
-        src=pkg_deps("model", "contact", "curve", "asymptotics", "io"),
+        src=pkg_deps("replication.fig1", "io"),
     output:
         nc="results/fig1/contact_radius.nc",
     params:
@@ -19,7 +19,7 @@ rule fig1_plot:
     """Draw Fig. 1 from the computed trajectories, and write the numbers its caption quotes."""
     input:
         nc=rules.fig1_compute.output.nc,
-        src=pkg_deps("plotting", "report", "io"),
+        src=pkg_deps("plots.fig1", "replication.captions", "io"),
     output:
         png=report("results/fig1/fig1_contact_radius.png", caption="../report/fig1.rst",
                    category="Fig. 1"),

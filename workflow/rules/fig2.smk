@@ -5,7 +5,7 @@ rule fig2_compute:
     """Solve Eqs. (8)-(9) on the beta grid, evaluate the asymptotes (11), (12), check the
     paper's validity claims."""
     input:
-        src=pkg_deps("model", "curve", "asymptotics", "io"),
+        src=pkg_deps("replication.fig2", "io"),
     output:
         nc="results/fig2/k_beta.nc",
         csv=report(
@@ -27,7 +27,7 @@ rule fig2_plot:
     input:
         nc=rules.fig2_compute.output.nc,
         csv=rules.fig2_compute.output.csv,
-        src=pkg_deps("plotting", "report", "io"),
+        src=pkg_deps("plots.fig2", "replication.captions", "io"),
     output:
         png=report(
             "results/fig2/fig2_k_beta.png",

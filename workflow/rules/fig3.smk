@@ -1,8 +1,5 @@
 # Fig. 3: specific dissipated energy E_d(U0) of PMMA and PS; Eq. (13) and the full solver.
 
-FIG3_SRC = ("fig3", "energy", "scales", "universal", "model", "materials", "curve",
-            "asymptotics", "io")
-
 
 rule fig3_compute:
     """Eq. (13) coefficient from the solver, fits of E_d(U0) with standard errors, eta_i by
@@ -10,7 +7,7 @@ rule fig3_compute:
     input:
         data=data_path(config, "materials", "data_file"),
         table=data_path(config, "materials", "ed_table"),
-        src=pkg_deps(*FIG3_SRC),
+        src=pkg_deps("replication.fig3", "materials", "io"),
     output:
         nc="results/fig3/fig3_energy.nc",
         csv="results/fig3/eta_i.csv",
@@ -28,7 +25,7 @@ rule fig3_plot:
     numbers its caption quotes."""
     input:
         nc=rules.fig3_compute.output.nc,
-        src=pkg_deps("plotting_materials", "plotting", "report", "io"),
+        src=pkg_deps("plots.fig3", "replication.captions", "io"),
     output:
         png=report("results/fig3/fig3_energy.png", caption="../report/fig3.rst",
                    category="Fig. 3"),

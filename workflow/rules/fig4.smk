@@ -1,15 +1,12 @@
 # Fig. 4 and Eq. (10): butyl rubber relaxation from beta(t_i), NR by Eq. (11), steel balls on
 # rubber (duration against (M^2/(R U0))^(1/5), K against duration).
 
-FIG4_SRC = ("fig4", "spectrum", "energy", "scales", "universal", "model", "materials", "curve",
-            "asymptotics", "io")
-
 
 rule fig4_compute:
     """G_i, eta_i, H of BR two ways (closed form, quadrature), NR estimates, the Fig. 4 curves."""
     input:
         data=data_path(config, "materials", "data_file"),
-        src=pkg_deps(*FIG4_SRC),
+        src=pkg_deps("replication.fig4", "materials", "io"),
     output:
         spectrum="results/fig4/br_spectrum.nc",
         impact="results/fig4/fig4_impact.nc",
@@ -28,7 +25,7 @@ rule fig4_plot:
     input:
         spectrum=rules.fig4_compute.output.spectrum,
         impact=rules.fig4_compute.output.impact,
-        src=pkg_deps("plotting_materials", "plotting", "report", "io"),
+        src=pkg_deps("plots.fig4", "replication.captions", "io"),
     output:
         png=report("results/fig4/fig4_impact.png", caption="../report/fig4.rst",
                    category="Fig. 4"),

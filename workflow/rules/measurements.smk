@@ -1,36 +1,9 @@
 # Bring your own impact data: invert each configured CSV of ball-drop measurements for
 # beta(t_i), G_i, eta_i and H (Eq. 10), beside the paper's BR result (README section
 # "Bring your own impact data"; science in viscoimpact.measurements).
+from viscoimpact.materials import MATERIALS_YAML
 
-
-def _schema_defaults():
-    """The defaults of the optional keys, from measurements.schema.yaml (validate does not
-    fill them in through the $ref)."""
-    import yaml
-
-    path = Path(workflow.basedir) / "workflow" / "schemas" / "measurements.schema.yaml"
-    props = yaml.safe_load(path.read_text())["items"]["properties"]
-    return {k: v["default"] for k, v in props.items() if "default" in v}
-
-
-def _checked_measurements(cfg):
-    """name -> config entry (schema defaults filled in), after checking every file at parse
-    time: a malformed file stops the run before any job, naming file, line and column."""
-    entries = cfg.get("measurements") or []
-    if not entries:
-        return {}
-    defaults = _schema_defaults()
-    entries = [{**defaults, **e} for e in entries]
-    from viscoimpact.measurements import MeasurementsError, check_entries
-
-    try:
-        checked = check_entries(entries)
-    except MeasurementsError as err:
-        raise WorkflowError(f"invalid config: {err}") from None
-    return {e["name"]: e for e in checked}
-
-
-MEASUREMENTS = _checked_measurements(config)
+MEASUREMENTS = checked_measurements(config)
 MEASUREMENT_NAME = "[A-Za-z][A-Za-z0-9_]*"
 
 
@@ -45,12 +18,6 @@ def measurement(wildcards):
         ) from None
 
 
-def _materials_yaml():
-    from viscoimpact.materials import MATERIALS_YAML
-
-    return str(MATERIALS_YAML)
-
-
 def _plot_inputs(wildcards):
     d = {"nc": f"results/measurements/{wildcards.name}/spectrum.nc"}
     if measurement(wildcards)["bootstrap_resamples"] > 0:
@@ -63,8 +30,9 @@ rule measurements_compute:
     G_i from Eq. (14), C and H from Eq. (10)."""
     input:
         csv=lambda wildcards: measurement(wildcards)["file"],
-        materials=_materials_yaml(),
-        src=pkg_deps("measurements", "io"),
+        materials=str(MATERIALS_YAML),
+        src=pkg_deps("measurements.read", "measurements.invert", "measurements.dataset",
+                     "materials", "io"),
     output:
         nc="results/measurements/{name}/spectrum.nc",
     wildcard_constraints:
@@ -82,7 +50,7 @@ rule measurements_bootstrap:
     """Pairs bootstrap of T, q, C (refits only: the K -> beta inversion is not repeated)."""
     input:
         nc=rules.measurements_compute.output.nc,
-        src=pkg_deps("measurements", "io"),
+        src=pkg_deps("measurements.bootstrap", "io"),
     output:
         nc="results/measurements/{name}/bootstrap.nc",
     wildcard_constraints:
@@ -100,7 +68,7 @@ rule measurements_plot:
     this rule), and write the numbers its caption quotes."""
     input:
         unpack(_plot_inputs),
-        src=pkg_deps("measurements_plot", "plotting", "report", "io"),
+        src=pkg_deps("plots.measurements", "replication.captions", "io"),
     output:
         png=report(
             "results/measurements/{name}/spectrum.png",

@@ -6,7 +6,7 @@ rule models_compute:
     """Solve the paper's model and both Kelvin-Voigt variants on the s grid; locate where they
     first differ by each threshold, at equal s and at equal beta."""
     input:
-        src=pkg_deps("model", "kelvin_voigt", "model_comparison", "universal", "curve", "io"),
+        src=pkg_deps("replication.kv_compare", "io"),
     output:
         nc="results/models/kv_vs_paper.nc",
         csv="results/models/kv_vs_paper_differences.csv",
@@ -22,7 +22,7 @@ rule models_plot:
     """Draw K of the three models against s and beta and their ratios (no re-solve)."""
     input:
         nc=rules.models_compute.output.nc,
-        src=pkg_deps("model_plots", "plotting", "io"),
+        src=pkg_deps("plots.models", "io"),
     output:
         png=report(
             "results/models/kv_vs_paper.png",
@@ -55,21 +55,9 @@ BR_KEYS = ("diameters", "n_speeds", "lam_min", "lam_max", "per_decade", "rtol", 
 NEWTONIAN = {True: "kept", False: "dropped"}
 ONE_MODE_KEYS = ("one_mode_g1", "one_mode_lam_min", "one_mode_lam_max", "one_mode_n_lam",
                  "rtol", "n_steps")
-APPROX7_SRC = pkg_deps("approx7", "hereditary", "spectrum", "scales", "model", "materials", "io")
 
 
-def _approx7_sizes(cfg):
-    """Number of BR diameters and of one-mode G_1 values: the scatter widths."""
-    from viscoimpact.approx7 import br_grid, one_mode_grid
-    from viscoimpact.materials import load_materials
-
-    materials = load_materials(data_path(cfg, "materials", "data_file"))
-    diameters, _ = br_grid(cfg["hereditary"], materials)
-    g1, _ = one_mode_grid(cfg["hereditary"])
-    return diameters.size, g1.size
-
-
-N_DIAMETERS, N_G1 = _approx7_sizes(config)
+N_DIAMETERS, N_G1 = approx7_sizes(config)
 
 
 rule approx7_br_part:
@@ -78,7 +66,7 @@ rule approx7_br_part:
     Eq. (10) {newtonian}."""
     input:
         materials=data_path(config, "materials", "data_file"),
-        src=APPROX7_SRC,
+        src=pkg_deps("replication.approx7", "materials", "io"),
     output:
         "results/models/approx7/br_{newtonian}_{i}.nc",
     wildcard_constraints:
@@ -97,7 +85,7 @@ rule approx7_one_mode_part:
     """Full hereditary impact against approximation (7) for the one-mode solid with the {j}-th
     G_1/G_inf over the lambda grid."""
     input:
-        src=APPROX7_SRC,
+        src=pkg_deps("replication.approx7", "io"),
     output:
         "results/models/approx7/one_mode_{j}.nc",
     wildcard_constraints:
@@ -120,7 +108,7 @@ rule approx7_compute:
         br_alt=expand(rules.approx7_br_part.output[0], i=range(N_DIAMETERS),
                       newtonian=NEWTONIAN[not config["hereditary"]["dashpot"]]),
         one=expand(rules.approx7_one_mode_part.output[0], j=range(N_G1)),
-        src=APPROX7_SRC,
+        src=pkg_deps("replication.approx7", "io"),
     output:
         br="results/models/approx7_br.nc",
         br_alt="results/models/approx7_br_alt.nc",
@@ -141,7 +129,7 @@ rule approx7_plot:
         br=rules.approx7_compute.output.br,
         br_alt=rules.approx7_compute.output.br_alt,
         one=rules.approx7_compute.output.one,
-        src=pkg_deps("model_plots", "plotting", "report", "io"),
+        src=pkg_deps("plots.models", "replication.captions", "io"),
     output:
         png=report(
             "results/models/approx7.png",

@@ -11,7 +11,7 @@ rule replication:
         approx7=rules.approx7_compute.output.rows,
         paper_numbers=data_path(config, "replication", "paper_numbers"),
         data=data_path(config, "materials", "data_file"),
-        src=pkg_deps("replication", "materials", "io"),
+        src=pkg_deps("replication.table", "materials", "io"),
     output:
         csv="results/replication.csv",
         md=report("results/replication.md", caption="../report/replication.rst",

@@ -1,9 +1,9 @@
 """Snakemake adapter for rule approx7_br_part: one BR ball, full hereditary model vs
 approximation (7).  The science is in viscoimpact.approx7 and viscoimpact.hereditary."""
 
-from viscoimpact.approx7 import br_dataset, br_grid
 from viscoimpact.io import script_log, write_netcdf
 from viscoimpact.materials import load_materials
+from viscoimpact.replication.approx7 import br_dataset, br_grid
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

@@ -1,8 +1,8 @@
 """Snakemake adapter for rule approx7_compute: gather the scattered hereditary grids and write
 the replication rows.  The science is in viscoimpact.approx7."""
 
-from viscoimpact.approx7 import ALT_VARIANT, approx7_rows, gather
 from viscoimpact.io import read_netcdf, script_log, write_csv, write_netcdf
+from viscoimpact.replication.approx7 import ALT_VARIANT, approx7_rows, gather
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

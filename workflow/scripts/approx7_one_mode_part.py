@@ -1,8 +1,8 @@
 """Snakemake adapter for rule approx7_one_mode_part: one one-mode solid (the j-th G_1/G_inf)
 over the lambda grid, full hereditary model vs approximation (7)."""
 
-from viscoimpact.approx7 import one_mode_dataset, one_mode_grid
 from viscoimpact.io import script_log, write_netcdf
+from viscoimpact.replication.approx7 import one_mode_dataset, one_mode_grid
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

@@ -2,8 +2,8 @@
 numbers the report caption quotes."""
 
 from viscoimpact.io import read_netcdf, script_log
-from viscoimpact.model_plots import plot_approx7
-from viscoimpact.report import approx7_numbers, write_fragment
+from viscoimpact.plots.models import plot_approx7
+from viscoimpact.replication.captions import approx7_numbers, write_fragment
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

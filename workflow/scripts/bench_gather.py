@@ -1,6 +1,6 @@
 """Snakemake adapter for rule bench_stability: gather the per-method stability sweeps."""
 
-from viscoimpact.bench import gather_stability
+from viscoimpact.bench.stability import gather_stability
 from viscoimpact.io import read_netcdf, script_log, write_netcdf
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive

@@ -1,7 +1,7 @@
 """Snakemake adapter for rules bench_plot_*: the work-precision chart or the stability map."""
 
-from viscoimpact.benchplots import plot_stability, plot_work_precision
 from viscoimpact.io import read_netcdf, script_log
+from viscoimpact.plots.bench import plot_stability, plot_work_precision
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

@@ -3,7 +3,8 @@
 
 import numpy as np
 
-from viscoimpact.bench import log_uniform_s, reference_dataset
+from viscoimpact.bench.methods import log_uniform_s
+from viscoimpact.bench.reference_set import reference_dataset
 from viscoimpact.io import script_log, write_netcdf
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive

@@ -1,7 +1,9 @@
 """Snakemake adapter for rule bench_stability_method: one method over the stability grid and
 its settings (the *_nan variants share the settings of their base method)."""
 
-from viscoimpact.bench import SETTING_KIND, reference_subset, stability
+from viscoimpact.bench.methods import SETTING_KIND
+from viscoimpact.bench.reference_set import reference_subset
+from viscoimpact.bench.stability import stability
 from viscoimpact.io import read_netcdf, script_log, write_netcdf
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive

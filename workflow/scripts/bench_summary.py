@@ -1,6 +1,6 @@
 """Snakemake adapter for rule bench_summary: the benchmark's numbers as text."""
 
-from viscoimpact.bench import summary
+from viscoimpact.bench.summary import summary
 from viscoimpact.io import atomic_path, read_netcdf, script_log
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive

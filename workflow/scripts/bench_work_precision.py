@@ -3,12 +3,9 @@ work-precision batch, then the speed measurements of solve_impact, all in this o
 
 import numba
 
-from viscoimpact.bench import (
-    attach_speed,
-    reference_subset,
-    speed_measurements,
-    work_precision,
-)
+from viscoimpact.bench.reference_set import reference_subset
+from viscoimpact.bench.summary import attach_speed, speed_measurements
+from viscoimpact.bench.work_precision import work_precision
 from viscoimpact.io import read_netcdf, script_log, write_netcdf
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive

@@ -1,7 +1,7 @@
 """Snakemake adapter for rule fig1_compute (science in viscoimpact.contact)."""
 
-from viscoimpact.contact import contact_radius_dataset
 from viscoimpact.io import script_log, write_netcdf
+from viscoimpact.replication.fig1 import contact_radius_dataset
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

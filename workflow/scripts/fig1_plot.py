@@ -2,8 +2,8 @@
 write the numbers its report caption quotes."""
 
 from viscoimpact.io import read_netcdf, script_log
-from viscoimpact.plotting import plot_fig1
-from viscoimpact.report import fig1_numbers, write_fragment
+from viscoimpact.plots.fig1 import plot_fig1
+from viscoimpact.replication.captions import fig1_numbers, write_fragment
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

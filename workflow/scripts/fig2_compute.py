@@ -1,8 +1,8 @@
 """Snakemake adapter for rule fig2_compute: K(beta) on the configured grid, and the validity
 ranges of the asymptotes (11), (12).  The science is in viscoimpact.curve."""
 
-from viscoimpact.curve import asymptote_validity, k_beta_dataset
 from viscoimpact.io import script_log, write_csv, write_netcdf
+from viscoimpact.replication.fig2 import asymptote_validity, k_beta_dataset
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

@@ -4,8 +4,8 @@ numbers its report caption quotes (with results/fig2/asymptote_validity.csv)."""
 import pandas as pd
 
 from viscoimpact.io import read_netcdf, script_log
-from viscoimpact.plotting import plot_fig2
-from viscoimpact.report import fig2_numbers, write_fragment
+from viscoimpact.plots.fig2 import plot_fig2
+from viscoimpact.replication.captions import fig2_numbers, write_fragment
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

@@ -4,9 +4,9 @@ from the solver, the fits, eta_i and the full-solver prediction.  Science: visco
 import numpy as np
 import pandas as pd
 
-from viscoimpact.fig3 import fig3_dataset
 from viscoimpact.io import script_log, write_csv, write_netcdf
 from viscoimpact.materials import load_materials, read_ed_csv
+from viscoimpact.replication.fig3 import fig3_dataset
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

@@ -2,8 +2,8 @@
 the numbers its report caption quotes."""
 
 from viscoimpact.io import read_netcdf, script_log
-from viscoimpact.plotting_materials import plot_fig3
-from viscoimpact.report import fig3_numbers, write_fragment
+from viscoimpact.plots.fig3 import plot_fig3
+from viscoimpact.replication.captions import fig3_numbers, write_fragment
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

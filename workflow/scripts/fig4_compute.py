@@ -3,9 +3,9 @@ NR estimates (Eq. 11), and the curves of Fig. 4.  Science: viscoimpact.fig4."""
 
 import numpy as np
 
-from viscoimpact.fig4 import br_spectrum_dataset, fig4_dataset
 from viscoimpact.io import script_log, write_netcdf
 from viscoimpact.materials import load_materials
+from viscoimpact.replication.fig4 import br_spectrum_dataset, fig4_dataset
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

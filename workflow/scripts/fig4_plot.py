@@ -2,8 +2,8 @@
 numbers their report caption quotes."""
 
 from viscoimpact.io import read_netcdf, script_log
-from viscoimpact.plotting_materials import plot_br_spectrum, plot_fig4
-from viscoimpact.report import fig4_numbers, write_fragment
+from viscoimpact.plots.fig4 import plot_br_spectrum, plot_fig4
+from viscoimpact.replication.captions import fig4_numbers, write_fragment
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

@@ -2,7 +2,7 @@
 progress lines in the log.  The science is in viscoimpact.measurements."""
 
 from viscoimpact.io import read_netcdf, script_log, write_netcdf
-from viscoimpact.measurements import bootstrap_dataset
+from viscoimpact.measurements.bootstrap import bootstrap_dataset
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

@@ -6,7 +6,9 @@ from pathlib import Path
 
 from viscoimpact.io import script_log, write_netcdf
 from viscoimpact.materials import load_materials
-from viscoimpact.measurements import paper_br_law, read_impacts, spectrum_dataset
+from viscoimpact.measurements.dataset import spectrum_dataset
+from viscoimpact.measurements.invert import paper_br_law
+from viscoimpact.measurements.read import read_impacts
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

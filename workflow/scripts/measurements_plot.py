@@ -3,8 +3,8 @@ from spectrum.nc (and bootstrap.nc when the bootstrap is on), and write the numb
 caption quotes."""
 
 from viscoimpact.io import read_netcdf, script_log
-from viscoimpact.measurements_plot import plot_measurement
-from viscoimpact.report import measurements_numbers, write_fragment
+from viscoimpact.plots.measurements import plot_measurement
+from viscoimpact.replication.captions import measurements_numbers, write_fragment
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

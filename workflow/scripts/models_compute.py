@@ -2,7 +2,7 @@
 configured s grid, and where they differ.  The science is in viscoimpact.model_comparison."""
 
 from viscoimpact.io import script_log, write_csv, write_netcdf
-from viscoimpact.model_comparison import comparison_dataset, difference_table
+from viscoimpact.replication.kv_compare import comparison_dataset, difference_table
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

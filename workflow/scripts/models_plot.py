@@ -1,7 +1,7 @@
 """Snakemake adapter for rule models_plot: draw results/models/kv_vs_paper.nc."""
 
 from viscoimpact.io import read_netcdf, script_log
-from viscoimpact.model_plots import plot_models
+from viscoimpact.plots.models import plot_models
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 

@@ -5,7 +5,7 @@ import pandas as pd
 
 from viscoimpact.io import atomic_path, read_netcdf, script_log, write_csv
 from viscoimpact.materials import load_materials
-from viscoimpact.replication import (
+from viscoimpact.replication.table import (
     load_paper_numbers,
     replication_table,
     reproduce,

@@ -1,0 +1,1 @@
+"""Speed against accuracy (`make bench`): methods, reference, work-precision, stability."""

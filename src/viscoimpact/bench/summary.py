@@ -1,0 +1,221 @@
+"""The speed measurements attached to the work-precision dataset, and the text summary."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from .methods import OK, SETTING_KIND, STATUS, first_reaching
+from .timing import batch_pairs, time_batch, time_dop853, time_fresh_process
+
+#: 0-d variables of the speed measurements: name -> (long_name, units)
+SPEED_VARIABLES = {
+    "batch_n": ("points of the timing batch (g1 + g2 = 1, s log-uniform)", "1"),
+    "batch_seconds": ("warm solve_impact on the batch, default rtol, all numba threads", "s"),
+    "batch_seconds_1thread": ("the same on one numba thread", "s"),
+    "batch_threads": ("numba threads of the batch timing", "1"),
+    "dop853_n": ("points of the batch solved by scipy DOP853 for the ratio", "1"),
+    "dop853_rtol": ("rtol of DOP853 for the ratio: its most accurate setting in the "
+                    "work-precision run", "1"),
+    "dop853_max_err": ("max relative error in K or tau_i of DOP853 at that rtol", "1"),
+    "taylor_max_err": ("max relative error in K or tau_i of solve_impact at default rtol", "1"),
+    "dop853_seconds_per_solve": ("DOP853 wall time per solve on those points", "s"),
+    "taylor_seconds_per_solve": ("solve_impact wall time per solve in the batch", "s"),
+    "ratio_dop853": ("DOP853 time per solve / solve_impact time per solve", "1"),
+    "ratio_dop853_1thread": ("the same with solve_impact on one thread", "1"),
+    "fresh_n": ("points solved by the fresh process", "1"),
+    "fresh_wall_first": ("first fresh process: start, import, solve, exit", "s"),
+    "fresh_wall_best": ("fastest of the fresh processes", "s"),
+    "fresh_wall_worst": ("slowest of the fresh processes", "s"),
+    "fresh_import_best": ("import time inside the fastest fresh process", "s"),
+    "fresh_cpu_best": ("least CPU time (user + system) of a fresh process", "s"),
+    "batch_cpu_1thread": ("CPU time of the one-thread batch", "s"),
+    "dop853_cpu_per_solve": ("DOP853 CPU time per solve", "s"),
+    "ratio_dop853_cpu": ("DOP853 CPU time per solve / one-thread solve_impact CPU time per "
+                         "solve (less sensitive to other processes than wall time)", "1"),
+    "cores": ("CPU cores of the machine", "1"),
+    "load_start": ("1-minute load average when the timing job started", "1"),
+    "load_end": ("1-minute load average when the speed measurements ended", "1"),
+}
+
+
+def _best_level(ds, method: str) -> int | None:
+    """Level of ``method`` with the smallest max error in K or tau_i and no failure."""
+    i = list(ds["method"].values).index(method)
+    err = np.fmax(ds["max_err_K"].values[i], ds["max_err_tau_i"].values[i])
+    ok = np.isfinite(err) & (ds["n_fail"].values[i] == 0)
+    return int(np.flatnonzero(ok)[np.argmin(err[ok])]) if np.any(ok) else None
+
+
+def speed_measurements(wp, n: int, s_min: float, s_max: float, seed: int, dop853_n: int,
+                       fresh_n: int, fresh_runs: int, repeats: int, limits: dict,
+                       log=None) -> dict:
+    """The batch timing of solve_impact, its ratio to DOP853 on every (n/dop853_n)-th point of
+    the same batch, and the fresh-process timing; values keyed as :data:`SPEED_VARIABLES`."""
+    import numba
+
+    from ..model import DEFAULT_RTOL
+
+    g1, g2 = batch_pairs(n, s_min, s_max, seed)
+    threads = numba.get_num_threads()
+    t_all, _ = time_batch(g1, g2, repeats)
+    numba.set_num_threads(1)
+    try:
+        t_one, c_one = time_batch(g1, g2, repeats)
+    finally:
+        numba.set_num_threads(threads)
+    if log:
+        log.info("batch of %d: %.4f s (%d threads), %.4f s (1 thread)", n, t_all, threads, t_one)
+    j = _best_level(wp, "dop853")
+    if j is None:
+        raise RuntimeError("DOP853 failed at every setting of the work-precision run")
+    i = list(wp["method"].values).index("dop853")
+    rtol = float(wp["setting"].values[i, j])
+    step = max(1, n // dop853_n)
+    t_dop, c_dop = time_dop853(g1[::step][:dop853_n], g2[::step][:dop853_n], rtol, limits)
+    if log:
+        log.info("DOP853 at rtol %g: %.4g s per solve", rtol, t_dop)
+    it = list(wp["method"].values).index("taylor")
+    is_default = np.isclose(wp["setting"].values[it], DEFAULT_RTOL, rtol=1e-6, atol=0.0)
+    lt = int(np.flatnonzero(is_default)[0]) if np.any(is_default) else None
+    fresh = time_fresh_process(fresh_n, s_min, s_max, seed, fresh_runs)
+    if log:
+        log.info("fresh processes: %s", fresh)
+    best = min(fresh, key=lambda f: f["wall"])
+    return {
+        "batch_n": n, "batch_seconds": t_all, "batch_seconds_1thread": t_one,
+        "batch_threads": threads, "dop853_n": len(g1[::step][:dop853_n]), "dop853_rtol": rtol,
+        "dop853_max_err": float(max(wp["max_err_K"].values[i, j],
+                                    wp["max_err_tau_i"].values[i, j])),
+        "taylor_max_err": np.nan if lt is None else float(
+            max(wp["max_err_K"].values[it, lt], wp["max_err_tau_i"].values[it, lt])),
+        "dop853_seconds_per_solve": t_dop, "taylor_seconds_per_solve": t_all / n,
+        "ratio_dop853": t_dop / (t_all / n), "ratio_dop853_1thread": t_dop / (t_one / n),
+        "fresh_n": fresh_n, "fresh_wall_first": fresh[0]["wall"], "fresh_wall_best": best["wall"],
+        "fresh_wall_worst": max(f["wall"] for f in fresh), "fresh_import_best": best["import"],
+        "fresh_cpu_best": min(f["cpu"] for f in fresh), "batch_cpu_1thread": c_one,
+        "dop853_cpu_per_solve": c_dop, "ratio_dop853_cpu": c_dop / (c_one / n),
+        "cores": os.cpu_count() or 0, "load_start": float(wp.attrs.get("load_start", np.nan)),
+        "load_end": os.getloadavg()[0],
+    }
+
+
+def attach_speed(ds, speed: dict):
+    """``ds`` with the speed measurements as 0-d variables."""
+    out = ds.copy()
+    for k, (name, units) in SPEED_VARIABLES.items():
+        out[k] = ((), speed[k], {"long_name": name, "units": units})
+    return out
+
+
+def _fmt_setting(method: str, x: float) -> str:
+    kind = SETTING_KIND[method]
+    return "-" if kind == "none" or not np.isfinite(x) else f"{kind}={x:.0e}"
+
+
+def summary(wp, stab, target: float = 1e-10) -> str:
+    """The benchmark summary: the speed measurements, the speed ratios at equal accuracy
+    (each method at the first setting whose max error in K is <= ``target`` with no failure,
+    against the project's solver at its first such setting and at its default), the
+    work-precision table and where each method fails in the stability sweep."""
+    methods = list(wp["method"].values)
+    v = {k: float(wp[k]) for k in SPEED_VARIABLES}
+    lines = [
+        "viscoimpact benchmark: speed against accuracy (written by `make bench`)",
+        "=" * 72,
+        "",
+        f"Work-precision batch: {wp.sizes['point']} points, s log-uniform in "
+        f"[{wp['s'].values.min():.3g}, {wp['s'].values.max():.3g}] (stratified), "
+        "g1 + g2 = 1; errors against the 30-digit reference (viscoimpact.reference).",
+        "",
+        "Project's solver (numba Taylor series, ORDER 24, default rtol 1e-15):",
+        f"  {int(v['batch_n'])} pairs, s log-uniform in [1e-4, 1e4], warm: "
+        f"{v['batch_seconds']:.3f} s on {int(v['batch_threads'])} numba threads "
+        f"({v['batch_seconds'] / v['batch_n'] * 1e6:.1f} us per solve), "
+        f"{v['batch_seconds_1thread']:.3f} s on 1 thread   [target <= 0.25 s]",
+        f"  fresh process (start python, import viscoimpact, solve {int(v['fresh_n'])} points): "
+        f"first {v['fresh_wall_first']:.2f} s, best {v['fresh_wall_best']:.2f} s, worst "
+        f"{v['fresh_wall_worst']:.2f} s (import {v['fresh_import_best']:.2f} s)   "
+        "[target <= 1.5 s]",
+        f"  scipy DOP853 with events on {int(v['dop853_n'])} of the same points at rtol "
+        f"{v['dop853_rtol']:.0e} (its most accurate setting: max error {v['dop853_max_err']:.1e}"
+        f", vs {v['taylor_max_err']:.1e} for ours): {v['dop853_seconds_per_solve'] * 1e3:.2f} "
+        f"ms per solve",
+        f"  ratio DOP853 / ours: {v['ratio_dop853']:.0f}x ({v['ratio_dop853_1thread']:.0f}x "
+        "with ours on one thread)   [target >= 400x]",
+        f"  in CPU time (less sensitive to other processes): DOP853 "
+        f"{v['dop853_cpu_per_solve'] * 1e3:.2f} ms per solve, ours on one thread "
+        f"{v['batch_cpu_1thread'] / v['batch_n'] * 1e6:.1f} us: {v['ratio_dop853_cpu']:.0f}x; "
+        f"fresh process {v['fresh_cpu_best']:.2f} s CPU",
+        f"  machine: {int(v['cores'])} cores, 1-minute load average {v['load_start']:.1f} at "
+        f"the start of the timing job and {v['load_end']:.1f} at its end (a load above the "
+        "core count means other processes competed for the CPU during the timings)",
+        "",
+        f"Equal accuracy: first setting with max relative error in K <= {target:g} and no "
+        "failure",
+    ]
+    it = methods.index("taylor")
+    jt = first_reaching(np.where(wp["n_fail"].values[it] == 0, wp["max_err_K"].values[it],
+                                 np.nan), target)
+    t_ours = float(wp["time_per_solve"].values[it, jt]) if jt is not None else np.nan
+    lines.append(f"  {'method':<12} {'setting':<12} {'s/solve':>10} {'max err K':>10} "
+                 f"{'vs ours':>9}")
+    for i, m in enumerate(methods):
+        errs = np.where(wp["n_fail"].values[i] == 0, wp["max_err_K"].values[i], np.nan)
+        j = first_reaching(errs, target)
+        if j is None:
+            finite = np.isfinite(wp["max_err_K"].values[i])
+            best = np.nanmin(wp["max_err_K"].values[i]) if np.any(finite) else np.nan
+            lines.append(f"  {m:<12} never (best max error in K {best:.1e})")
+            continue
+        t = float(wp["time_per_solve"].values[i, j])
+        lines.append(f"  {m:<12} {_fmt_setting(m, wp['setting'].values[i, j]):<12} {t:>10.3g} "
+                     f"{wp['max_err_K'].values[i, j]:>10.1e} {t / t_ours:>8.3g}x")
+    lines += ["", "Work-precision table (time per solve; max / median relative error; "
+              "failures of the points)"]
+    lines.append(f"  {'method':<12} {'setting':<12} {'s/solve':>10} {'max err K':>10} "
+                 f"{'med err K':>10} {'max err tau':>11} {'fail':>5}")
+    for i, m in enumerate(methods):
+        for j in range(wp.sizes["level"]):
+            if wp["n_fail"].values[i, j] < 0:
+                continue
+            lines.append(
+                f"  {m:<12} {_fmt_setting(m, wp['setting'].values[i, j]):<12} "
+                f"{wp['time_per_solve'].values[i, j]:>10.3g} {wp['max_err_K'].values[i, j]:>10.1e}"
+                f" {wp['median_err_K'].values[i, j]:>10.1e} "
+                f"{wp['max_err_tau_i'].values[i, j]:>11.1e} {int(wp['n_fail'].values[i, j]):>5}")
+    lines += [
+        "", f"Stability map: s in [{stab['s'].values.min():.0e}, "
+        f"{stab['s'].values.max():.0e}] ({stab.sizes['point']} points) x settings; "
+        "statuses other than ok, with the smallest and largest s where they occur.",
+        "  guards: rk2, rk45, dop853, radau, lsoda take sqrt(max(y, 0)); the *_nan variants take"
+        " sqrt(y), NaN at y < 0.",
+        f"  limits per solve: {stab.attrs.get('limits', '?')} (-> dnf).",
+        f"  {stab.attrs.get('tolerance', '?')}.",
+        "  eq11, eq12 'nan': outside the range where the formula gives a K (Eq. 11: K <= 0; "
+        "Eq. 12: mu >= 9/4 or y_m <= 0).", ""]
+    s = stab["s"].values
+    for m in stab["method"].values:
+        st = stab["status"].sel({"method": m}).values
+        neg = stab["negative"].sel({"method": m}).values
+        sets = stab["setting"].sel({"method": m}).values
+        parts = []
+        for code, name in enumerate(STATUS):
+            if code == OK:
+                continue
+            hit = st == code
+            if np.any(hit):
+                cols = np.flatnonzero(hit.any(axis=0))
+                levels = [_fmt_setting(str(m), sets[j]) for j in np.flatnonzero(hit.any(axis=1))]
+                parts.append(f"{name} {int(hit.sum())} (s {s[cols].min():.0e} to "
+                             f"{s[cols].max():.0e}; {', '.join(levels)})")
+        ran = st >= 0
+        nneg = int(((neg > 0) & ran).sum())
+        head = f"  {m:<12} {int((st == OK).sum())}/{int(ran.sum())} ok"
+        lines.append(head + ("; " + "; ".join(parts) if parts else ""))
+        if nneg:
+            lines.append(f"  {'':<12} y < 0 visited (a step or stage overshooting the stop) in "
+                         f"{nneg} of {int(ran.sum())} solves")
+    lines.append("")
+    return "\n".join(lines)

@@ -1,0 +1,124 @@
+"""The forward model of impacts and the shipped synthetic example data/examples/br_synthetic.csv."""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ..materials import load_materials, quantity
+from ..model import DEFAULT_RTOL, solve_impact
+from ..scales import eq14_mass_speed, mass_speed_variable, sphere_mass
+from ..spectrum import relaxation_modulus
+from .invert import RHO_STEEL, paper_br_law
+from .read import ALLOWED_COLUMNS, BR_SYNTHETIC_CSV
+
+
+def forward_impacts(T: float, q: float, C: float, diameter, density, speed, nu: float,
+                    rtol: float = DEFAULT_RTOL) -> tuple[np.ndarray, np.ndarray]:
+    """(t_i, K) of steel-ball impacts on a polymer with the law beta = (T/t)^q and G_i(t) =
+    C (1 + beta)^{(1-q)/q}: the self-consistent t_i = tau_i(1, s) [3(1-nu)/(8 G_i(t_i))]^{2/5} X
+    of Eq. (14), s = s(beta(t_i)), K = K(1, s).  Root in ln s of ln X(s) = ln X, with tau_i
+    and K from the solver itself (not the interpolant the inversion uses)."""
+    D, rho, U = np.broadcast_arrays(*(np.asarray(a, float) for a in (diameter, density, speed)))
+    R = 0.5 * D
+    X = mass_speed_variable(sphere_mass(R, rho), R, U)
+    t_out = np.empty(D.shape)
+    K_out = np.empty(D.shape)
+
+    def state(x: float):
+        r = solve_impact(1.0, math.exp(x), rtol=rtol)
+        beta = math.exp(x) / float(r.tau_i)
+        t = T * beta ** (-1.0 / q)
+        return r, t, float(eq14_mass_speed(r.tau_i, relaxation_modulus(t, T, q, C), t, nu))
+
+    for k in np.ndindex(D.shape):
+        lnX = math.log(X[k])
+
+        def f(x: float, lnX=lnX) -> float:
+            return math.log(state(x)[2]) - lnX
+
+        lo, hi = math.log(1e-9), math.log(1e9)
+        while f(lo) < 0 and lo > -69.0:
+            lo -= 4.0
+        while f(hi) > 0 and hi < 69.0:
+            hi += 4.0
+        x = brentq(f, lo, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps)
+        r, t, _ = state(x)
+        t_out[k], K_out[k] = t, float(r.K)
+    return t_out, K_out
+
+
+def _sig(x: float, digits: int) -> str:
+    return f"{x:.{digits}g}"
+
+
+def write_impacts_csv(rows: Sequence[Mapping], path: str | Path, comment: str = "",
+                      digits: int = 17, columns: Sequence[str] | None = None) -> Path:
+    """Write impacts in the format :func:`read_impacts` reads (``digits`` significant digits;
+    17 round-trips a double exactly)."""
+    cols = list(columns) if columns is not None else [
+        c for c in ALLOWED_COLUMNS if c in rows[0]]
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    with open(p, "w", encoding="utf-8", newline="") as fh:
+        for ln in comment.splitlines():
+            fh.write(f"# {ln}\n".replace("# \n", "#\n"))
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(cols)
+        for r in rows:
+            w.writerow([("true" if r[c] else "false") if c == "synthetic"
+                        else _sig(float(r[c]), digits) for c in cols])
+    return p
+
+
+#: Fig. 4b ball diameters (cm) and 5 speeds log-spaced over Southern & Thomas' 0.03-1.7 m/s
+BR_SYNTHETIC_SPEEDS = (0.03, 0.0825, 0.227, 0.624, 1.7)
+
+
+BR_SYNTHETIC_NOISE = {"t_rel": 0.02, "K_rel": 0.03, "seed": 1986}
+
+
+def br_synthetic_rows(data: dict | None = None, noise: Mapping | None = None) -> list[dict]:
+    """Synthetic impacts from the paper's BR spectrum (T = 1.517e-3 s, q = 0.362,
+    C = 0.87 G_e; nu = 0.5), steel balls (7.8e3 kg/m^3) of the Fig. 4b diameters at
+    BR_SYNTHETIC_SPEEDS, by :func:`forward_impacts`, then lognormal noise of relative size
+    ``t_rel`` on t_i and ``K_rel`` on K (numpy default_rng(seed)); noise=False for none.
+    Values are rounded to 6 significant digits."""
+    d = data if data is not None else load_materials()
+    br = paper_br_law(d)
+    rho = RHO_STEEL
+    diam = np.asarray(quantity(d, "experiments.southern_thomas_1972.ball_diameters_fig4b"))
+    D, U = (a.ravel() for a in np.meshgrid(diam, np.asarray(BR_SYNTHETIC_SPEEDS),
+                                           indexing="ij"))
+    t, K = forward_impacts(br["T"], br["q"], br["C"], D, rho, U, br["nu"])
+    if noise is not False:
+        nz = dict(BR_SYNTHETIC_NOISE, **(noise or {}))
+        rng = np.random.default_rng(nz["seed"])
+        t = t * np.exp(nz["t_rel"] * rng.standard_normal(t.size))
+        K = np.minimum(K * np.exp(nz["K_rel"] * rng.standard_normal(K.size)), 1.0)
+    return [{"ball_diameter_m": float(_sig(a, 6)), "ball_density_kg_m3": rho,
+             "speed_m_s": float(_sig(u, 6)), "contact_time_s": float(_sig(ti, 6)),
+             "K": float(_sig(k, 6)), "synthetic": True}
+            for a, u, ti, k in zip(D, U, t, K, strict=True)]
+
+
+BR_SYNTHETIC_COMMENT = (
+    "SYNTHETIC DATA, NOT MEASUREMENTS: impacts generated from the BR relaxation spectrum of\n"
+    "Inzh.-Fiz. Zh. 51(6) 909-916 (1986): beta = (T/t_i)^q, T = 1.517e-3 s, q = 0.362,\n"
+    "G_i = C (1 + beta)^((1-q)/q), C = 0.87 G_e, G_e = 1.4e6 Pa / 3, nu = 0.5; steel balls\n"
+    "(7.8e3 kg/m^3) of the Fig. 4b diameters at 5 speeds 0.03-1.7 m/s; t_i and K from the\n"
+    "self-consistent Eq. (14) and the solver of Eqs. (8)-(9), then 2 % (t_i) and 3 % (K)\n"
+    "lognormal noise, seed 1986; 6 significant digits.\n"
+    "Regenerate: python -c 'import viscoimpact.measurements as m; m.regenerate_br_synthetic_csv()'"
+)
+
+
+def regenerate_br_synthetic_csv(path: str | Path | None = None) -> Path:
+    """Rewrite data/examples/br_synthetic.csv from :func:`br_synthetic_rows`."""
+    p = Path(path) if path is not None else BR_SYNTHETIC_CSV
+    return write_impacts_csv(br_synthetic_rows(), p, BR_SYNTHETIC_COMMENT, digits=6)

@@ -1,0 +1,397 @@
+"""What the Snakemake workflow needs, in Python: unit-testable, no Snakemake import.
+
+``workflow/rules/common.smk`` binds ``workflow.basedir`` and ``config`` to these functions and
+turns :class:`ConfigError` into Snakemake's WorkflowError; nothing else of the workflow layer
+holds logic.
+
+* :func:`pkg_deps`: the package modules a rule's script imports, transitively, as paths: the
+  rule's ``src`` input, so that editing a module reruns exactly the rules that use it.
+* :func:`check_config` and its parts: the checks the JSON Schema cannot express, before any
+  job, each naming the key; :func:`config_message` shortens a schema error to the key.
+* :func:`config_subset`: the keys a rule reads, for its params (a setting reruns exactly its
+  readers).
+* :func:`clear_stale_locks`: recovery of a run killed with SIGKILL.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import functools
+import math
+import re
+import shutil
+from collections.abc import Iterator, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class ConfigError(ValueError):
+    """A bad setting or data file, found before any job; the message names the key."""
+
+
+# --- the package modules of a rule ----------------------------------------------------------
+
+def package_dir(basedir: str | Path) -> Path:
+    """The package sources beside the Snakefile (``<basedir>/src/viscoimpact``)."""
+    return Path(basedir).resolve() / "src" / "viscoimpact"
+
+
+def module_path(pkg: Path, name: str) -> Path:
+    """Path of the module ``name`` (dotted, relative to the package; ``""`` is the package's
+    ``__init__``): ``replication.fig2`` -> ``<pkg>/replication/fig2.py``; a subpackage is its
+    ``__init__.py``."""
+    parts = [p for p in name.split(".") if p]
+    base = pkg.joinpath(*parts)
+    if base.is_dir():
+        return base / "__init__.py"
+    return base.with_suffix(".py")
+
+
+def _is_module(pkg: Path, name: str) -> bool:
+    return module_path(pkg, name).is_file()
+
+
+_FROM_IMPORT = re.compile(
+    r"^[ \t]*from[ \t]+(\.+[\w.]*|viscoimpact(?:\.[\w.]+)?)[ \t]+import[ \t]+(\([^)]*\)|.*)$",
+    re.MULTILINE)
+_IMPORT = re.compile(r"^[ \t]*import[ \t]+(.*)$", re.MULTILINE)
+
+
+def _resolve(current: str, spec: str) -> str:
+    """Dotted module (relative to the package) named by ``spec`` in module ``current``."""
+    if spec.startswith("viscoimpact"):
+        return spec.removeprefix("viscoimpact").lstrip(".")
+    level = len(spec) - len(spec.lstrip("."))
+    here = current.split(".")[:-1] if current else []  # the package holding ``current``
+    if level > 1:
+        here = here[: len(here) - (level - 1)]
+    tail = spec[level:]
+    return ".".join([*here, *([tail] if tail else [])])
+
+
+@functools.cache
+def _imports(pkg: Path, name: str) -> frozenset[str]:
+    """Package modules that module ``name`` imports (relative or absolute, at any depth of the
+    file, as dotted names).  A regular expression, not ast: the rules ask for some 200
+    modules at each start (tests check the result against an ast reading)."""
+    text = module_path(pkg, name).read_text()
+    current = name if not module_path(pkg, name).name == "__init__.py" else f"{name}.__init__"
+    current = current.lstrip(".")
+    found = set()
+    for spec, names in _FROM_IMPORT.findall(text):
+        mod = _resolve(current, spec)
+        found.add(mod)
+        listed = re.findall(r"\w+", names if "(" in names else names.split("#")[0])
+        found |= {f"{mod}.{n}" if mod else n for n in listed}
+    for names in _IMPORT.findall(text):
+        found |= {m.removeprefix("viscoimpact.") for m in re.findall(r"viscoimpact\.[\w.]+", names)}
+    out = set()
+    for m in found:
+        if _is_module(pkg, m):
+            out.add(m)
+            # importing a.b.c runs the __init__ of a and of a.b first
+            parts = m.split(".")
+            out |= {".".join(parts[:k]) for k in range(1, len(parts)) if _is_module(
+                pkg, ".".join(parts[:k]))}
+    return frozenset(out)
+
+
+def pkg_deps(pkg: str | Path, *names: str) -> list[str]:
+    """The modules ``names`` (dotted, e.g. ``"replication.fig2"``) and every package module
+    they import, transitively, with the package's ``__init__`` and those of the subpackages
+    on the way, as sorted paths: a rule's ``src`` input."""
+    pkg = Path(pkg)
+    todo, seen = ["", *names], set()
+    for n in names:
+        parts = n.split(".")
+        todo += [".".join(parts[:k]) for k in range(1, len(parts))]
+    while todo:
+        m = todo.pop()
+        if m in seen:
+            continue
+        if not _is_module(pkg, m):
+            raise ConfigError(f"pkg_deps: no module {m!r} in {pkg}")
+        seen.add(m)
+        todo.extend(_imports(pkg, m) - seen)
+    return sorted(str(module_path(pkg, m)) for m in seen)
+
+
+# --- config: messages, subsets, checks ------------------------------------------------------
+
+def _looks_numeric(x: Any) -> bool:
+    try:
+        return isinstance(x, str) and float(x) == float(x)
+    except ValueError:
+        return False
+
+
+def config_message(err: BaseException) -> str | None:
+    """A short message naming the config key, from snakemake.utils.validate's error (whose
+    text would otherwise be dominated by a dump of the schema); None if it has no key."""
+    cause = err.__context__
+    if cause is None or not hasattr(cause, "absolute_path"):
+        return None
+    key = ".".join(str(p) for p in cause.absolute_path) or "(top level)"
+    msg = f"invalid config: {key}: {cause.message}"
+    if cause.validator == "type" and _looks_numeric(cause.instance):
+        msg += f" (YAML reads {cause.instance} as a string: write it with a decimal point, 1.0e-4)"
+    return msg
+
+
+def config_subset(cfg: Mapping, section: str, keys: Sequence[str]) -> dict:
+    """The entries ``keys`` of ``cfg[section]`` (dotted for nested ones, ``"limits.max_nfev"``),
+    as a nested dict of the same shape: a rule's params, so that the rule reruns when one of
+    these changes and not for the section's other keys."""
+    out: dict = {}
+    missing = []
+    for key in keys:
+        node, dest = cfg[section], out
+        parts = key.split(".")
+        for i, part in enumerate(parts):
+            if not isinstance(node, Mapping) or part not in node:
+                missing.append(key)
+                break
+            node = node[part]
+            if i < len(parts) - 1:
+                dest = dest.setdefault(part, {})
+            else:
+                dest[part] = node
+    if missing:
+        raise ConfigError(f"config_subset: {section} has no key(s) {missing}")
+    return out
+
+
+def _non_finite(node: Any, key: str = "") -> Iterator[tuple[str, float]]:
+    items = node.items() if isinstance(node, dict) else enumerate(node) if isinstance(
+        node, list) else ()
+    for k, v in items:
+        sub = f"{key}.{k}" if key else str(k)
+        if isinstance(v, float) and not math.isfinite(v):
+            yield sub, v
+        else:
+            yield from _non_finite(v, sub)
+
+
+def check_finite(cfg: Mapping) -> None:
+    """NaN passes every JSON Schema bound (all comparisons with it are false): reject it, and
+    infinities, anywhere in the config, naming the key."""
+    for key, value in _non_finite(cfg):
+        raise ConfigError(f"invalid config: {key}: must be a finite number; got {value!r}")
+
+
+def schema_dir(basedir: str | Path) -> Path:
+    """The JSON Schemas of the config (``<basedir>/workflow/schemas``)."""
+    return Path(basedir).resolve() / "workflow" / "schemas"
+
+
+def _load_schema(schemas: Path, name: str) -> dict:
+    return yaml.safe_load((schemas / name).read_text())
+
+
+def data_file_keys(schemas: Path, schema: dict | None = None, key: tuple = (),
+                   root: dict | None = None) -> Iterator[tuple]:
+    """Keys (tuples) that a schema marks ``x-data-file: true``: a path to a file that must
+    exist, relative to the workflow directory (beside the Snakefile) unless absolute."""
+    if schema is None:
+        schema = _load_schema(schemas, "config.schema.yaml")
+    ref = schema.get("$ref")
+    if ref and ref.startswith("#/"):  # a definition inside the same schema file
+        schema = root
+        for part in ref[2:].split("/"):
+            schema = schema[part]
+    elif ref:
+        schema = root = _load_schema(schemas, ref)
+    if schema.get("x-data-file"):
+        yield key
+    for name, sub in schema.get("properties", {}).items():
+        yield from data_file_keys(schemas, sub, key + (name,),
+                                  root if root is not None else schema)
+
+
+def data_file(basedir: str | Path, path: str | Path) -> str:
+    """A data-file setting resolved against the workflow directory if relative."""
+    p = Path(path)
+    return str(p if p.is_absolute() else Path(basedir).resolve() / p)
+
+
+def data_path(cfg: Mapping, basedir: str | Path, section: str, key: str) -> str:
+    """The data file ``cfg[section][key]``, resolved as :func:`data_file`."""
+    return data_file(basedir, cfg[section][key])
+
+
+def check_data_files(cfg: Mapping, basedir: str | Path) -> None:
+    """Every data-file setting (see :func:`data_file_keys`) names an existing file."""
+    for key in data_file_keys(schema_dir(basedir)):
+        node: Any = cfg
+        for k in key:
+            node = node.get(k) if isinstance(node, dict) else None
+        if node is None:
+            continue  # an optional setting left out
+        if not Path(data_file(basedir, node)).is_file():
+            raise ConfigError(
+                f"invalid config: {'.'.join(key)}: data file {node!r} not found "
+                f"(looked for {data_file(basedir, node)})"
+            )
+
+
+def check_grid(cfg: Mapping, section: str, lo: str, hi: str, n: str) -> None:
+    """``cfg[section][lo] < cfg[section][hi]`` and ``cfg[section][n]`` an integer."""
+    sec = cfg[section]
+    if not sec[lo] < sec[hi]:
+        raise ConfigError(
+            f"invalid config: {section}.{lo} must be smaller than {section}.{hi}; got "
+            f"{section}.{lo}={sec[lo]!r}, {section}.{hi}={sec[hi]!r}"
+        )
+    if not isinstance(sec[n], int):  # JSON Schema counts 9.0 as an integer
+        raise ConfigError(f"invalid config: {section}.{n} must be an integer; got {sec[n]!r}")
+
+
+def check_materials_config(cfg: Mapping, basedir: str | Path) -> None:
+    """Grids of fig3/fig4, and every data file present and well formed, before any job."""
+    check_grid(cfg, "fig3", "u0_min", "u0_max", "n_u0")
+    check_grid(cfg, "fig4", "t_min", "t_max", "n_t")
+    from .materials import MaterialsError, load_materials, read_ed_csv
+    from .replication.table import load_paper_numbers
+
+    def read(section, key, reader, *args):
+        try:
+            return reader(data_path(cfg, basedir, section, key), *args)
+        except MaterialsError as err:
+            raise ConfigError(f"invalid data file {section}.{key}: {err}") from None
+
+    data = read("materials", "data_file", load_materials)
+    read("materials", "ed_table", read_ed_csv)
+    read("replication", "paper_numbers", load_paper_numbers, data)
+
+
+def check_bench_config(cfg: Mapping) -> None:
+    """Checks of config['bench'] the schema cannot express, naming the key."""
+    b = cfg["bench"]
+    for part in ("work_precision", "speed", "stability"):
+        lo, hi = b[part]["s_min"], b[part]["s_max"]
+        if not lo < hi:
+            raise ConfigError(
+                f"invalid config: bench.{part}.s_min must be smaller than bench.{part}.s_max;"
+                f" got bench.{part}.s_min={lo!r}, bench.{part}.s_max={hi!r}"
+            )
+    for part in ("work_precision", "stability"):
+        for method, values in b[part]["settings"].items():
+            if list(values) != sorted(values, reverse=True) or len(set(values)) != len(values):
+                raise ConfigError(
+                    f"invalid config: bench.{part}.settings.{method} must be strictly "
+                    f"decreasing (loose to tight); got {values!r}"
+                )
+    ints = [("reference_dps",), ("seed",), ("limits", "max_steps"), ("limits", "max_nfev")]
+    ints += [("work_precision", k) for k in ("n_s", "repeats", "vector_n")]
+    ints += [("speed", k) for k in ("batch_n", "repeats", "dop853_n", "fresh_n", "fresh_runs")]
+    ints += [("stability", "n_s")]
+    for path in ints:
+        v = b
+        for k in path:
+            v = v[k]
+        if not isinstance(v, int) or isinstance(v, bool):  # JSON Schema counts 9.0 as integer
+            raise ConfigError(
+                f"invalid config: bench.{'.'.join(path)} must be an integer; got {v!r}"
+            )
+
+
+def check_config(cfg: Mapping, basedir: str | Path) -> None:
+    """Every check the schema cannot express; raises ConfigError naming the offending keys."""
+    check_finite(cfg)
+    check_data_files(cfg, basedir)
+    fig2 = cfg["fig2"]
+    if not fig2["beta_min"] < fig2["beta_max"]:
+        raise ConfigError(
+            "invalid config: fig2.beta_min must be smaller than fig2.beta_max; got "
+            f"fig2.beta_min={fig2['beta_min']!r}, fig2.beta_max={fig2['beta_max']!r}"
+        )
+    if not isinstance(fig2["n_beta"], int):  # JSON Schema counts 9.0 as an integer
+        raise ConfigError(
+            f"invalid config: fig2.n_beta must be an integer; got {fig2['n_beta']!r}"
+        )
+    check_grid(cfg, "models", "s_min", "s_max", "n_s")
+    her = cfg["hereditary"]
+    check_grid(cfg, "hereditary", "lam_min", "lam_max", "n_speeds")
+    check_grid(cfg, "hereditary", "one_mode_lam_min", "one_mode_lam_max", "one_mode_n_lam")
+    for key in ("per_decade", "n_steps"):
+        if not isinstance(her[key], int):
+            raise ConfigError(f"invalid config: hereditary.{key} must be an integer; got "
+                              f"{her[key]!r}")
+    check_materials_config(cfg, basedir)
+    check_bench_config(cfg)
+
+
+# --- measurements and scatter widths --------------------------------------------------------
+
+def measurement_defaults(basedir: str | Path) -> dict:
+    """The defaults of the optional keys of a measurements entry, from its schema (validate
+    does not fill them in through the $ref)."""
+    props = _load_schema(schema_dir(basedir), "measurements.schema.yaml")["items"]["properties"]
+    return {k: v["default"] for k, v in props.items() if "default" in v}
+
+
+def checked_measurements(cfg: Mapping, basedir: str | Path) -> dict[str, dict]:
+    """name -> config entry (schema defaults filled in), after checking every file at parse
+    time: a malformed file stops the run before any job, naming file, line and column."""
+    entries = cfg.get("measurements") or []
+    if not entries:
+        return {}
+    defaults = measurement_defaults(basedir)
+    entries = [{**defaults, **e} for e in entries]
+    from .measurements.read import MeasurementsError, check_entries
+
+    try:
+        checked = check_entries(entries)
+    except MeasurementsError as err:
+        raise ConfigError(f"invalid config: {err}") from None
+    return {e["name"]: e for e in checked}
+
+
+def approx7_sizes(cfg: Mapping, basedir: str | Path) -> tuple[int, int]:
+    """Number of BR diameters and of one-mode G_1 values: the scatter widths of approx7."""
+    from .materials import load_materials
+    from .replication.approx7 import br_grid, one_mode_grid
+
+    materials = load_materials(data_path(cfg, basedir, "materials", "data_file"))
+    diameters, _ = br_grid(cfg["hereditary"], materials)
+    g1, _ = one_mode_grid(cfg["hereditary"])
+    return diameters.size, g1.size
+
+
+# --- recovery after a killed run ------------------------------------------------------------
+
+#: held (flock) by every snakemake process running this workflow, for the process's lifetime
+RUN_FLOCK = Path(".snakemake") / "viscoimpact.flock"
+_run_flock = None
+
+
+def clear_stale_locks(workdir: str | Path = ".") -> bool:
+    """Remove Snakemake's directory lock when it is provably stale; return whether it did.
+
+    Snakemake locks a working directory with files under .snakemake/locks/ and deletes them on
+    exit, but a run killed with SIGKILL (or a power loss) leaves them behind, and every later
+    run stops with LockException until `snakemake --unlock`.  Each run of this workflow holds
+    an OS lock (flock) on RUN_FLOCK while it lives; the kernel drops it when the process dies,
+    however it dies.  Getting it thus proves that no other run of this workflow is active in
+    this directory, so lock files there are left over from a dead run.  If another run holds
+    it, nothing is touched and Snakemake's own lock check applies as usual.
+    """
+    global _run_flock
+    if _run_flock is not None:
+        return False
+    flock = Path(workdir) / RUN_FLOCK
+    flock.parent.mkdir(exist_ok=True)
+    fh = open(flock, "a")  # not inherited by the jobs' processes (PEP 446)
+    try:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:  # another live run holds it (or flock is unsupported here)
+        fh.close()
+        return False
+    _run_flock = fh  # kept open, so the lock lasts as long as this process
+    locks = Path(workdir) / ".snakemake" / "locks"
+    if locks.is_dir() and any(locks.iterdir()):
+        shutil.rmtree(locks)
+        return True
+    return False

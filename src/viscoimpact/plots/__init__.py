@@ -1,0 +1,1 @@
+"""Figures drawn from the computed results, one module per figure family (Agg, PNG + PDF)."""

@@ -1,0 +1,114 @@
+"""Figure of a user's impact data inverted beside the paper's BR result (Fig. 4 style).
+
+Kept apart from :mod:`viscoimpact.measurements` so that restyling the figure reruns only the
+plot rule, not the inversion.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import matplotlib
+
+from .common import STYLE, save_figure
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import xarray as xr  # noqa: E402
+from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter  # noqa: E402
+
+_POINTS = {"color": "tab:blue", "marker": "o", "ls": "none", "ms": 3.5, "mfc": "none"}
+_FIT = {"color": "tab:blue", "ls": "-", "lw": 1.4}
+_BAND = {"color": "tab:blue", "alpha": 0.18, "lw": 0}
+_PAPER = {"color": "k", "ls": "--", "lw": 1.1}
+
+
+def _ticks_125(axis) -> None:
+    """Log axis labelled at 1, 2, 5 x 10^k (for ranges under a decade or two)."""
+    axis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    axis.set_major_formatter(FormatStrFormatter("%g"))
+    axis.set_minor_formatter(NullFormatter())
+
+
+def _pm(x: float, se: float, fmt: str = ".4g") -> str:
+    return f"{x:{fmt}} $\\pm$ {se:.2g}"
+
+
+def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
+                     boot: xr.Dataset | None = None) -> list[Path]:
+    """Six panels against t_i: (a) K, (b) beta, (c) G_i/C, (d) eta_i, (e) H, (f) t_i against
+    X = (M^2/(R U0))^{1/5} (Eq. 14, Fig. 4a).  User's impacts as points, the fitted law as a
+    line with its 95 % band (bootstrap percentiles if ``boot`` is given, else the covariance
+    band of beta), the paper's BR law (T, q, C of the dataset's paper_* attributes) dashed."""
+    a = ds.attrs
+    t = ds["contact_time"].values
+    tg = ds["t_i"].values
+    C, Cp = float(a["C_Pa"]), float(a["paper_C_Pa"])
+    name = a.get("measurement", Path(str(a["source_file"])).stem)
+    fit_label = "fit to these impacts"
+    paper_label = (f"paper's BR (T = {1e3 * float(a['paper_T_s']):.4g} ms, "
+                   f"q = {float(a['paper_q']):.3g})")
+    band = None
+    if boot is not None:
+        band = {k: (boot[f"{k}_lo"].values, boot[f"{k}_hi"].values)
+                for k in ("beta", "G_over_C", "eta", "H")}
+    elif "beta_law_lo" in ds:
+        band = {"beta": (ds["beta_law_lo"].values, ds["beta_law_hi"].values)}
+    band_label = "95 % band (bootstrap)" if boot is not None else "95 % band (covariance)"
+
+    panels = [
+        ("(a)", "restitution coefficient $K$", ds["K"].values, ds["K_law"].values,
+         ds["K_paper"].values, None),
+        ("(b)", r"$\beta = \eta_i/(G_i t_i)$", ds["beta"].values, ds["beta_law"].values,
+         ds["beta_paper"].values, "beta"),
+        ("(c)", "$G_i/C$", ds["G_i"].values / C, ds["G_law"].values / C,
+         ds["G_paper"].values / Cp, "G_over_C"),
+        ("(d)", r"$\eta_i$ (Pa s)", ds["eta_i"].values, ds["eta_law"].values,
+         ds["eta_paper"].values, "eta"),
+        ("(e)", "$H(t_i)$ (Pa)", None, ds["H_law"].values, ds["H_paper"].values, "H"),
+    ]
+    with matplotlib.rc_context(STYLE):
+        fig, axes = plt.subplots(2, 3, figsize=(9.6, 6.0), layout="constrained")
+        try:
+            for ax, (tag, ylabel, pts, law, paper, bkey) in zip(axes.flat, panels, strict=False):
+                if band is not None and bkey in band:
+                    ax.fill_between(tg, *band[bkey], label=band_label, **_BAND)
+                ax.plot(tg, law, label=fit_label, **_FIT)
+                ax.plot(tg, paper, label=paper_label, **_PAPER)
+                if pts is not None:
+                    ax.plot(t, pts, label="impacts (Eq. 14 and K)", **_POINTS)
+                ax.set_xscale("log")
+                ax.set_yscale("log")
+                ax.set_xlabel("contact time $t_i$ (s)")
+                ax.set_ylabel(ylabel)
+                ax.set_title(tag, loc="left")
+            for axx in (axes[0, 1], axes[0, 2]):
+                _ticks_125(axx.yaxis)
+            handles, labels = axes[0, 1].get_legend_handles_labels()
+            fig.legend(handles, labels, loc="outside lower center", ncol=len(labels))
+            ax = axes[1, 2]
+            ax.plot(ds["mass_speed_law"].values, tg, label=fit_label, **_FIT)
+            ax.plot(ds["mass_speed_paper"].values, tg, label=paper_label, **_PAPER)
+            ax.plot(ds["mass_speed"].values, t, label="impacts", **_POINTS)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            _ticks_125(ax.xaxis)
+            ax.set_xlabel(r"$(M^2/(R U_0))^{1/5}$ (kg$^{2/5}$ s$^{1/5}$ m$^{-2/5}$)")
+            ax.set_ylabel("contact time $t_i$ (s)")
+            ax.set_title("(f) Eq. (14)", loc="left")
+            xlim = axes[0, 0].get_xlim()
+            for axx in axes.flat[:5]:
+                axx.set_xlim(*xlim)
+            synth = " - SYNTHETIC DATA" if a.get("synthetic") in ("all", "some") else ""
+            fig.suptitle(
+                f"{name}{synth}: T = {_pm(a['T_s'] * 1e3, a['T_s_stderr'] * 1e3)} ms, "
+                f"q = {_pm(a['q'], a['q_stderr'])}, C = {_pm(C, a['C_Pa_stderr'], '.4g')} Pa "
+                f"({int(a['n_impacts'])} impacts, $\\nu$ = {a['poisson_ratio']:g})",
+                fontsize=9,
+            )
+            return save_figure(fig, stem)
+        finally:
+            plt.close(fig)
+

@@ -1,0 +1,313 @@
+"""Fig. 4 and Eq. (10): butyl rubber (BR) relaxation from beta(t_i), natural rubber (NR) from
+Eq. (11), and steel balls on rubber (Southern & Thomas [11]).
+
+``br_spectrum_dataset``: G_i(t_i), eta_i(t_i), H(t_i) of BR from beta = (T/t_i)^q two ways, the
+closed form (10) (with the derived exponent (1-q)/q) and the numerical integration of the
+printed differential relation before it, with G_i(inf) = C = 0.87 G_e; the printed-exponent
+forms beside them; the log-log slope of H; the NR estimates eta_i = (eta_i/G_i) G_i and
+H ~ eta_i/t_i.
+
+``fig4_dataset``: (a) t_i against X = (M^2/(R U0))^{1/5}: the Hertz line for the BR minute
+modulus and the viscoelastic curve of Eq. (14) with G_i(t_i); the X range of the balls and
+speeds of the experiments; (b) K against t_i: BR K(beta(t_i)) from the universal curve (cheapest
+model meeting a tolerance, recorded) and the NR lines of Eq. (11).
+
+Which modulus is G_e: the shear "minute" modulus E/(2(1+nu)) of the printed tensile modulus E
+(E/3 for incompressible rubber); see viscoimpact.spectrum.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from scipy.optimize import brentq
+
+from .. import materials as mt
+from ..model import SOLVER
+from ..paper import PAPER
+from ..scales import dynamic_head, hertz_duration, mass_speed_variable, sphere_mass
+from ..spectrum import (
+    beta_power_law,
+    effective_viscosity,
+    effective_viscosity_printed,
+    fig4a_viscoelastic,
+    linear_law_estimates,
+    linear_law_restitution,
+    modulus_by_quadrature,
+    relaxation_modulus,
+    relaxation_modulus_printed,
+    spectrum,
+    spectrum_chord_log_slope,
+    spectrum_from_modulus,
+    spectrum_local_log_slope,
+    time_of_local_slope,
+)
+from ..universal import MODELS, k_to_tolerance, s_of_beta, tau_i_of_s
+
+
+def _v(dims, data, long_name: str, units: str, **extra) -> tuple:
+    return (dims, np.asarray(data), {"long_name": long_name, "units": units, **extra})
+
+
+def shear_modulus(E, nu) -> np.ndarray:
+    """G = E/(2(1+nu)) of an isotropic solid (E/3 for nu = 1/2)."""
+    return np.asarray(E, float) / (2.0 * (1.0 + np.asarray(nu, float)))
+
+
+def br_parameters(data: dict, nu: float) -> dict[str, float]:
+    """T, q of beta = (T/t_i)^q, the minute moduli E (tensile) and G_e (shear), C = 0.87 G_e."""
+    E = float(mt.quantity(data, "materials.BR.tensile_modulus_minute"))
+    Ge = float(shear_modulus(E, nu))
+    return {"T": float(mt.quantity(data, "materials.BR.beta_T")),
+            "q": float(mt.quantity(data, "materials.BR.beta_q")),
+            "E": E, "G_e": Ge, "C": float(mt.quantity(data, "materials.BR.C_over_Ge")) * Ge}
+
+
+def nr_dense_modulus(data: dict, nu: float) -> float:
+    """Shear minute modulus of the NR of Fig. 4b, "with denser space network": the larger of
+    the two printed tensile moduli (more crosslinker, stiffer network)."""
+    return float(shear_modulus(np.max(mt.quantity(data, "materials.NR.tensile_modulus_minute")),
+                               nu))
+
+
+def br_spectrum_dataset(data: dict, nu: float, t: np.ndarray, t_H_nr: float) -> xr.Dataset:
+    """BR relaxation characteristics of Eq. (10) on the durations ``t`` and at the paper's
+    evaluation times, closed form beside numerical integration; NR estimates at ``t_H_nr``."""
+    p = br_parameters(data, nu)
+    T, q, C, Ge = p["T"], p["q"], p["C"], p["G_e"]
+    t = np.asarray(t, float)
+    t_chk = np.asarray(data["materials"]["BR"]["G_over_Ge_reported"]["at"], float)
+
+    def beta(x):
+        return beta_power_law(x, T, q)
+
+    def both(x):
+        G_c = relaxation_modulus(x, T, q, C)
+        G_n = modulus_by_quadrature(x, beta, C)  # d ln beta/d ln t by finite differences
+        return {
+            "G_closed": G_c, "G_numeric": G_n,
+            "eta_closed": effective_viscosity(x, T, q, C), "eta_numeric": beta(x) * G_n * x,
+            "H_closed": spectrum(x, T, q, C), "H_numeric": spectrum_from_modulus(x, G_n, beta),
+            "G_printed": relaxation_modulus_printed(x, T, q, C),
+            "eta_printed": effective_viscosity_printed(x, T, q, C),
+            "exponent_numeric": np.log(G_n / C) / np.log1p(beta(x)),
+        }
+
+    grid, chk = both(t), both(t_chk)
+    chord = float(-spectrum_chord_log_slope(t_chk[0], t_chk[-1], T, q))
+    chord_num = float(-np.log(chk["H_numeric"][-1] / chk["H_numeric"][0])
+                      / np.log(t_chk[-1] / t_chk[0]))
+    lam = mt.quantity(data, "materials.NR.eta_over_G")
+    G_nr = nr_dense_modulus(data, nu)
+    eta_nr, H_nr = linear_law_estimates(lam, G_nr, t_H_nr)
+
+    def vars_on(dim, d, x):
+        return {
+            f"beta{sfx(dim)}": _v(dim, beta(x), "beta = (T/t_i)^q, BR fit of Fig. 4b", "1"),
+            f"G_closed{sfx(dim)}": _v(dim, d["G_closed"], "G_i, Eq. (10) closed form with "
+                                      "exponent (1-q)/q", "Pa"),
+            f"G_numeric{sfx(dim)}": _v(dim, d["G_numeric"], "G_i by quadrature of d ln G_i/d "
+                                       "ln t_i = -(1 + d ln beta/d ln t_i) beta/(1+beta), "
+                                       "G_i(inf) = C", "Pa"),
+            f"G_ratio{sfx(dim)}": _v(dim, d["G_closed"] / Ge, "G_i/G_e (closed form)", "1"),
+            f"G_ratio_numeric{sfx(dim)}": _v(dim, d["G_numeric"] / Ge, "G_i/G_e (quadrature)",
+                                             "1"),
+            f"G_ratio_printed{sfx(dim)}": _v(dim, d["G_printed"] / Ge, "G_i/G_e with the "
+                                             "exponent 1-q as printed in Eq. (10)", "1"),
+            f"eta_closed{sfx(dim)}": _v(dim, d["eta_closed"], "eta_i, Eq. (10) closed form",
+                                        "Pa s"),
+            f"eta_numeric{sfx(dim)}": _v(dim, d["eta_numeric"], "eta_i = beta G_i t_i with G_i "
+                                         "by quadrature", "Pa s"),
+            f"eta_printed{sfx(dim)}": _v(dim, d["eta_printed"], "eta_i with the printed "
+                                         "exponent 1-q", "Pa s"),
+            f"H_closed{sfx(dim)}": _v(dim, d["H_closed"], "H(t_i), Eq. (10)", "Pa"),
+            f"H_numeric{sfx(dim)}": _v(dim, d["H_numeric"], "H = -t_i dG_i/dt_i from the "
+                                       "quadrature G_i and the differential relation", "Pa"),
+            f"exponent_numeric{sfx(dim)}": _v(dim, d["exponent_numeric"], "ln(G_i/C)/ln(1 + "
+                                              "beta) of the quadrature G_i (closed form: "
+                                              "(1-q)/q)", "1"),
+            f"H_local_slope{sfx(dim)}": _v(dim, -spectrum_local_log_slope(x, T, q),
+                                           "negative local slope -d ln H/d ln t_i", "1"),
+        }
+
+    def sfx(dim):
+        return "" if dim == "t" else "_at"
+
+    ds = xr.Dataset(
+        {
+            **vars_on("t", grid, t),
+            **vars_on("t_check", chk, t_chk),
+            "G_ratio_reported_at": _v("t_check", mt.quantity(data, "materials.BR."
+                                                             "G_over_Ge_reported"),
+                                      "G/G_e printed in the paper", "1"),
+            "eta_reported_at": _v("t_check", mt.quantity(data, "materials.BR.eta_i_reported"),
+                                  "eta_i printed in the paper", "Pa s"),
+            "H_slope_reported": _v((), mt.quantity(data, "materials.BR.H_log_slope_reported"),
+                                   "negative log-log slope of H printed in the paper", "1"),
+            "T": _v((), T, "T of beta = (T/t_i)^q", "s"),
+            "q": _v((), q, "q of beta = (T/t_i)^q", "1"),
+            "E_minute": _v((), p["E"], "BR tensile minute modulus (printed)", "Pa"),
+            "G_e": _v((), Ge, "BR shear minute modulus E/(2(1+nu))", "Pa"),
+            "C": _v((), C, "integration constant of Eq. (10), C = 0.87 G_e", "Pa"),
+            "exponent_closed": _v((), (1 - q) / q, "exponent (1-q)/q of Eq. (10) derived", "1"),
+            "exponent_printed": _v((), 1 - q, "exponent 1-q of Eq. (10) as printed", "1"),
+            "H_chord_slope": _v((), chord, "negative mean log-log slope of H over "
+                                "[t_check[0], t_check[-1]] (closed form)", "1"),
+            "H_chord_slope_numeric": _v((), chord_num, "as H_chord_slope, from H_numeric", "1"),
+            "t_local_slope_chord": _v((), time_of_local_slope(chord, T, q),
+                                      "t_i where the local slope of H equals the chord slope",
+                                      "s"),
+            "nr_eta_over_G": _v("nr_case", lam, "NR eta_i/G_i printed (range)", "s"),
+            "nr_G": _v((), G_nr, "NR (denser network) shear minute modulus", "Pa"),
+            "nr_eta": _v("nr_case", eta_nr, "NR eta_i = (eta_i/G_i) G_i", "Pa s"),
+            "nr_H": _v("nr_case", H_nr, "NR H(t_i) ~ eta_i/t_i at nr_t_H", "Pa"),
+            "nr_t_H": _v((), t_H_nr, "t_i of the NR estimate of H (config)", "s"),
+        },
+        coords={
+            "t": ("t", t, {"long_name": "impact duration t_i", "units": "s"}),
+            "t_check": ("t_check", t_chk, {"long_name": "durations at which the paper quotes "
+                                           "G/G_e and eta_i", "units": "s"}),
+        },
+        attrs={
+            "title": "Butyl rubber G_i, eta_i, H from beta(t_i) (Eq. 10); NR estimates (Eq. 11)",
+            "paper": PAPER,
+            "equations": "Eq. (10) with exponent (1-q)/q (printed 1-q); the differential "
+                         "relation before Eq. (10); Eq. (11) for NR",
+            "solver": "scipy.integrate.quad in ln t_i (epsrel 1e-13), chunks to G_i(inf) = C",
+            "tolerance": "quadrature relative tolerance 1e-13; d ln beta/d ln t_i by central "
+                         "differences (h = 1e-5)",
+            "modulus_note": ("G_e is the shear minute modulus E/(2(1+nu)) of the printed "
+                             "tensile minute modulus E = 1.4e6 Pa (E/3 at nu = 0.5); the Fig. 4a "
+                             "legend G = 1.4e6 Pa is the tensile modulus"),
+            "poisson_ratio": float(nu),
+        },
+    )
+    return ds
+
+
+def _t_on_curve(X: float, T: float, q: float, C: float, nu: float) -> float:
+    """t_i where the Eq. (14) curve of Fig. 4a passes through X (X(t) increases with t)."""
+    def f(lt: float) -> float:
+        return float(np.log(fig4a_viscoelastic(np.exp(lt), T, q, C, nu)[()])) - np.log(X)
+
+    lo, hi = np.log(1e-6), np.log(1.0)
+    return float(np.exp(brentq(f, lo, hi, xtol=1e-12, rtol=1e-14)))
+
+
+def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
+                 tol: float, n_x: int = 61) -> xr.Dataset:
+    """Fig. 4: (a) t_i against X = (M^2/(R U0))^{1/5}, (b) K against t_i (module docstring)."""
+    p = br_parameters(data, nu)
+    T, q, C, Ge = p["T"], p["q"], p["C"], p["G_e"]
+    t = np.asarray(t, float)
+    st = "experiments.southern_thomas_1972"
+    d_ball = mt.quantity(data, f"{st}.ball_diameters_fig4b")
+    d_4a = mt.quantity(data, f"{st}.ball_diameters_fig4a")
+    u_lo, u_hi = mt.quantity(data, f"{st}.speed_range")
+    R_ball = d_ball / 2.0
+    M_ball = sphere_mass(R_ball, rho_steel)
+    X_lo = mass_speed_variable(M_ball, R_ball, u_hi)  # fastest impact, shortest
+    X_hi = mass_speed_variable(M_ball, R_ball, u_lo)
+    X_grid = np.geomspace(X_lo.min() / 1.5, X_hi.max() * 1.5, n_x)
+    legend_G = float(mt.quantity(data, "materials.BR.fig4a_elastic_modulus_legend"))
+
+    beta = beta_power_law(t, T, q)
+    s = s_of_beta(beta)
+    X_visco = fig4a_viscoelastic(t, T, q, C, nu)
+    kt = k_to_tolerance(beta, tol)
+    lam = mt.quantity(data, "materials.NR.eta_over_G")
+    K_nr = linear_law_restitution(t[None, :], lam[:, None])
+    K_nr = np.where(K_nr > 0, K_nr, np.nan)
+    t_exp = mt.quantity(data, f"{st}.duration_range")
+    t_ends = np.array([_t_on_curve(float(X_lo.min()), T, q, C, nu),
+                       _t_on_curve(float(X_hi.max()), T, q, C, nu)])
+    K_ends = k_to_tolerance(beta_power_law(t_exp, T, q), tol)["K"]
+
+    rubbers = ["NR (1 % dicumyl)", "NR (6 % dicumyl)", "BR"]
+    E_rub = np.concatenate([mt.quantity(data, "materials.NR.tensile_modulus_minute"),
+                            [p["E"]]])
+    G_rub = shear_modulus(E_rub, nu)
+
+    ds = xr.Dataset(
+        {
+            # (a)
+            "G_i": _v("t", relaxation_modulus(t, T, q, C), "BR G_i(t_i), Eq. (10)", "Pa"),
+            "s": _v("t", s, "similarity parameter s(beta(t_i))", "1"),
+            "tau_i_1s": _v("t", tau_i_of_s(s), "tau_i(1, s)", "1"),
+            "X_viscoelastic": _v("t", X_visco, "(M^2/(R U0))^(1/5) giving t_i on the BR curve, "
+                                 "Eq. (14) with G_i(t_i)", "kg^(2/5) s^(1/5) m^(-2/5)"),
+            "hertz_ratio": _v("t", hertz_duration(Ge, X_visco, nu) / t,
+                              "Hertz t_i (G_e) over the viscoelastic t_i at the same X", "1"),
+            "t_hertz": _v("X", hertz_duration(Ge, X_grid, nu),
+                          "Hertz (elastic) t_i for the BR shear minute modulus G_e", "s"),
+            "t_hertz_legend_as_shear": _v("X", hertz_duration(legend_G, X_grid, nu),
+                                          f"Hertz t_i if the legend's G = {legend_G:g} Pa "
+                                          "were the shear modulus", "s"),
+            "G_legend": _v((), legend_G, "modulus G printed in the legend of the paper's "
+                           "Fig. 4a", "Pa"),
+            "ball_diameter": _v("ball", d_ball, "steel ball diameter (Fig. 4b legend)", "m"),
+            "ball_in_fig4a": _v("ball", np.isin(np.round(d_ball, 6), np.round(d_4a, 6))
+                                .astype(np.int8), "1 if the ball is in Fig. 4a", "1"),
+            "ball_mass": _v("ball", M_ball, "ball mass", "kg"),
+            "X_min": _v("ball", X_lo, "X at the fastest speed of the experiments",
+                        "kg^(2/5) s^(1/5) m^(-2/5)"),
+            "X_max": _v("ball", X_hi, "X at the slowest speed of the experiments",
+                        "kg^(2/5) s^(1/5) m^(-2/5)"),
+            "t_curve_at_X_range": _v("end", t_ends, "t_i on the BR curve at the smallest and "
+                                     "largest X of the experiments", "s"),
+            # (b)
+            "beta": _v("t", beta, "beta = (T/t_i)^q", "1"),
+            "K_BR": _v("t", kt["K"], "BR K(beta(t_i)) from the universal curve", "1"),
+            "model_BR": ("t", kt["model"], {"long_name": "model that served K_BR "
+                                            "(universal.k_to_tolerance)", "units": "1",
+                                            "flag_values": np.arange(len(MODELS),
+                                                                     dtype=np.int8),
+                                            "flag_meanings": " ".join(MODELS)}),
+            "bound_BR": _v("t", kt["bound"], "relative error bound of K_BR", "1"),
+            "K_NR": _v(("nr_case", "t"), K_nr, "NR line, Eq. (11): K = 1 - 11.136 "
+                       "(eta_i/G_i)/t_i", "1"),
+            "nr_eta_over_G": _v("nr_case", lam, "NR eta_i/G_i (printed range)", "s"),
+            "t_experiments": _v("end", t_exp, "durations of the experiments (printed)", "s"),
+            "speed_experiments": _v("end", np.array([u_lo, u_hi]),
+                                    "impact speeds of the experiments (printed)", "m s-1"),
+            "K_BR_at_t_experiments": _v("end", K_ends, "BR K at the ends of t_experiments",
+                                        "1"),
+            # quasi-static condition
+            "rubber_E": _v("rubber", E_rub, "tensile minute modulus", "Pa"),
+            "rubber_G": _v("rubber", G_rub, "shear minute modulus E/(2(1+nu))", "Pa"),
+            "rubber_dynamic_head": _v("rubber", dynamic_head(rho_steel, u_hi, G_rub),
+                                      "rho_steel U0max^2/(2 G) at the fastest speed", "1"),
+            "rubber_dynamic_head_tensile": _v("rubber", dynamic_head(rho_steel, u_hi, E_rub),
+                                              "as rubber_dynamic_head with the tensile "
+                                              "modulus", "1"),
+            "G_e": _v((), Ge, "BR shear minute modulus", "Pa"),
+            "C": _v((), C, f"C = {C / Ge:g} G_e", "Pa"),
+            "density_steel": _v((), rho_steel, "steel density (config)", "kg m-3"),
+        },
+        coords={
+            "t": ("t", t, {"long_name": "impact duration t_i", "units": "s"}),
+            "X": ("X", X_grid, {"long_name": "(M^2/(R U0))^(1/5)",
+                                "units": "kg^(2/5) s^(1/5) m^(-2/5)"}),
+            "ball": ("ball", np.arange(d_ball.size, dtype=np.int32),
+                     {"long_name": "ball", "units": "1"}),
+            "rubber": ("rubber", np.array(rubbers), {"long_name": "rubber", "units": ""}),
+            "nr_case": ("nr_case", np.arange(lam.size, dtype=np.int32),
+                        {"long_name": "end of the printed eta_i/G_i range", "units": "1"}),
+            "end": ("end", np.arange(2, dtype=np.int32), {"long_name": "lower, upper end",
+                                                          "units": "1"}),
+        },
+        attrs={
+            "title": "Steel balls on rubber, Fig. 4: (a) t_i vs (M^2/(R U0))^(1/5), (b) K vs t_i",
+            "paper": PAPER,
+            "equations": "Eq. (10), Eq. (11) (NR), Eq. (14) (duration), Eqs. (8)-(9) via the "
+                         "universal curve",
+            "solver": SOLVER,
+            "tolerance": (f"K_BR: relative error <= {tol:g} (cheapest model meeting it: "
+                          "universal.k_to_tolerance; model_BR, bound_BR); tau_i(1, s) and "
+                          "s(beta) from the universal-curve interpolant (rel. err. <= 1e-11)"),
+            "poisson_ratio": float(nu),
+            "data_note": ("the experimental points of Southern & Thomas (1972) are not "
+                          "available; only the ranges of balls, speeds and durations are"),
+        },
+    )
+    return ds
