@@ -204,7 +204,7 @@ def _rule_blocks(text: str) -> list[tuple[str, str]]:
 def _named_strings(text: str, pattern: str) -> dict[str, set[str]]:
     """Module-level constants of a rule file matched by ``pattern`` (groups: name, value) ->
     the quoted names in their value (``BR_KEYS = ("a", "b")``, ``X_SRC = pkg_deps("m")``)."""
-    return {m.group(1): set(re.findall(r'"(\w+)"', m.group(2)))
+    return {m.group(1): set(re.findall(r'"([\w.]+)"', m.group(2)))
             for m in re.finditer(pattern, text, re.S | re.M)}
 
 
@@ -213,7 +213,8 @@ def _rules_reading(section: str, key: str) -> set[str]:
     or ``config_keys("section", X_KEYS)`` (common.smk) with ``key`` in the tuple X_KEYS, read
     from the rule files."""
     out = set()
-    whole = re.compile(rf'config\["{section}"\](?!\[)')
+    whole = re.compile(rf'config\["{section}"\](?!\[)|^\s+\w+=BENCH,$' if section == "bench"
+                       else rf'config\["{section}"\](?!\[)', re.M)
     for smk, text in _rule_files():
         tuples = _named_strings(text, r"^(\w+_KEYS) = \((.*?)\)\n")
         for name, body in _rule_blocks(text):
@@ -224,9 +225,30 @@ def _rules_reading(section: str, key: str) -> set[str]:
                 out.add(name)
             for t in re.findall(rf'config_keys\("{section}", (\w+_KEYS)\)', params.group(1)):
                 assert t in tuples, f"{smk.name}: rule {name} names {t}, not defined there"
-                if key in tuples[t]:
+                # a dotted key is nested (bench.speed.repeats); a listed key covers its subkeys
+                if any(key == k or key.startswith(k + ".") or k.startswith(key + ".")
+                       for k in tuples[t]):
                     out.add(name)
     return out
+
+
+@pytest.mark.parametrize(("section", "key", "readers"), [
+    ("bench", "speed.repeats", {"bench_work_precision"}),
+    ("bench", "reference_dps", {"bench_reference"}),
+    ("bench", "work_precision.n_s", {"bench_reference"}),
+    ("bench", "work_precision.repeats", {"bench_work_precision"}),
+    ("bench", "stability.settings", {"bench_stability_method", "bench_stability"}),
+    ("bench", "stability.n_s", {"bench_reference"}),
+    ("materials", "poisson_ratio_glassy", {"fig3_compute"}),
+    ("materials", "density_steel", {"fig4_compute", "approx7_br_part"}),
+    ("hereditary", "one_mode_g1", {"approx7_one_mode_part"}),
+    ("hereditary", "tolerance", {"approx7_compute"}),
+])
+def test_a_setting_is_in_the_params_of_its_readers_only(section, key, readers):
+    """The params of the rules outside the test run (bench) and of those sharing a section:
+    a changed setting reruns exactly the rules whose params hold it (Snakemake reruns a job
+    whose params changed), read from the rule files as the rerun test above does."""
+    assert _rules_reading(section, key) == readers
 
 
 @pytest.mark.parametrize("change", config_changes(), ids=_change_id)

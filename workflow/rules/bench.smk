@@ -5,6 +5,14 @@
 # stability sweep is one job per method (wildcard), gathered afterwards.
 
 BENCH = config["bench"]
+# the keys each rule reads (dotted: nested), so that e.g. bench.speed.repeats reruns only the
+# timing job, not the 30-digit reference
+REFERENCE_KEYS = ("reference_dps", "seed", "work_precision.n_s", "work_precision.s_min",
+                  "work_precision.s_max", "stability.n_s", "stability.s_min", "stability.s_max")
+WORK_PRECISION_KEYS = ("limits", "seed", "tolerance_factor", "speed", "work_precision.settings",
+                       "work_precision.repeats", "work_precision.repeat_below",
+                       "work_precision.vector_n")
+STABILITY_KEYS = ("limits", "tolerance_factor", "stability.settings")
 # all cores: no other job runs beside the timing (1 on a cluster executor)
 BENCH_TIMING_THREADS = all_cores()
 
@@ -16,7 +24,7 @@ rule bench_reference:
     output:
         "results/bench/reference.nc",
     params:
-        bench=BENCH,
+        bench=config_keys("bench", REFERENCE_KEYS),
     log:
         "logs/bench_reference.log",
     script:
@@ -32,7 +40,7 @@ rule bench_work_precision:
     output:
         "results/bench/work_precision.nc",
     params:
-        bench=BENCH,
+        bench=config_keys("bench", WORK_PRECISION_KEYS),
     # all cores: no other job runs beside the timing
     threads: BENCH_TIMING_THREADS
     log:
@@ -52,7 +60,7 @@ rule bench_stability_method:
     wildcard_constraints:
         method="|".join(BENCH["stability"]["methods"]),
     params:
-        bench=BENCH,
+        bench=config_keys("bench", STABILITY_KEYS),
     log:
         "logs/bench_stability_method/{method}.log",
     script:
@@ -69,7 +77,7 @@ rule bench_stability:
         "results/bench/stability.nc",
     params:
         methods=BENCH["stability"]["methods"],
-        bench=BENCH,
+        bench=config_keys("bench", STABILITY_KEYS),
     log:
         "logs/bench_stability.log",
     script:

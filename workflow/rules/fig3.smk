@@ -1,5 +1,7 @@
 # Fig. 3: specific dissipated energy E_d(U0) of PMMA and PS; Eq. (13) and the full solver.
 
+FIG3_MATERIALS_KEYS = ("poisson_ratio_glassy",)
+
 
 rule fig3_compute:
     """Eq. (13) coefficient from the solver, fits of E_d(U0) with standard errors, eta_i by
@@ -13,7 +15,7 @@ rule fig3_compute:
         csv="results/fig3/eta_i.csv",
     params:
         fig3=config["fig3"],
-        materials=config["materials"],
+        materials=config_keys("materials", FIG3_MATERIALS_KEYS),
     log:
         "logs/fig3_compute.log",
     script:

@@ -1,6 +1,8 @@
 # Fig. 4 and Eq. (10): butyl rubber relaxation from beta(t_i), NR by Eq. (11), steel balls on
 # rubber (duration against (M^2/(R U0))^(1/5), K against duration).
 
+FIG4_MATERIALS_KEYS = ("poisson_ratio_rubber", "density_steel", "nr_duration_for_H")
+
 
 rule fig4_compute:
     """G_i, eta_i, H of BR two ways (closed form, quadrature), NR estimates, the Fig. 4 curves."""
@@ -12,7 +14,7 @@ rule fig4_compute:
         impact="results/fig4/fig4_impact.nc",
     params:
         fig4=config["fig4"],
-        materials=config["materials"],
+        materials=config_keys("materials", FIG4_MATERIALS_KEYS),
     log:
         "logs/fig4_compute.log",
     script:

@@ -53,6 +53,9 @@ ALL.extend([*rules.models_compute.output, *rules.models_plot.output])
 # tells whether the verdict on approximation (7) depends on that choice.
 BR_KEYS = ("diameters", "n_speeds", "lam_min", "lam_max", "per_decade", "rtol", "n_steps")
 NEWTONIAN = {True: "kept", False: "dropped"}
+BR_MATERIALS_KEYS = ("poisson_ratio_rubber", "density_steel")
+# the gather: the verdicts' tolerance, and which reading of the Newtonian part is the figure's
+GATHER_KEYS = ("tolerance", "dashpot")
 ONE_MODE_KEYS = ("one_mode_g1", "one_mode_lam_min", "one_mode_lam_max", "one_mode_n_lam",
                  "rtol", "n_steps")
 
@@ -74,7 +77,7 @@ rule approx7_br_part:
         i=r"\d+",
     params:
         hereditary=config_keys("hereditary", BR_KEYS),
-        materials=config["materials"],
+        materials=config_keys("materials", BR_MATERIALS_KEYS),
     log:
         "logs/approx7_br_part/{newtonian}_{i}.log",
     script:
@@ -115,7 +118,7 @@ rule approx7_compute:
         one="results/models/approx7_one_mode.nc",
         rows="results/models/approx7_rows.csv",
     params:
-        hereditary=config["hereditary"],
+        hereditary=config_keys("hereditary", GATHER_KEYS),
     log:
         "logs/approx7_compute.log",
     script:

@@ -173,7 +173,7 @@ def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
         "solver_rtol": float(rtol),
         "tolerance": (
             f"Radau rtol {rtol:g}, stage-1 steps <= 1/{n_steps} of the Hertz loading; converged "
-            "to < 1e-9 in K, t_i (tests/test_hereditary.py); Prony discretisation of H: "
+            "to < 1e-9 in K, t_i (tests/unit/test_hereditary.py); Prony discretisation of H: "
             f"{per_decade} modes per decade in [{lam_min:g}, {lam_max:g}] s, tails lumped "
             "(changes K by ~4e-6 against 6 per decade on [1e-11, 1e5])"
         ),

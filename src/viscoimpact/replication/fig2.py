@@ -61,7 +61,7 @@ def k_beta_dataset(beta_min: float, beta_max: float, n_beta: int,
             "tolerance": (
                 f"local relative tolerance {rtol:g} per Taylor step; at the default 1e-15 the "
                 "error in K and tau_i is below 1e-14 against a 30-digit reference "
-                "(tests/test_accuracy.py)"
+                "(tests/unit/test_accuracy.py)"
             ),
             "normalisation": "g1 = 1; tau(g1, g2) = g1^(-2/5) tau(1, s), y likewise",
             "package_version": __version__,

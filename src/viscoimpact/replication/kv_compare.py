@@ -96,7 +96,8 @@ def comparison_dataset(s_min: float, s_max: float, n_s: int,
             "tolerance": (
                 f"local relative tolerance {rtol:g} per Taylor step; at 1e-15 the error in K "
                 "and the durations is below 1e-14 against 30- and 20-digit references "
-                "(tests/test_accuracy.py, tests/test_kelvin_voigt.py); K_paper at equal beta "
+                "(tests/unit/test_accuracy.py, tests/unit/test_kelvin_voigt.py); K_paper at equal "
+                "beta "
                 f"from viscoimpact.universal.k_of_beta (relative error <= {INTERP_RTOL:g})"
             ),
             "kv_contact_range": f"s <= {S_MAX_KV['contact']:g} (NaN beyond: stiff creep, "
