@@ -17,16 +17,21 @@ The scaling of Eqs. (8)-(9) gives ``t_i = t0 g1^{-2/5} tau_i(1, s)``, ``s = g2/g
         = tau_i(1, s) [3 (1-nu) / (8 G_i)]^{2/5} (M^2 / (R U0))^{1/5},          Eq. (14)
 
 since ``g1^{3/5} beta / g2 = 1 / tau_i(1, s)``.
+
+:func:`impact` is the dimensional API: SI in (R the ball's radius of curvature), t_i, t_m, h_m,
+K, e = sqrt(K), beta, s out, every argument checked by name before the solver runs, and a
+warning beyond the small-strain bound ``rho U0^2 / (2 G_i) <= SMALL_STRAIN_BOUND``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import warnings
+from dataclasses import dataclass, fields
 
 import numpy as np
 from scipy.special import beta as _B
 
-from .model import solve_impact
+from .model import S_MAX, solve_impact
 
 #: tau_i(1, 0) = (4/5)^{3/5} B(2/5, 1/2), Hertz's elastic impact (text before Eq. 11)
 HERTZ_TAU_I = (4 / 5) ** (3 / 5) * float(_B(2 / 5, 1 / 2))
@@ -112,35 +117,226 @@ def paper_modulus_scale(G_i, eta_i, R, U0, nu, *, rho=None, M=None) -> np.ndarra
     return np.asarray(G_i, float) / g1
 
 
+#: Largest dynamic head ``rho U0^2 / (2 G_i)`` that :func:`impact` treats as small strain.
+#: The paper's model (quasistatic contact, linear viscoelasticity) needs ``rho U0^2 <= G(t_i)``
+#: (introduction, and after Eq. 6); the experiments it compares with had ``rho U0^2 / 2G <=
+#: 0.02`` (Okuda & Choi [10]) and ``<= 0.03`` (Southern & Thomas [11]).  The bound is the larger
+#: of the two: the model is confirmed up to there, not beyond.
+SMALL_STRAIN_BOUND = 0.03
+
+#: what each argument of :func:`impact` is, for its error messages
+_ARGUMENTS = {
+    "G_i": "effective shear modulus G_i of the polymer, Pa",
+    "eta_i": "effective viscosity eta_i of the polymer, Pa s",
+    "R": "radius of curvature R of the ball, m",
+    "U0": "impact speed U0, m/s",
+    "nu": "Poisson ratio nu of the polymer",
+    "rho": "density rho of the ball, kg/m^3",
+    "M": "mass M of the ball, kg",
+    "G0": "modulus scale G0, Pa",
+}
+
+
+def _argument(name: str, value, *, low: float, strict: bool, high: float | None = None,
+              ) -> np.ndarray:
+    """``value`` as a float array after checking it is real, finite and in range; ValueError
+    naming ``name`` and the offending value otherwise (before any work is done)."""
+    what = _ARGUMENTS[name]
+    if isinstance(value, str | bytes | bool | np.bool_) or value is None:
+        raise ValueError(f"{name} ({what}) must be a real number or an array of real numbers; "
+                         f"got {value!r}")
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"{name} ({what}) must be a real number or an array of real numbers; "
+                         f"got {value!r}") from err
+    if a.dtype.kind not in "iuf":
+        raise ValueError(f"{name} ({what}) must be a real number or an array of real numbers; "
+                         f"got {value!r}")
+    a = a.astype(float)
+    ok = np.isfinite(a) & ((a > low) if strict else (a >= low))
+    if high is not None:
+        ok &= a <= high
+    if not np.all(ok):
+        j = int(np.flatnonzero(~ok.ravel())[0])
+        where = "" if a.ndim == 0 else f" at index {tuple(map(int, np.unravel_index(j, a.shape)))}"
+        rng = (f"in [{low:g}, {high:g}]" if high is not None
+               else f"finite and {'>' if strict else '>='} {low:g}")
+        raise ValueError(f"{name} ({what}) must be {rng}; got {float(a.ravel()[j])!r}{where}")
+    return a
+
+
+def _shaped(x, shape: tuple[int, ...], scalar: bool):
+    """A float (bool) for scalar input, else an array of the broadcast ``shape``."""
+    a = np.asarray(x)
+    if scalar:
+        return a.item()
+    return a if a.shape == shape else np.broadcast_to(a, shape).copy()
+
+
 @dataclass(frozen=True)
 class DimensionalImpact:
-    """One impact in physical units, from the solver at the physical (g1, g2)."""
+    """One impact in physical units (SI), from the solver of Eqs. (8)-(9) at the physical
+    ``(g1, g2)``.  Every field is a float for scalar input, an array of the arguments'
+    broadcast shape otherwise (``scales`` likewise).
 
-    t_i: np.ndarray
-    t_m: np.ndarray
-    h_m: np.ndarray
-    K: np.ndarray
-    beta: np.ndarray
-    s: np.ndarray
-    g1: np.ndarray
-    g2: np.ndarray
+    Attributes
+    ----------
+    t_i : float or ndarray
+        Duration of the impact t_i = t0 tau_i, s.
+    t_m : float or ndarray
+        Instant of maximal deformation t_m = t0 tau_m, s.
+    h_m : float or ndarray
+        Maximal displacement of the centre of mass h_m = h0 y_m, m.
+    K : float or ndarray
+        Restitution coefficient of the paper: ratio of the kinetic energies after and before
+        the impact.
+    beta : float or ndarray
+        beta = eta_i / (G_i t_i), the abscissa of the universal curve K(beta) (Fig. 2).
+    s : float or ndarray
+        Similarity parameter s = g2 / g1^{3/5}, on which alone K depends.
+    g1, g2 : float or ndarray
+        Dimensionless moduli G_i/G0 and eta_i/(G0 t0) (after Eq. 9).
+    scales : Scales
+        The scales t0, h0, a0, F0, omega of Eqs. (8)-(9) for the modulus scale G0 used.
+    e : float or ndarray
+        Coefficient of restitution of velocities e = sqrt(K) = U_rebound/U0 (what DEM codes
+        call the restitution coefficient).
+    dynamic_head : float or ndarray
+        rho U0^2 / (2 G_i), with rho the ball's density (3 M / (4 pi R^3) when M is given).
+    small_strain : bool or ndarray of bool
+        ``dynamic_head <= SMALL_STRAIN_BOUND``: inside the range in which the paper's model is
+        confirmed by experiment.
+    """
+
+    t_i: np.ndarray | float
+    t_m: np.ndarray | float
+    h_m: np.ndarray | float
+    K: np.ndarray | float
+    beta: np.ndarray | float
+    s: np.ndarray | float
+    g1: np.ndarray | float
+    g2: np.ndarray | float
     scales: Scales
+    e: np.ndarray | float
+    dynamic_head: np.ndarray | float
+    small_strain: np.ndarray | bool
 
 
 def impact(G_i, eta_i, R, U0, nu, *, rho=None, M=None, G0=None) -> DimensionalImpact:
-    """Solve Eqs. (8)-(9) at g1 = G_i/G0, g2 = eta_i/(G0 t0) and return t_i = t0 tau_i, etc.
+    """Impact of a ball on a viscoelastic polymer in physical units, by Eqs. (8)-(9).
 
-    ``G0`` defaults to the paper's G_i + eta_i/t0; any G0 gives the same physical answer.
+    The material is approximation (7), G(t) = eta_i delta(t) + G_i; the ball is a sphere of
+    radius of curvature ``R`` at the contact (for a homogeneous ball, half its diameter) and
+    either density ``rho`` or mass ``M`` (a rigid ball on a polymer barrier, as in Southern &
+    Thomas [11], or a polymer particle on a rigid barrier: the equations are the same).  The
+    solver runs at g1 = G_i/G0, g2 = eta_i/(G0 t0) and t_i = t0 tau_i etc. are returned; any
+    ``G0`` gives the same physical answer up to rounding (the scaling after Eq. 9), the default
+    being the paper's G0 = G_i + eta_i/t0 (g1 + g2 = 1).  t_i obeys Eq. (14).
+
+    Parameters
+    ----------
+    G_i : float or array_like
+        Effective shear modulus G_i = G(t_i) of the polymer, Pa; > 0.
+    eta_i : float or array_like
+        Effective viscosity eta_i of the polymer, Pa s; >= 0 (0 is Hertz's elastic impact).
+    R : float or array_like
+        Radius of curvature of the ball at the contact, m (the radius, not the diameter); > 0.
+    U0 : float or array_like
+        Impact speed, m/s; > 0.
+    nu : float or array_like
+        Poisson ratio of the polymer, in [0, 0.5] (0.5: incompressible rubber).
+    rho : float or array_like, optional
+        Density of the (homogeneous, spherical) ball, kg/m^3; > 0.  Give exactly one of
+        ``rho`` and ``M``.
+    M : float or array_like, optional
+        Mass of the ball, kg; > 0 (for a ball that is not a homogeneous sphere of radius R).
+    G0 : float or array_like, optional
+        Modulus scale of the non-dimensionalisation, Pa; > 0.  Default: the paper's
+        G_i + eta_i/t0.
+
+    Returns
+    -------
+    DimensionalImpact
+        t_i (s), t_m (s), h_m (m), K, e = sqrt(K), beta, s, g1, g2, the scales, the dynamic
+        head rho U0^2/(2 G_i) and the flag ``small_strain``.  Floats for scalar input, arrays
+        of the broadcast shape for array input.
+
+    Raises
+    ------
+    ValueError
+        Before any work, naming the argument and its value: a string, bool, complex or
+        non-numeric argument; a NaN or infinite one; G_i, R, U0, rho, M or G0 <= 0; eta_i < 0;
+        nu outside [0, 0.5]; neither or both of rho and M; arguments that do not broadcast
+        together; or an s beyond the solver's range ``model.S_MAX`` (K < 1e-100).
+
+    Warns
+    -----
+    UserWarning
+        When the dynamic head exceeds ``SMALL_STRAIN_BOUND`` (0.03): the paper's model needs
+        rho U0^2 <= G(t_i) and was confirmed only up to rho U0^2/2G = 0.02-0.03.
     """
+    if (rho is None) == (M is None):
+        raise ValueError("give exactly one of rho (homogeneous sphere) or M (particle mass)")
+    args = {
+        "G_i": _argument("G_i", G_i, low=0.0, strict=True),
+        "eta_i": _argument("eta_i", eta_i, low=0.0, strict=False),
+        "R": _argument("R", R, low=0.0, strict=True),
+        "U0": _argument("U0", U0, low=0.0, strict=True),
+        "nu": _argument("nu", nu, low=0.0, strict=False, high=0.5),
+    }
+    if rho is not None:
+        args["rho"] = _argument("rho", rho, low=0.0, strict=True)
+    else:
+        args["M"] = _argument("M", M, low=0.0, strict=True)
+    if G0 is not None:
+        args["G0"] = _argument("G0", G0, low=0.0, strict=True)
+    try:
+        shape = np.broadcast_shapes(*(a.shape for a in args.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k} {a.shape}" for k, a in args.items())
+        raise ValueError(f"the arguments do not broadcast together: shapes {shapes}") from None
+    scalar = shape == ()
+    G_i, eta_i, R, U0, nu = (args[k] for k in ("G_i", "eta_i", "R", "U0", "nu"))
+    rho, M, G0 = args.get("rho"), args.get("M"), args.get("G0")
+    s = np.broadcast_to(similarity_parameter(G_i, eta_i, R, U0, nu, rho=rho, M=M), shape)
+    ok = np.isfinite(s) & (s <= S_MAX)
+    if not np.all(ok):
+        j = int(np.flatnonzero(~ok.ravel())[0])
+        vals = ", ".join(f"{k} = {float(np.broadcast_to(a, shape).ravel()[j])!r}"
+                         for k, a in args.items())
+        raise ValueError(
+            f"eta_i too large for G_i, R, U0 and the ball: the similarity parameter s = eta_i "
+            f"U0^(1/5) [2/(pi kappa (1-nu) rho)]^(2/5)/(R G_i^(3/5)) = {s.ravel()[j]:.3g} "
+            f"exceeds {S_MAX:g} (K < 1e-100; Eq. 12 is exact there), at {vals}"
+        )
+    rho_eff = rho if M is None else 3.0 * M / (4.0 * np.pi * R**3)
+    head = dynamic_head(rho_eff, U0, G_i)
+    small = head <= SMALL_STRAIN_BOUND
+    if not np.all(small):
+        j = int(np.argmax(np.broadcast_to(head, shape).ravel()))
+        vals = ", ".join(f"{k} = {float(np.broadcast_to(args[k], shape).ravel()[j])!r}"
+                         for k in ("G_i", "U0"))
+        warnings.warn(
+            f"dynamic head rho U0^2/(2 G_i) = {np.max(head):.3g} (at {vals}) exceeds "
+            f"SMALL_STRAIN_BOUND = {SMALL_STRAIN_BOUND:g}: the paper's model assumes "
+            f"rho U0^2 <= G(t_i) and was confirmed only up to 0.02-0.03; t_i and K are "
+            f"outside its small-strain range", UserWarning, stacklevel=2,
+        )
     if G0 is None:
         G0 = paper_modulus_scale(G_i, eta_i, R, U0, nu, rho=rho, M=M)
     sc = scales(G0, R, U0, nu, rho=rho, M=M)
     g1, g2 = dimensionless_moduli(G_i, eta_i, sc)
     r = solve_impact(g1, g2)
+    beta = np.asarray(eta_i, float) / (np.asarray(G_i, float) * sc.t0 * r.tau_i)
+    if scalar:
+        sc = Scales(**{f.name: float(getattr(sc, f.name)) for f in fields(Scales)})
     return DimensionalImpact(
-        t_i=sc.t0 * r.tau_i, t_m=sc.t0 * r.tau_m, h_m=sc.h0 * r.y_m, K=r.K,
-        beta=np.asarray(eta_i, float) / (np.asarray(G_i, float) * sc.t0 * r.tau_i),
-        s=r.s, g1=g1, g2=g2, scales=sc,
+        **{k: _shaped(v, shape, scalar) for k, v in (
+            ("t_i", sc.t0 * r.tau_i), ("t_m", sc.t0 * r.tau_m), ("h_m", sc.h0 * r.y_m),
+            ("K", r.K), ("beta", beta), ("s", r.s), ("g1", g1), ("g2", g2),
+            ("e", np.sqrt(r.K)), ("dynamic_head", head), ("small_strain", small))},
+        scales=sc,
     )
 
 
