@@ -1,0 +1,419 @@
+"""The ``viscoimpact`` command: one impact in physical units, or the inversion of own data.
+
+``viscoimpact impact`` solves Eqs. (8)-(9) for a ball (diameter, density or mass) hitting a
+polymer of effective modulus G_i and viscosity eta_i (approximation (7)) at one or more speeds,
+through :func:`viscoimpact.scales.impact`, and prints e, K, t_i, beta, s and the model that
+served K.  ``viscoimpact invert`` runs the "bring your own impact data" inversion of the
+workflow (rules measurements_compute, measurements_bootstrap, measurements_plot) on one CSV
+without Snakemake, writing the same files.  Library imports happen inside the commands, so
+``--help`` and ``--version`` do not load the solver, and ``impact`` does not load xarray or
+matplotlib.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import warnings
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from . import __version__
+
+PROG = "viscoimpact"
+#: bounds of the options of ``invert``, those of workflow/schemas/measurements.schema.yaml
+GRID_POINTS = (10, 10000)
+BOOTSTRAP_RESAMPLES = (0, 100000)
+SEED = (0, 4294967295)
+#: most speeds one ``impact`` call solves for (``--n``)
+MAX_SPEEDS = 100000
+
+
+# --- option types: each names its quantity and unit, argparse adds the option's name --------
+
+
+def _number(text: str) -> float:
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(x):
+        raise argparse.ArgumentTypeError(f"must be finite; got {text!r}")
+    return x
+
+
+def _positive(what: str) -> Callable[[str], float]:
+    def parse(text: str) -> float:
+        x = _number(text)
+        if not x > 0:
+            raise argparse.ArgumentTypeError(f"{what} must be > 0; got {text!r}")
+        return x
+
+    parse.__name__ = what  # argparse's "invalid <name> value" if it ever reports it
+    return parse
+
+
+def _non_negative(what: str) -> Callable[[str], float]:
+    def parse(text: str) -> float:
+        x = _number(text)
+        if not x >= 0:
+            raise argparse.ArgumentTypeError(f"{what} must be >= 0; got {text!r}")
+        return x
+
+    parse.__name__ = what
+    return parse
+
+
+def _poisson(text: str) -> float:
+    x = _number(text)
+    if not 0.0 <= x <= 0.5:
+        raise argparse.ArgumentTypeError(f"Poisson ratio must lie in [0, 0.5]; got {text!r}")
+    return x
+
+
+def _tolerance(text: str) -> float:
+    x = _number(text)
+    if not 0.0 < x < 1.0:
+        raise argparse.ArgumentTypeError(f"relative tolerance must lie in (0, 1); got {text!r}")
+    return x
+
+
+def _integer(what: str, lo: int, hi: int) -> Callable[[str], int]:
+    def parse(text: str) -> int:
+        try:
+            n = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{what} must be an integer; got {text!r}") from None
+        if not lo <= n <= hi:
+            raise argparse.ArgumentTypeError(f"{what} must lie in [{lo}, {hi}]; got {text!r}")
+        return n
+
+    parse.__name__ = what
+    return parse
+
+
+# --- the parser ------------------------------------------------------------------------------
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``viscoimpact`` argument parser (subcommands ``impact`` and ``invert``)."""
+    p = argparse.ArgumentParser(
+        prog=PROG,
+        description=("Impact of a ball on a viscoelastic polymer after 'Collision of polymer "
+                     "particle with rigid barrier', Inzh.-Fiz. Zh. 51(6) 909-916 (1986). "
+                     "All quantities in SI units."),
+    )
+    p.add_argument("--version", action="version", version=f"{PROG} {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    imp = sub.add_parser(
+        "impact",
+        help="e, K, t_i, beta, s of a ball hitting a polymer (Eqs. 8-9, 14)",
+        description=(
+            "Solve the impact of a ball on a polymer with G(t) = eta_i delta(t) + G_i "
+            "(approximation (7)) by Eqs. (8)-(9) and print, per speed, the coefficient of "
+            "restitution of velocities e = sqrt(K), the energy ratio K, the durations t_i and "
+            "t_m, the maximal approach h_m, beta = eta_i/(G_i t_i), the similarity parameter s "
+            "= g2/g1^(3/5), the dynamic head rho U0^2/(2 G_i) with its small-strain flag "
+            "(<= 0.03, the paper's experiments), and the model that served K."),
+        epilog=("example: viscoimpact impact --diameter 0.01 --density 7800 --speed 1 "
+                "--modulus 1e6 --viscosity 50 --poisson 0.5"),
+    )
+    imp.add_argument("--diameter", required=True, type=_positive("ball diameter"),
+                     metavar="D", help="ball diameter, m (R = D/2 is the radius of curvature)")
+    ball = imp.add_mutually_exclusive_group(required=True)
+    ball.add_argument("--density", type=_positive("ball density"), metavar="RHO",
+                      help="density of the (homogeneous) ball, kg/m^3")
+    ball.add_argument("--mass", type=_positive("ball mass"), metavar="M",
+                      help="mass of the ball, kg (instead of --density)")
+    speed = imp.add_mutually_exclusive_group(required=True)
+    speed.add_argument("--speed", nargs="+", type=_positive("impact speed"), metavar="U0",
+                       help="impact speed(s), m/s")
+    speed.add_argument("--speed-range", nargs=2, type=_positive("impact speed"),
+                       metavar=("UMIN", "UMAX"),
+                       help="impact speeds from UMIN to UMAX, m/s, log-spaced (see --n)")
+    imp.add_argument("--n", type=_integer("number of speeds", 2, MAX_SPEEDS), metavar="N",
+                     help="number of speeds of --speed-range (default 6)")
+    imp.add_argument("--modulus", required=True, type=_positive("shear modulus"), metavar="G",
+                     help="effective shear modulus G_i of the polymer, Pa")
+    imp.add_argument("--viscosity", required=True, type=_non_negative("viscosity"),
+                     metavar="ETA",
+                     help="effective viscosity eta_i of the polymer, Pa s (0: elastic, Hertz)")
+    imp.add_argument("--poisson", required=True, type=_poisson, metavar="NU",
+                     help="Poisson ratio of the polymer, dimensionless, in [0, 0.5] (0.5: rubber)")
+    imp.add_argument("--tolerance", type=_tolerance, metavar="TOL",
+                     help=("relative error allowed in K, dimensionless: serve K (and e) by "
+                           "the cheapest of Eq. (11), Eq. (12), the interpolant and the solver "
+                           "within TOL "
+                           "(viscoimpact.universal.k_to_tolerance); default: the solver. "
+                           "t_i, beta and s always come from the solver"))
+    fmt = imp.add_mutually_exclusive_group()
+    fmt.add_argument("--csv", action="store_const", const="csv", dest="format",
+                     help="print CSV (header with units in the column names)")
+    fmt.add_argument("--json", action="store_const", const="json", dest="format",
+                     help="print JSON (inputs and one record per speed, SI units)")
+    imp.set_defaults(format="table", run=_impact, subparser=imp)
+
+    inv = sub.add_parser(
+        "invert",
+        help="invert own ball-drop data for beta(t_i), G_i, eta_i, H (Eq. 10), no Snakemake",
+        description=(
+            "Invert a CSV of impacts (columns ball_diameter_m, ball_density_kg_m3, speed_m_s, "
+            "contact_time_s and K or e; README 'Bring your own impact data') as the workflow's "
+            "measurements rules do, and write into DIR the files of results/measurements/"
+            "<name>/: spectrum.nc, bootstrap.nc (unless --bootstrap 0), spectrum.png, "
+            "spectrum.pdf and spectrum_numbers.rst."),
+        epilog="example: viscoimpact invert data/examples/br_synthetic.csv --poisson 0.5 --out out",
+    )
+    inv.add_argument("csv", metavar="CSV", type=Path,
+                     help="impact file (SI units: m, kg/m^3, m/s, s; K or e dimensionless)")
+    inv.add_argument("--poisson", required=True, type=_poisson, metavar="NU",
+                     help=("Poisson ratio of the impacted polymer, dimensionless, in [0, 0.5] "
+                           "(0.5: rubber)"))
+    inv.add_argument("--out", required=True, type=Path, metavar="DIR",
+                     help="directory for the results (created if missing)")
+    inv.add_argument("--name", metavar="NAME",
+                     help="name of the measurement in the files and plot (default: CSV stem)")
+    inv.add_argument("--grid-points", type=_integer("number of grid points", *GRID_POINTS),
+                     default=200, metavar="N",
+                     help=("number of log-spaced contact times t_i, s, at which the laws are "
+                          "tabulated (default 200)"))
+    inv.add_argument("--bootstrap", type=_integer("number of resamples", *BOOTSTRAP_RESAMPLES),
+                     default=2000, metavar="N",
+                     help="number of pairs-bootstrap resamples of the fit (0: none; default 2000)")
+    inv.add_argument("--seed", type=_integer("seed", *SEED), default=1, metavar="SEED",
+                     help="seed of the bootstrap's random numbers, an integer (default 1)")
+    inv.set_defaults(run=_invert, subparser=inv)
+    return p
+
+
+# --- impact ----------------------------------------------------------------------------------
+
+#: output columns of ``impact``: key (CSV/JSON), table header with units
+COLUMNS = (
+    ("speed_m_s", "U0 [m/s]"),
+    ("e", "e [-]"),
+    ("K", "K [-]"),
+    ("t_i_s", "t_i [s]"),
+    ("t_m_s", "t_m [s]"),
+    ("h_m_m", "h_m [m]"),
+    ("beta", "beta [-]"),
+    ("s", "s [-]"),
+    ("dynamic_head", "rhoU0^2/2G [-]"),
+    ("small_strain", "small strain"),
+    ("model", "model of K"),
+    ("K_rel_error_bound", "K rel. error"),
+)
+
+
+def _speeds(parser: argparse.ArgumentParser, args: argparse.Namespace) -> list[float]:
+    if args.speed is not None:
+        if args.n is not None:
+            parser.error("argument --n: only with --speed-range (it counts its speeds)")
+        return list(args.speed)
+    lo, hi = args.speed_range
+    if not lo < hi:
+        parser.error(f"argument --speed-range: UMIN must be < UMAX; got {lo!r} {hi!r}")
+    import numpy as np
+
+    return np.geomspace(lo, hi, 6 if args.n is None else args.n).tolist()
+
+
+def _records(args: argparse.Namespace, speeds: Sequence[float]) -> tuple[dict, list]:
+    """Inputs and one record per speed of the ``impact`` command (SI units)."""
+    import numpy as np
+
+    from .scales import impact
+    from .universal import MODELS, SOLVER_ERROR_BOUND, k_to_tolerance
+
+    R = 0.5 * args.diameter
+    kw = {"rho": args.density} if args.density is not None else {"M": args.mass}
+    U0 = np.asarray(speeds, float)
+    d = impact(args.modulus, args.viscosity, R, U0, args.poisson, **kw)
+    K, e = d.K, d.e
+    model = np.array(["solver"] * U0.size, dtype=object)
+    bound = np.full(U0.size, SOLVER_ERROR_BOUND)
+    if args.tolerance is not None:
+        served = k_to_tolerance(d.beta, args.tolerance)
+        K, e = served["K"], np.sqrt(served["K"])
+        model = np.array([MODELS[c] for c in served["model"]], dtype=object)
+        bound = served["bound"]
+    mass = args.mass if args.mass is not None else 4.0 / 3.0 * math.pi * args.density * R**3
+    inputs = {
+        "diameter_m": args.diameter, "radius_m": R,
+        "density_kg_m3": args.density, "mass_kg": mass,
+        "modulus_Pa": args.modulus, "viscosity_Pa_s": args.viscosity,
+        "poisson_ratio": args.poisson, "tolerance": args.tolerance,
+        "solver": "viscoimpact.scales.impact (Eqs. 8-9 at the paper's G0 = G_i + eta_i/t0)",
+    }
+    rows = []
+    for j in range(U0.size):
+        rows.append({
+            "speed_m_s": float(U0[j]), "e": float(e[j]), "K": float(K[j]),
+            "t_i_s": float(d.t_i[j]), "t_m_s": float(d.t_m[j]), "h_m_m": float(d.h_m[j]),
+            "beta": float(d.beta[j]), "s": float(d.s[j]),
+            "dynamic_head": float(d.dynamic_head[j]), "small_strain": bool(d.small_strain[j]),
+            "model": str(model[j]), "K_rel_error_bound": float(bound[j]),
+        })
+    return inputs, rows
+
+
+def _table(inputs: dict, rows: list[dict]) -> str:
+    ball = (f"density {inputs['density_kg_m3']:g} kg/m^3" if inputs["density_kg_m3"] is not None
+            else "mass given")
+    head = [
+        f"# {PROG} {__version__}: ball of diameter {inputs['diameter_m']:g} m "
+        f"(R = {inputs['radius_m']:g} m), {ball}, M = {inputs['mass_kg']:.6g} kg",
+        f"# polymer: G_i = {inputs['modulus_Pa']:g} Pa, eta_i = {inputs['viscosity_Pa_s']:g} "
+        f"Pa s, nu = {inputs['poisson_ratio']:g}",
+    ]
+
+    def cell(v) -> str:
+        if isinstance(v, bool):
+            return "yes" if v else "NO"
+        if isinstance(v, float):
+            return f"{v:.6g}"
+        return str(v)
+
+    cells = [[cell(r[k]) for k, _ in COLUMNS] for r in rows]
+    widths = [max(len(h), *(len(c[i]) for c in cells)) for i, (_, h) in enumerate(COLUMNS)]
+    lines = ["  ".join(h.rjust(w) for (_, h), w in zip(COLUMNS, widths, strict=True))]
+    lines += ["  ".join(c.rjust(w) for c, w in zip(row, widths, strict=True)) for row in cells]
+    return "\n".join(head + lines) + "\n"
+
+
+def _csv(rows: list[dict]) -> str:
+    import csv
+    import io
+
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=[k for k, _ in COLUMNS], lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: (repr(v) if isinstance(v, float) else str(v).lower()
+                        if isinstance(v, bool) else v) for k, v in r.items()})
+    return buf.getvalue()
+
+
+def _impact(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    speeds = _speeds(parser, args)
+    from .model import S_MAX
+    from .scales import similarity_parameter
+
+    kw = {"rho": args.density} if args.density is not None else {"M": args.mass}
+    s = max(float(similarity_parameter(args.modulus, args.viscosity, 0.5 * args.diameter, u,
+                                       args.poisson, **kw)) for u in speeds)
+    if not s <= S_MAX:
+        parser.error(
+            f"argument --viscosity: {args.viscosity!r} Pa s is too large for this --modulus, "
+            f"--diameter, --speed and ball: s = g2/g1^(3/5) = {s:.3g} exceeds {S_MAX:g} "
+            f"(K < 1e-100, Eq. 12)")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        inputs, rows = _records(args, speeds)
+    for w in caught:
+        print(f"{PROG} impact: warning: {w.message}", file=sys.stderr)
+    if args.format == "json":
+        print(json.dumps({"version": __version__, "inputs": inputs, "impacts": rows}, indent=2))
+    elif args.format == "csv":
+        sys.stdout.write(_csv(rows))
+    else:
+        sys.stdout.write(_table(inputs, rows))
+    return 0
+
+
+# --- invert ----------------------------------------------------------------------------------
+
+
+def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    out: Path = args.out
+    if out.exists() and not out.is_dir():
+        parser.error(f"argument --out: not a directory: {str(out)!r}")
+    if args.name is not None and not args.name.strip():
+        parser.error("argument --name: must not be empty")
+    import hashlib
+
+    from .measurements import MeasurementsError, read_impacts
+
+    try:
+        imp = read_impacts(args.csv)
+    except MeasurementsError as err:
+        parser.error(f"argument CSV: {err}")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        parser.error(f"argument --out: cannot create {str(out)!r}: {err.strerror}")
+
+    from .io import read_netcdf, write_netcdf
+    from .materials import load_materials
+    from .measurements import NU_RUBBER, bootstrap_dataset, paper_br_law, spectrum_dataset
+    from .measurements_plot import plot_measurement
+    from .report import measurements_numbers, write_fragment
+
+    name = args.name if args.name is not None else args.csv.stem
+    # the config entry of workflow/rules/measurements.smk, schema defaults filled in
+    entry = {"name": name, "file": str(args.csv), "poisson_ratio": args.poisson,
+             "bootstrap_resamples": args.bootstrap, "seed": args.seed,
+             "grid_points": args.grid_points}
+    print(f"read {imp.n} impacts from {imp.path} (restitution from column "
+          f"{imp.restitution_source})")
+    # rule measurements_compute (workflow/scripts/measurements_compute.py)
+    try:
+        ds = spectrum_dataset(imp, nu=args.poisson, n_grid=args.grid_points,
+                              paper=paper_br_law(load_materials(), nu=NU_RUBBER), name=name)
+    except MeasurementsError as err:
+        parser.error(f"argument CSV: {err}")
+    ds.attrs["source_sha256"] = hashlib.sha256(args.csv.read_bytes()).hexdigest()
+    a = ds.attrs
+    print(f"T = {a['T_s']:.6g} +- {a['T_s_stderr']:.2g} s, q = {a['q']:.6g} +- "
+          f"{a['q_stderr']:.2g}, C = {a['C_Pa']:.6g} +- {a['C_Pa_stderr']:.2g} Pa "
+          f"({a['n_fit']} of {a['n_impacts']} impacts in the fit)")
+    nc = write_netcdf(ds, out / "spectrum.nc", config={"measurement": entry})
+    written = [nc]
+    # rule measurements_bootstrap (workflow/scripts/measurements_bootstrap.py)
+    boot = None
+    if args.bootstrap > 0:
+        n = args.bootstrap
+        b = bootstrap_dataset(read_netcdf(nc), n, args.seed, chunk=max(100, -(-n // 20)))
+        written.append(write_netcdf(b, out / "bootstrap.nc", config={"measurement": entry}))
+        print(f"bootstrap ({n} resamples, seed {args.seed}): sd T {b.attrs['T_s_boot_stderr']:.3g}"
+              f" s, q {b.attrs['q_boot_stderr']:.3g}, C {b.attrs['C_Pa_boot_stderr']:.3g} Pa")
+        boot = read_netcdf(written[-1])
+    # rule measurements_plot (workflow/scripts/measurements_plot.py)
+    ds = read_netcdf(nc)
+    written += plot_measurement(ds, out / "spectrum", boot=boot)
+    written.append(write_fragment([measurements_numbers(ds, boot)], out / "spectrum_numbers.rst"))
+    for path in written:
+        print(f"wrote {path}")
+    return 0
+
+
+# --- entry point -----------------------------------------------------------------------------
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``viscoimpact`` command line with ``argv`` (default ``sys.argv[1:]``).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after the program name.
+
+    Returns
+    -------
+    int
+        The exit status: 0 on success (and for ``--help``, ``--version``), 2 for a bad option
+        or input file (the message, naming the option, goes to stderr; no traceback).
+    """
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        return int(args.run(args.subparser, args))
+    except SystemExit as exit_:
+        code = exit_.code
+        return code if isinstance(code, int) else (0 if code is None else 2)
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted", file=sys.stderr)
+        return 130
