@@ -10,7 +10,8 @@ from pathlib import Path
 import viscoimpact
 
 PKG = Path(viscoimpact.__file__).resolve().parent
-LAYER = {"replication": 1, "measurements": 1, "bench": 1, "plots": 2, "pipeline": 3}
+LAYER = {"replication": 1, "measurements": 1, "bench": 1, "plots": 2, "pipeline": 3,
+         "cli": 3, "__main__": 3}
 
 
 def _modules() -> dict[str, Path]:

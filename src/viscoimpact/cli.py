@@ -335,7 +335,7 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
         parser.error("argument --name: must not be empty")
     import hashlib
 
-    from .measurements import MeasurementsError, read_impacts
+    from .measurements.read import MeasurementsError, read_impacts
 
     try:
         imp = read_impacts(args.csv)
@@ -348,9 +348,11 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
 
     from .io import read_netcdf, write_netcdf
     from .materials import load_materials
-    from .measurements import NU_RUBBER, bootstrap_dataset, paper_br_law, spectrum_dataset
-    from .measurements_plot import plot_measurement
-    from .report import measurements_numbers, write_fragment
+    from .measurements.bootstrap import bootstrap_dataset
+    from .measurements.dataset import spectrum_dataset
+    from .measurements.invert import NU_RUBBER, paper_br_law
+    from .plots.measurements import plot_measurement
+    from .replication.captions import measurements_numbers, write_fragment
 
     name = args.name if args.name is not None else args.csv.stem
     # the config entry of workflow/rules/measurements.smk, schema defaults filled in
