@@ -90,7 +90,12 @@ def test_hertz_constant_e_is_speed_independent_and_exact_with_tension():
         e2, t2 = cl.integrate_law(law, 50.0)
         assert e1 == pytest.approx(e, rel=1e-8) and e2 == pytest.approx(e, rel=1e-8)
         assert t2 / t1 == pytest.approx(100.0**-0.2, rel=1e-8)   # Hertz scaling U^(-1/5)
-        assert cl.integrate_law(law, 5.0, no_tension=True)[0] > e + 0.005
+        # clipped: the damped linear oscillator's e with the same damping ratio (closed form)
+        ec = cl.integrate_law(law, 5.0, no_tension=True)[0]
+        assert ec > e + 0.005
+        assert ec == pytest.approx(cl.linear_response(cl.damping_ratio(e), 1.0, True)[0],
+                                   rel=1e-8)
+        assert cl.hertz_const_e_restitution(e, True) == pytest.approx(ec, rel=1e-8)
 
 
 @pytest.mark.parametrize("x0", [1e-3, 0.04, 0.3, 1.0, 5.0])
@@ -251,8 +256,9 @@ def test_exports_reproduce_the_model_through_the_codes_formulas(tmp_path):
     assert cl.integrate_law(cl.hertz_hc_law(m, kk, 1.5 * cs * kk), U)[0] == pytest.approx(
         e0, rel=1e-8)
     # the writer: one JSON per code and the table
-    paths = cl.write_exports(tmp_path, mat, m, r, U, codes=("drake",), nu=c["nu"])
+    paths = cl.write_exports(tmp_path, mat, m, r, U, codes=("drake", "yade"), nu=c["nu"])
     assert json.loads(paths["drake"].read_text())["code"] == "drake"
+    assert ": NaN" not in paths["yade"].read_text()  # strict JSON: NaN written as null
     assert paths["table"].read_text().splitlines()[0] == "U0_m_s,e,t_i_s,K,beta"
 
 

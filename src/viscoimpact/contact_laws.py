@@ -38,10 +38,12 @@ The laws (``d`` the overlap, ``v = dd/dt`` > 0 on approach; force per particle m
 
     (all five codes write the same coefficient: ``2 sqrt(5/6) |b| sqrt(S_n m)``,
     ``S_n = 2 E* sqrt(R d) = (3/2) k d^{1/2}``).  The force scales uniformly with speed, so
-    ``e`` is speed independent; integrating it we find it equal to the input ``e`` to 1e-10
-    when the force may pull (the exact solution of Antypov & Elliott, EPL 94, 50004, 2011,
-    which MercuryDPM and Yade cite) and larger when it is clipped (Chrono, Yade, LIGGGHTS
-    ``limitForce on``, LAMMPS ``limit_damping``).
+    ``e`` is speed independent.  Integrating it we find it equal, to 1e-10, to that of the
+    linear spring-dashpot with the same damping ratio: the input ``e`` itself when the force
+    may pull, Schwager & Poschel's larger value when it is clipped (Chrono, Yade, LIGGGHTS
+    ``limitForce on``, LAMMPS ``limit_damping``); Antypov & Elliott (EPL 94, 50004, 2011,
+    cited by MercuryDPM and Yade) map this damped Hertzian spring onto the linear one
+    (:func:`hertz_const_e_restitution`).
 ``hunt_crossley``, ``lankarani_nikravesh``, ``flores``, ``gonthier``
     The multibody laws ``F = k d^{3/2} (1 + chi v / v0)`` with ``chi(e)`` of Hunt & Crossley
     (1975) ``3 (1 - e) / 2``, Lankarani & Nikravesh (1990) ``3 (1 - e^2) / 4``, Flores et al.
@@ -489,6 +491,17 @@ def integrate_law(law: ForceLaw, U: float, no_tension: bool = False,
 # closed forms: linear spring-dashpot and the Hunt-Crossley family
 # --------------------------------------------------------------------------------------------
 
+def hertz_const_e_restitution(e_input: float, no_tension: bool = False) -> float:
+    """Realised e of the Hertz constant-e law (:func:`hertz_tsuji_law`) entered with
+    ``e_input``: that of the linear oscillator with the same damping ratio
+    ``zeta(e_input)``, i.e. ``e_input`` itself when the force may pull and Schwager & Poschel's
+    clipped value (:func:`linear_response`) when it may not.  Antypov & Elliott (EPL 94, 50004,
+    2011) map the damped Hertzian spring of this law onto the linear one; the tests confirm the
+    equality to 1e-10 by integrating both laws, with and without clipping."""
+    z = damping_ratio(e_input)
+    return linear_response(z, 1.0, no_tension)[0]
+
+
 def damping_ratio(e: float) -> float:
     """zeta = -ln e / sqrt(pi^2 + ln^2 e), the damping ratio of a linear oscillator that
     returns ``e`` when its force may pull (LAMMPS hooke coeff_restitution, Yade ViscElMat)."""
@@ -657,7 +670,8 @@ def _calibrate(law: str, M: float, k: float, e_ref: float, t_ref: float, U_ref: 
         return Calibration(law, {"e_input": e_ref, "zeta": z, "k_lin": M * w0 * w0,
                                  "c_lin": 2.0 * z * w0 * M}, ev)
     if law == "hertz_const_e":
-        e_h, tc1 = integrate_law(hertz_tsuji_law(M, k, e_ref), 1.0, no_tension)
+        _e, tc1 = integrate_law(hertz_tsuji_law(M, k, e_ref), 1.0, no_tension)
+        e_h = hertz_const_e_restitution(e_ref, no_tension)
         unit1 = _hertz_time_unit(M, k, np.array([1.0]))[0]
         tau = tc1 / unit1
 
@@ -894,18 +908,12 @@ def _p(value: float, unit: str, meaning: str) -> dict:
     return {"value": float(value), "unit": unit, "meaning": meaning}
 
 
-def _tsuji_input_for(e_target: float, M: float, k: float, no_tension: bool) -> float:
+def _tsuji_input_for(e_target: float, no_tension: bool) -> float:
     """The e to enter in the Hertz constant-e law so that it *realises* ``e_target``."""
     if not no_tension:
         return e_target  # exact when the force may pull (module docstring)
-
-    def g(e_in):
-        return integrate_law(hertz_tsuji_law(M, k, e_in), 1.0, True)[0] - e_target
-
-    lo = 0.5 * e_target
-    while g(lo) > 0:
-        lo *= 0.5
-    return brentq(g, lo, e_target, xtol=1e-12)
+    z, _w = _linear_clipped(e_target, 1.0)
+    return float(np.exp(-z * np.pi / np.sqrt(1.0 - z * z)))
 
 
 def _linear_clipped(e_target: float, t_target: float) -> tuple[float, float]:
@@ -921,11 +929,11 @@ def _linear_clipped(e_target: float, t_target: float) -> tuple[float, float]:
 def _yade_viscel(kn: float, cn: float, massR: float) -> tuple[float, float]:
     """(tc, en) to give Yade's ViscElMat so that with its reduced mass ``massR`` it computes
     ``kn = massR (pi^2 + ln^2 en)/tc^2``, ``cn = -2 massR ln(en)/tc`` equal to the wanted
-    ``kn``, ``cn`` (ViscoelasticPM.cpp)."""
+    ``kn``, ``cn`` (ViscoelasticPM.cpp); NaN if none does (``kn/massR <= (cn/2 massR)^2``)."""
     b = cn / (2.0 * massR)
     w2 = kn / massR - b * b
     if w2 <= 0:
-        raise ValueError("no (tc, en) of ViscElMat gives this kn, cn with this reduced mass")
+        return np.nan, np.nan  # no (tc, en) gives this kn, cn with this reduced mass
     tc = np.pi / np.sqrt(w2)
     return float(tc), float(np.exp(-b * tc))
 
@@ -971,11 +979,19 @@ def export_parameters(material, M: float, R: float, U_ref: float, code: str, *,
         t_real = tsuji_clip[1] if no_tension else tsuji_free[1]
         d = {"name": name, "law": "hertz_const_e", "parameters": params, "input": snippet,
              "realised_at_U_ref": {"e": e_real, "t_c_s": t_real}, "notes": list(notes)}
+        e_use = e_ref
         if no_tension:
-            e_fix = _tsuji_input_for(e_ref, M, k, True)
+            e_use = _tsuji_input_for(e_ref, True)
             d["parameters"]["e_for_exact_match"] = _p(
-                e_fix, "1", "restitution input that makes the clipped law realise e_ref "
+                e_use, "1", "restitution input that makes the clipped law realise e_ref "
                             f"= {e_ref:.6g} (the code clips the force at zero)")
+        # e does not depend on the modulus, t_c ~ k^(-2/5): the modulus that also gives t_i
+        t_use = integrate_law(hertz_tsuji_law(M, k, e_use), U_ref, no_tension)[1]
+        key = next(iter(params))
+        d["parameters"][f"{key}_for_t_c_match"] = _p(
+            params[key]["value"] * (t_use / t_ref) ** 2.5, params[key]["unit"],
+            f"{key} that gives t_c = t_i(U_ref) = {t_ref:.6g} s as well (with the e input "
+            f"{e_use:.6g})")
         return d
 
     if code == "lammps":
@@ -1059,12 +1075,18 @@ def export_parameters(material, M: float, R: float, U_ref: float, code: str, *,
                       "tc_heavy_wall": _p(tc1, "s", "tc if the wall has a mass >> M (reduced "
                                           "mass M)"),
                       "en_heavy_wall": _p(en1, "1", "en if the wall has a mass >> M")},
-                  "input": f"mat = ViscElMat(tc={tc0:.6g}, en={en0:.6g}, et={en0:.6g}, "
-                           "density=...)  # same material on wall and sphere",
+                  "input": (f"mat = ViscElMat(tc={tc0:.6g}, en={en0:.6g}, et={en0:.6g}, "
+                            "density=...)  # same material on wall and sphere"
+                            if np.isfinite(tc0) else
+                            f"mat = ViscElMat(tc={tc1:.6g}, en={en1:.6g}, et={en1:.6g}, "
+                            "density=...)  # wall of mass >> M"),
                   "realised_at_U_ref": {"e": e_ref, "t_c_s": t_ref},
                   "notes": ["Law2_ScGeom_ViscElPhys_Basic clips the normal force at zero; tc, "
                             "en above include that (Schwager & Poschel), so e_ref and t_i are "
-                            "met at every speed / at U_ref"]})
+                            "met at every speed / at U_ref",
+                            "tc, en NaN (null in JSON): with the reduced mass M/2 of a "
+                            "massless wall no ViscElMat input gives this damping (give the "
+                            "wall a large mass)"]})
         v.append(hertz_e_variant(
             "FrictMat + Ip2_FrictMat_FrictMat_MindlinPhys(en) (Hertz, Tsuji damping)",
             {"young": _p(E, "Pa", "FrictMat.young of the sphere; the wall's >= 1e6 x"),
@@ -1139,8 +1161,8 @@ def export_parameters(material, M: float, R: float, U_ref: float, code: str, *,
                            f"{xe / (1.5 * U_ref):.6g}, mu_s, mu_d, mu_v);  "
                            "// ground: stiffness >> this, same dissipation",
                   "realised_at_U_ref": {"e": e_ref,
-                                        "t_c_s": hc_contact_time(xe) * _hertz_time_unit(
-                                            M, k, np.array([U_ref]))[0]},
+                                        "t_c_s": float(hc_contact_time(xe) * _hertz_time_unit(
+                                            M, k, np.array([U_ref]))[0])},
                   "notes": ["e varies with speed as x0 = chi U/U_ref (compare_laws)"]})
     return {"code": code, "material": mat.name, "M_kg": M, "R_m": R, "nu": nu,
             "matched_at_speed": _p(U_ref, "m/s", "speed at which the parameters reproduce the "
@@ -1162,10 +1184,22 @@ def restitution_table(material, M: float, R: float, speeds, nu: float = DEFAULT_
                          "beta": mod["beta"]})
 
 
+def _jsonable(x):
+    """NaN -> None (JSON has no NaN), numpy scalars -> Python numbers, recursively."""
+    if isinstance(x, dict):
+        return {k: _jsonable(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, float | np.floating):
+        return None if not np.isfinite(x) else float(x)
+    return x
+
+
 def write_exports(directory, material, M: float, R: float, U_ref: float, *,
                   codes: Sequence[str] = CODES, speeds=None, nu: float = DEFAULT_NU
                   ) -> dict[str, Path]:
-    """Write ``<code>.json`` (:func:`export_parameters`) for each of ``codes`` and
+    """Write ``<code>.json`` (:func:`export_parameters`; NaN written as null) for each of
+    ``codes`` and
     ``restitution_table.csv`` (:func:`restitution_table` over ``speeds``, default U_ref x
     [0.2, 5]) into ``directory``; returns the paths by name."""
     out = Path(directory)
@@ -1176,7 +1210,8 @@ def write_exports(directory, material, M: float, R: float, U_ref: float, *,
     for c in codes:
         d = export_parameters(material, M, R, U_ref, c, nu=nu, speeds=grid)
         p = out / f"{c}.json"
-        p.write_text(json.dumps(d, indent=2) + "\n", encoding="utf-8")
+        p.write_text(json.dumps(_jsonable(d), indent=2, allow_nan=False) + "\n",
+                     encoding="utf-8")
         paths[c] = p
     p = out / "restitution_table.csv"
     restitution_table(material, M, R, grid, nu).to_csv(p, index=False, float_format="%.10g")
