@@ -100,8 +100,8 @@ import xarray as xr
 from scipy.integrate import IntegrationWarning, quad, solve_ivp
 from scipy.optimize import brentq, minimize_scalar
 
-from . import __version__
-from . import materials as mt
+from .. import __version__
+from .. import materials as mt
 
 #: The laws compared, in the order of the dataset's ``law`` coordinate.
 LAWS = ("linear_const_e", "hertz_const_e", "hunt_crossley", "lankarani_nikravesh", "flores",
@@ -291,12 +291,13 @@ def paper_material(name: str, nu: float = DEFAULT_NU, data: dict | None = None) 
       middle of the printed (4.3-4.9)e-5 s (Eq. 11 fit);
     * BR: Eq. (10), ``G_i = C (1 + (T/t)^q)^{(1-q)/q}``, ``eta_i = C T (1 + (t/T)^q)^{(1-q)/q}``,
       T = 1.517e-3 s, q = 0.362, C = 0.87 G_e, G_e = E/(2(1+nu)) of E = 1.4e6 Pa (the reading
-      of :mod:`viscoimpact.spectrum` and :mod:`viscoimpact.approx7`, which reproduces Fig. 4).
+      of :mod:`viscoimpact.spectrum` and :mod:`viscoimpact.replication.approx7`, which reproduces
+      Fig. 4).
     """
     from functools import partial
 
+    from ..spectrum import effective_viscosity, relaxation_modulus
     from .fig4 import br_parameters, nr_dense_modulus
-    from .spectrum import effective_viscosity, relaxation_modulus
 
     nu = _poisson(nu)
     d = mt.load_materials() if data is None else data
@@ -365,8 +366,8 @@ def model_impact(material: ImpactMaterial, M: float, R: float, speeds, nu: float
     """The paper's model, Eqs. (8)-(9), at each speed (SI): ``e = sqrt(K)``, ``t_i``, ``K``,
     ``beta``, ``s`` and the ``G_i``, ``eta_i`` used.  Constant moduli: one call of
     :func:`viscoimpact.scales.impact`; BR: approximation (7) solved self-consistently in t_i
-    (:func:`viscoimpact.approx7.impact_approx7`)."""
-    from .scales import impact
+    (:func:`viscoimpact.replication.approx7.impact_approx7`)."""
+    from ..scales import impact
 
     U = np.atleast_1d(np.asarray(speeds, dtype=float))
     if not material.time_dependent:
@@ -691,7 +692,7 @@ def _calibrate(law: str, M: float, k: float, e_ref: float, t_ref: float, U_ref: 
         return Calibration(law, {"e_input": e_ref, "chi": chi, "chi_exact": chi_exact(e_ref),
                                  "c": chi * k / U_ref}, ev)
     if law == "kelvin_voigt":
-        from .kelvin_voigt import solve_kelvin_voigt
+        from ..kelvin_voigt import solve_kelvin_voigt
 
         end = "force" if no_tension else "contact"
         U_fit, e_fit = kv_target

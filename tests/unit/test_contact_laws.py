@@ -16,8 +16,8 @@ import pytest
 import xarray as xr
 from scipy.special import beta as beta_fn
 
-from viscoimpact import contact_laws as cl
 from viscoimpact.kelvin_voigt import solve_kelvin_voigt
+from viscoimpact.replication import contact_laws as cl
 from viscoimpact.scales import scales
 
 M, R, NU = 4.0e-3, 5.0e-3, 0.5          # a 1 cm sphere of 4 g
