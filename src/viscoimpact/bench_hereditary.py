@@ -1,0 +1,176 @@
+"""Work against precision of the fast hereditary solver, with the Radau solver timed alongside.
+
+For the butyl-rubber Prony series of :mod:`viscoimpact.approx7` built with several modes per
+decade, :func:`hereditary_work_precision` times :func:`viscoimpact.hereditary_fast.
+solve_hereditary_fast` at several tolerances (best of a few repeats) and
+:func:`viscoimpact.hereditary.solve_hereditary` at its pipeline settings (rtol 1e-8,
+n_steps 100, config ``hereditary``), interleaved in one run so that both see the same machine,
+and compares both with a reference computed another way: the Radau solver at rtol 1e-11 on the
+same series.  Times are CPU seconds of the process per impact (one thread: the fast solver is
+serial numba, Radau is scipy on small matrices), less disturbed by other jobs on a shared
+machine than wall time, which is recorded too.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+
+import numpy as np
+import xarray as xr
+
+from . import __version__
+from .approx7 import br_material, br_prony
+from .hereditary import solve_hereditary
+from .hereditary_fast import solve_hereditary_fast
+from .scales import sphere_mass
+
+#: BR scenes (ball diameter m, speed m/s): the smallest ball at the highest speed (shortest,
+#: most viscous impact), the largest at the lowest, and one in between
+SCENES = ((0.0064, 1.7), (0.0254, 0.3), (0.0508, 0.03))
+#: the Radau solver as the pipeline runs it (config hereditary: rtol, n_steps)
+RADAU_DEFAULT = {"rtol": 1e-8, "n_steps": 100}
+#: the reference: Radau at rtol 1e-11 (within ~1e-10 of rtol 1e-8, tests/test_hereditary.py)
+RADAU_REFERENCE = {"rtol": 1e-11, "n_steps": 200}
+
+
+def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
+                              rtols: Sequence[float] = (1e-4, 1e-6, 1e-8, 1e-10),
+                              scenes: Sequence[tuple[float, float]] = SCENES,
+                              repeats: int = 5, radau_repeats: int = 1,
+                              lam_min: float = 1e-9, lam_max: float = 1e3,
+                              log: Callable[[str], None] | None = None) -> xr.Dataset:
+    """Time per impact and max relative error in K and t_i of the fast solver at each
+    ``rtols`` for the BR series with each ``per_decade`` (modes per decade on [lam_min,
+    lam_max] s, Newtonian mode kept), over the ``scenes`` (diameter m, speed m/s), with the
+    Radau solver at its pipeline settings timed in the same run (``radau_repeats`` times,
+    interleaved with the fast solver's ``repeats``) and both compared with Radau at rtol 1e-11.
+    ``log``: a callable for progress lines.  Returns a dataset over (per_decade, rtol, scene).
+    """
+    if not per_decade or any(int(p) < 1 for p in per_decade):
+        raise ValueError(f"per_decade must be integers >= 1; got {per_decade!r}")
+    if not rtols or any(not (1e-12 <= r <= 1e-2) for r in rtols):
+        raise ValueError(f"rtols must lie in [1e-12, 1e-2]; got {rtols!r}")
+    if not scenes:
+        raise ValueError("scenes must not be empty")
+    if repeats < 1 or radau_repeats < 1:
+        raise ValueError(f"repeats and radau_repeats must be >= 1; got {repeats}, "
+                         f"{radau_repeats}")
+    mat = br_material()
+    nu = mat["nu"]
+    balls = [(float(sphere_mass(d / 2, mat["rho_steel"])), d / 2, float(v)) for d, v in scenes]
+    npd, nr, ns = len(per_decade), len(rtols), len(balls)
+    shape = (npd, nr, ns)
+    fast_K, fast_t, fast_steps = np.empty(shape), np.empty(shape), np.empty(shape)
+    fast_cpu, fast_wall = np.full((npd, nr), np.inf), np.full((npd, nr), np.inf)
+    ref_K, ref_t = np.empty((npd, ns)), np.empty((npd, ns))
+    rad_K, rad_t = np.empty((npd, ns)), np.empty((npd, ns))
+    rad_cpu, rad_wall = np.full(npd, np.inf), np.full(npd, np.inf)
+    n_modes = np.empty(npd, dtype=int)
+    say = log or (lambda _msg: None)
+    for a, pd in enumerate(per_decade):
+        prony = br_prony(mat["C"], mat["T"], mat["q"], lam_min, lam_max, int(pd), dashpot=True)
+        n_modes[a] = prony.G.size
+        for c, (M, R, U0) in enumerate(balls):
+            w = time.perf_counter()
+            ref = solve_hereditary(prony, M, R, U0, nu, **RADAU_REFERENCE)
+            w = time.perf_counter() - w
+            ref_K[a, c], ref_t[a, c] = ref.K, ref.t_i
+            say(f"per_decade {pd}: reference {c + 1}/{ns} in {w:.1f} s")
+        solve_hereditary_fast(prony, *balls[0], nu)  # compile / load the cache
+        for rep in range(max(repeats, radau_repeats)):
+            if rep < repeats:
+                for b, rtol in enumerate(rtols):
+                    c0, w0 = time.process_time(), time.perf_counter()
+                    out = [solve_hereditary_fast(prony, M, R, U0, nu, rtol=rtol)
+                           for M, R, U0 in balls]
+                    fast_cpu[a, b] = min(fast_cpu[a, b], (time.process_time() - c0) / ns)
+                    fast_wall[a, b] = min(fast_wall[a, b], (time.perf_counter() - w0) / ns)
+                    for c, r in enumerate(out):
+                        fast_K[a, b, c], fast_t[a, b, c], fast_steps[a, b, c] = r.K, r.t_i, r.steps
+            if rep < radau_repeats:
+                c0, w0 = time.process_time(), time.perf_counter()
+                out = [solve_hereditary(prony, M, R, U0, nu, **RADAU_DEFAULT) for M, R, U0 in balls]
+                rad_cpu[a] = min(rad_cpu[a], (time.process_time() - c0) / ns)
+                rad_wall[a] = min(rad_wall[a], (time.perf_counter() - w0) / ns)
+                for c, r in enumerate(out):
+                    rad_K[a, c], rad_t[a, c] = r.K, r.t_i
+        say(f"per_decade {pd}: fast {1e3 * fast_cpu[a].min():.2f}-{1e3 * fast_cpu[a].max():.2f}"
+            f" ms, Radau {1e3 * rad_cpu[a]:.0f} ms per impact")
+    err_fk = np.abs(fast_K / ref_K[:, None, :] - 1)
+    err_ft = np.abs(fast_t / ref_t[:, None, :] - 1)
+    err_rk = np.abs(rad_K / ref_K - 1)
+    err_rt = np.abs(rad_t / ref_t - 1)
+    PR, PRS, PS = ("per_decade", "rtol"), ("per_decade", "rtol", "scene"), ("per_decade", "scene")
+    v = {
+        "fast_time": (PR, fast_cpu, "fast solver: CPU time per impact, best of repeats", "s"),
+        "fast_wall_time": (PR, fast_wall, "fast solver: wall time per impact, best of repeats",
+                           "s"),
+        "fast_err_K": (PR, err_fk.max(axis=-1),
+                       "fast solver: max relative error in K over the scenes", "1"),
+        "fast_err_t_i": (PR, err_ft.max(axis=-1),
+                         "fast solver: max relative error in t_i over the scenes", "1"),
+        "fast_steps": (PR, fast_steps.mean(axis=-1),
+                       "fast solver: accepted steps per impact (mean over the scenes)", "1"),
+        "radau_time": (("per_decade",), rad_cpu,
+                       "Radau solver at the pipeline settings: CPU time per impact", "s"),
+        "radau_wall_time": (("per_decade",), rad_wall,
+                            "Radau solver at the pipeline settings: wall time per impact", "s"),
+        "radau_err_K": (("per_decade",), err_rk.max(axis=-1),
+                        "Radau at the pipeline settings: max relative error in K", "1"),
+        "radau_err_t_i": (("per_decade",), err_rt.max(axis=-1),
+                          "Radau at the pipeline settings: max relative error in t_i", "1"),
+        "time_ratio": (PR, fast_cpu / rad_cpu[:, None],
+                       "fast / Radau (pipeline settings) CPU time per impact", "1"),
+        "n_modes": (("per_decade",), n_modes, "modes of the Prony series (Newtonian one included)",
+                    "1"),
+        "K_reference": (PS, ref_K, "K of the reference (Radau, rtol 1e-11)", "1"),
+        "t_i_reference": (PS, ref_t, "t_i of the reference (Radau, rtol 1e-11)", "s"),
+        "fast_scene_err_K": (PRS, err_fk, "fast solver: relative error in K per scene", "1"),
+        "fast_scene_err_t_i": (PRS, err_ft, "fast solver: relative error in t_i per scene", "1"),
+    }
+    d = np.array([s[0] for s in scenes], dtype=float)
+    u = np.array([s[1] for s in scenes], dtype=float)
+    ds = xr.Dataset(
+        {k: (dims, val, {"long_name": ln, "units": un}) for k, (dims, val, ln, un) in v.items()},
+        coords={
+            "per_decade": ("per_decade", np.asarray(per_decade, dtype=int),
+                           {"long_name": "Prony modes per decade of relaxation time",
+                            "units": "1"}),
+            "rtol": ("rtol", np.asarray(rtols, dtype=float),
+                     {"long_name": "local tolerance of the fast solver", "units": "1"}),
+            "scene": ("scene", np.arange(ns), {"long_name": "BR scene index", "units": "1"}),
+            "diameter": ("scene", d, {"long_name": "steel ball diameter", "units": "m"}),
+            "speed": ("scene", u, {"long_name": "impact speed U0", "units": "m/s"}),
+        },
+    )
+    ds.attrs = {
+        "title": "Fast hereditary solver: work against precision, Radau timed alongside",
+        "equations": "full hereditary impact, Eqs. (1)-(6), BR Prony series (approx7.br_prony)",
+        "reference": f"viscoimpact.solve_hereditary (Radau) at {RADAU_REFERENCE}",
+        "radau_settings": f"{RADAU_DEFAULT} (config hereditary)",
+        "timing": (f"CPU seconds of the process per impact, best of {repeats} (fast) and "
+                   f"{radau_repeats} (Radau) interleaved repeats over {ns} scenes; one thread"),
+        "prony": f"lam_min {lam_min:g} s, lam_max {lam_max:g} s, Newtonian mode C T kept",
+        "package_version": __version__,
+    }
+    return ds
+
+
+def main() -> None:
+    """Run the default benchmark and print its table."""
+    ds = hereditary_work_precision(log=print)
+    print(f"{'per_dec':>7} {'modes':>5} {'rtol':>7} {'fast ms':>8} {'err K':>9} {'err t_i':>9} "
+          f"{'steps':>6} {'Radau ms':>9} {'Radau errK':>10} {'fast/Radau':>10}")
+    for pd in ds.per_decade.values:
+        row = ds.sel(per_decade=pd)
+        for rt in ds.rtol.values:
+            r = row.sel(rtol=rt)
+            print(f"{pd:>7d} {int(row.n_modes):>5d} {rt:>7.0e} {1e3 * float(r.fast_time):>8.2f} "
+                  f"{float(r.fast_err_K):>9.1e} {float(r.fast_err_t_i):>9.1e} "
+                  f"{float(r.fast_steps):>6.0f} {1e3 * float(row.radau_time):>9.0f} "
+                  f"{float(row.radau_err_K):>10.1e} {float(r.time_ratio):>10.2e}")
+
+
+if __name__ == "__main__":
+    main()
