@@ -183,3 +183,20 @@ def test_bad_prony():
         solve_hereditary_fast(bad, M, R, U0, NU)
     with pytest.raises(ValueError, match="M"):
         solve_hereditary_fast_batch(OK, [], R, U0, NU)
+
+
+@pytest.mark.slow
+def test_work_precision_dataset():
+    """The benchmark on one series, tolerance and scene (~15 s: a Radau reference): every
+    variable has long_name and units, the fast solver is accurate and faster than Radau."""
+    from viscoimpact.bench_hereditary import hereditary_work_precision
+
+    ds = hereditary_work_precision(per_decade=(1,), rtols=(1e-6,), scenes=((0.0254, 0.3),),
+                                   repeats=2)
+    for name in list(ds.data_vars) + list(ds.coords):
+        assert {"long_name", "units"} <= set(ds[name].attrs), name
+    assert float(ds.fast_err_K.max()) < 1e-6 and float(ds.fast_err_t_i.max()) < 1e-6
+    assert float(ds.radau_err_K.max()) < 1e-6
+    assert 0 < float(ds.time_ratio.max()) < 1
+    with pytest.raises(ValueError, match="rtols"):
+        hereditary_work_precision(rtols=(1.0,))
