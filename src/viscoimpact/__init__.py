@@ -30,7 +30,8 @@ API = {
     "impact": "scales", "DimensionalImpact": "scales", "impact_duration": "scales",
     # beyond the paper: Kelvin-Voigt (DEM codes) and the full hereditary model, Eqs. (1)-(6)
     "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary", "Prony": "hereditary",
-    "prony_from_spectrum": "hereditary",
+    "prony_from_spectrum": "hereditary", "solve_hereditary_fast": "hereditary_fast",
+    "solve_hereditary_fast_batch": "hereditary_fast",
     # your own impact data
     "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
     # the independent high-precision reference of Eqs. (8)-(9)

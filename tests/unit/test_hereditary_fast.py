@@ -11,9 +11,9 @@ import pytest
 from reference_hereditary import richardson
 
 from viscoimpact import solve_impact
-from viscoimpact.approx7 import br_material, br_prony
 from viscoimpact.hereditary import Prony, solve_hereditary
 from viscoimpact.hereditary_fast import solve_hereditary_fast, solve_hereditary_fast_batch
+from viscoimpact.replication.approx7 import br_material, br_prony
 from viscoimpact.scales import HERTZ_TAU_I, scales, sphere_mass
 
 M, R, U0, NU, GINF = 0.0343, 0.0127, 0.3, 0.5, 4.0e5  # a 2.54 cm steel ball on rubber
@@ -189,7 +189,7 @@ def test_bad_prony():
 def test_work_precision_dataset():
     """The benchmark on one series, tolerance and scene (~15 s: a Radau reference): every
     variable has long_name and units, the fast solver is accurate and faster than Radau."""
-    from viscoimpact.bench_hereditary import hereditary_work_precision
+    from viscoimpact.bench.hereditary import hereditary_work_precision
 
     ds = hereditary_work_precision(per_decade=(1,), rtols=(1e-6,), scenes=((0.0254, 0.3),),
                                    repeats=2)

@@ -19,11 +19,11 @@ from collections.abc import Callable, Sequence
 import numpy as np
 import xarray as xr
 
-from . import __version__
-from .approx7 import br_material, br_prony
-from .hereditary import solve_hereditary
-from .hereditary_fast import solve_hereditary_fast
-from .scales import sphere_mass
+from .. import __version__
+from ..hereditary import solve_hereditary
+from ..hereditary_fast import solve_hereditary_fast
+from ..replication.approx7 import br_material, br_prony
+from ..scales import sphere_mass
 
 #: BR scenes (ball diameter m, speed m/s): the smallest ball at the highest speed (shortest,
 #: most viscous impact), the largest at the lowest, and one in between
