@@ -185,7 +185,7 @@ def test_data_file_change_reruns(pipeline):
      ("replication/captions", ["fig1_plot", "fig2_plot", "fig3_plot", "fig4_plot", "approx7_plot"],
       ["fig1_compute", "fig2_compute", "fig3_compute", "fig4_compute", "approx7_compute"]),
      ("model", ["fig2_compute", "fig2_plot"], []),
-     ("universal", ["fig2_compute", "fig3_compute", "fig4_compute"], ["fig2_plot", "fig1_plot"]),
+     ("universal", ["fig2_compute", "fig3_compute", "fig4_compute"], ["fig1_compute", "fig1_plot"]),
      ("replication/fig2", ["fig2_compute", "fig2_plot"], ["fig3_compute", "fig1_compute"])],
 )
 def test_source_change_reruns(pipeline, module, expected, not_expected):
