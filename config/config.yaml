@@ -161,3 +161,11 @@ bench:
       radau: [1.0e-3, 1.0e-6, 1.0e-9, 1.0e-12]
       lsoda: [1.0e-3, 1.0e-6, 1.0e-9, 1.0e-12]
       taylor: [1.0e-4, 1.0e-8, 1.0e-12, 1.0e-15]
+  hereditary:
+    # the fast hereditary solver on the BR Prony series (config hereditary, Newtonian mode
+    # kept) with these modes per decade, at these rtols (fastest of `repeats`), beside Radau at
+    # the pipeline settings (rtol 1e-8, `radau_repeats` timings), against Radau at rtol 1e-11
+    per_decade: [1, 3, 5]
+    rtols: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10]
+    repeats: 5
+    radau_repeats: 1

@@ -20,6 +20,8 @@ BAD = {
         {"bench": {"stability": {"settings": {"taylor": [1.0e-2]}}}},
         "bench.stability.settings.taylor.0"),
     "unknown key": ({"bench": {"work_precision": {"points": 3}}}, "'points' was unexpected"),
+    "hereditary rtol out of range": ({"bench": {"hereditary": {"rtols": [0.1]}}},
+                                     "bench.hereditary.rtols.0"),
 }
 
 
@@ -42,7 +44,7 @@ def test_bench_is_planned_only_on_request(tmp_path):
     assert proc.returncode == 0, out
     for rule in ("bench_reference", "bench_work_precision", "bench_stability_method",
                  "bench_stability", "bench_plot_work_precision", "bench_plot_stability",
-                 "bench_summary"):
+                 "bench_summary", "bench_hereditary", "bench_plot_hereditary"):
         assert f"rule {rule}:" in out, rule
     proc = run_snakemake(REPO / "Snakefile", work, "-n")
     out = proc.stdout + proc.stderr

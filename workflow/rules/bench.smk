@@ -13,6 +13,7 @@ WORK_PRECISION_KEYS = ("limits", "seed", "tolerance_factor", "speed", "work_prec
                        "work_precision.repeats", "work_precision.repeat_below",
                        "work_precision.vector_n")
 STABILITY_KEYS = ("limits", "tolerance_factor", "stability.settings")
+HEREDITARY_KEYS = ("hereditary",)
 # all cores: no other job runs beside the timing (1 on a cluster executor)
 BENCH_TIMING_THREADS = all_cores()
 
@@ -120,13 +121,53 @@ rule bench_plot_stability:
         "../scripts/bench_plot.py"
 
 
+rule bench_hereditary:
+    """Work-precision of the fast hereditary solver (BR Prony series over modes per decade and
+    rtol), Radau at the pipeline settings timed in the same process, both against Radau at
+    rtol 1e-11."""
+    input:
+        src=pkg_deps("bench.hereditary", "io"),
+    output:
+        "results/bench/hereditary.nc",
+    params:
+        bench=config_keys("bench", HEREDITARY_KEYS),
+    # all cores: no other job runs beside the timing
+    threads: BENCH_TIMING_THREADS
+    log:
+        "logs/bench_hereditary.log",
+    script:
+        "../scripts/bench_hereditary.py"
+
+
+rule bench_plot_hereditary:
+    """Hereditary work-precision chart: error in K and t_i against CPU time per impact."""
+    input:
+        nc=rules.bench_hereditary.output[0],
+        src=pkg_deps("plots.bench", "io"),
+    output:
+        png=report("results/bench/hereditary.png", caption="../report/bench_hereditary.rst",
+                   category="Benchmark"),
+        pdf="results/bench/hereditary.pdf",
+    params:
+        kind="hereditary",
+        stem=lambda wildcards, output: output.png.removesuffix(".png"),
+    log:
+        "logs/bench_plot_hereditary.log",
+    script:
+        "../scripts/bench_plot.py"
+
+
+REPORT_IF_PRESENT.append("results/bench/hereditary.png")
+
+
 rule bench_summary:
     """Speed ratios at equal accuracy, the timings, the work-precision table and where each
-    method fails, as text."""
+    method fails, and the hereditary solver's lines, as text."""
     input:
         wp=rules.bench_work_precision.output[0],
         stab=rules.bench_stability.output[0],
-        src=pkg_deps("bench.summary", "io"),
+        her=rules.bench_hereditary.output[0],
+        src=pkg_deps("bench.summary", "bench.hereditary", "io"),
     output:
         "results/bench/summary.txt",
     params:
@@ -146,3 +187,5 @@ rule bench:
         rules.bench_plot_work_precision.output,
         rules.bench_plot_stability.output,
         rules.bench_summary.output,
+        rules.bench_hereditary.output,
+        rules.bench_plot_hereditary.output,

@@ -4,7 +4,8 @@ description: >
   the methods in viscoimpact.bench.  Not part of `make results`.
 type: object
 additionalProperties: false
-required: [reference_dps, seed, tolerance_factor, limits, work_precision, speed, stability]
+required: [reference_dps, seed, tolerance_factor, limits, work_precision, speed, stability,
+           hereditary]
 $defs:
   s_bound:
     type: number
@@ -162,3 +163,35 @@ properties:
           enum: [rk2, rk2_nan, rk45, rk45_nan, dop853, dop853_nan, radau, radau_nan, lsoda,
                  lsoda_nan, taylor, interpolant, eq11, eq12]
       settings: {$ref: "#/$defs/settings"}
+  hereditary:
+    description: >
+      Work-precision of the fast hereditary solver (viscoimpact.bench.hereditary) on the BR
+      Prony series, Radau at the pipeline settings timed alongside.
+    type: object
+    additionalProperties: false
+    required: [per_decade, rtols, repeats, radau_repeats]
+    properties:
+      per_decade:
+        description: Prony modes per decade of relaxation time of each series (each costs
+          3 Radau references at rtol 1e-11, 1-5 s each).
+        type: array
+        minItems: 1
+        maxItems: 10
+        uniqueItems: true
+        items: {type: integer, minimum: 1, maximum: 10}
+      rtols:
+        description: Local tolerances of solve_hereditary_fast (it accepts [1e-12, 1e-2]).
+        type: array
+        minItems: 1
+        maxItems: 12
+        items: {type: number, minimum: 1.0e-12, maximum: 1.0e-2}
+      repeats:
+        description: Timing passes of the fast solver (the fastest counts).
+        type: integer
+        minimum: 1
+        maximum: 100
+      radau_repeats:
+        description: Timing passes of the Radau solver (0.5-2 s an impact each).
+        type: integer
+        minimum: 1
+        maximum: 20

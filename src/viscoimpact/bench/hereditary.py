@@ -157,19 +157,55 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
     return ds
 
 
-def main() -> None:
-    """Run the default benchmark and print its table."""
-    ds = hereditary_work_precision(log=print)
-    print(f"{'per_dec':>7} {'modes':>5} {'rtol':>7} {'fast ms':>8} {'err K':>9} {'err t_i':>9} "
-          f"{'steps':>6} {'Radau ms':>9} {'Radau errK':>10} {'fast/Radau':>10}")
+def hereditary_table(ds: xr.Dataset) -> str:
+    """The work-precision dataset of :func:`hereditary_work_precision` as a text table: per
+    series (modes per decade) and rtol, the fast solver's CPU ms per impact, its max errors in
+    K and t_i, steps, Radau's ms and error at the pipeline settings, and the time ratio."""
+    lines = [f"{'per_dec':>7} {'modes':>5} {'rtol':>7} {'fast ms':>8} {'err K':>9} "
+             f"{'err t_i':>9} {'steps':>6} {'Radau ms':>9} {'Radau errK':>10} "
+             f"{'fast/Radau':>10}"]
     for pd in ds.per_decade.values:
         row = ds.sel(per_decade=pd)
         for rt in ds.rtol.values:
             r = row.sel(rtol=rt)
-            print(f"{pd:>7d} {int(row.n_modes):>5d} {rt:>7.0e} {1e3 * float(r.fast_time):>8.2f} "
-                  f"{float(r.fast_err_K):>9.1e} {float(r.fast_err_t_i):>9.1e} "
-                  f"{float(r.fast_steps):>6.0f} {1e3 * float(row.radau_time):>9.0f} "
-                  f"{float(row.radau_err_K):>10.1e} {float(r.time_ratio):>10.2e}")
+            lines.append(
+                f"{pd:>7d} {int(row.n_modes):>5d} {rt:>7.0e} {1e3 * float(r.fast_time):>8.2f} "
+                f"{float(r.fast_err_K):>9.1e} {float(r.fast_err_t_i):>9.1e} "
+                f"{float(r.fast_steps):>6.0f} {1e3 * float(row.radau_time):>9.0f} "
+                f"{float(row.radau_err_K):>10.1e} {float(r.time_ratio):>10.2e}")
+    return "\n".join(lines)
+
+
+def hereditary_summary(ds: xr.Dataset, target_error: float = 1e-6,
+                       target_seconds: float = 5e-3) -> str:
+    """Summary lines of the hereditary benchmark for ``summary.txt``: for each series, the
+    fastest rtol whose max error in K and t_i is <= ``target_error``, its time against
+    ``target_seconds`` and its speed-up over Radau at the pipeline settings; then the table."""
+    lines = ["Full hereditary model, Eqs. (1)-(6), BR Prony series "
+             f"(solve_hereditary_fast; errors against {ds.attrs.get('reference', 'Radau')}):"]
+    for pd in ds.per_decade.values:
+        row = ds.sel(per_decade=pd)
+        err = np.maximum(row.fast_err_K.values, row.fast_err_t_i.values)
+        ok = np.flatnonzero(err <= target_error)
+        head = f"  {int(row.n_modes)} modes ({int(pd)} per decade): "
+        if ok.size == 0:
+            lines.append(head + f"no rtol reaches {target_error:.0e}")
+            continue
+        j = ok[np.argmin(row.fast_time.values[ok])]
+        t = float(row.fast_time.values[j])
+        lines.append(
+            head + f"{1e3 * t:.2f} ms per impact at rtol {float(ds.rtol.values[j]):.0e} "
+            f"(max error {err[j]:.1e}) [target <= {1e3 * target_seconds:g} ms at "
+            f"<= {target_error:.0e}]; Radau (pipeline settings) "
+            f"{1e3 * float(row.radau_time):.0f} ms, {float(row.radau_time) / t:.0f}x slower")
+    lines += ["", hereditary_table(ds)]
+    return "\n".join(lines)
+
+
+def main() -> None:
+    """Run the default benchmark and print its table."""
+    ds = hereditary_work_precision(log=print)
+    print(hereditary_summary(ds))
 
 
 if __name__ == "__main__":

@@ -123,3 +123,45 @@ def plot_stability(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
             return save_figure(fig, stem)
         finally:
             plt.close(fig)
+
+
+def plot_hereditary_work_precision(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
+    """Work-precision of the fast hereditary solver (dataset of
+    :func:`viscoimpact.bench.hereditary.hereditary_work_precision`): max relative error in K and
+    t_i over the BR scenes against CPU time per impact, one line per Prony series (modes per
+    decade) through the tolerances, and Radau at the pipeline settings on the same series (open
+    markers).  Writes ``stem.png`` and ``stem.pdf``."""
+    panels = (("K", "restitution coefficient $K$"), ("t_i", "impact duration $t_i$"))
+    pds = ds["per_decade"].values
+    colors = plt.cm.viridis(np.linspace(0.0, 0.85, len(pds)))
+    with matplotlib.rc_context(STYLE):
+        fig, axes = plt.subplots(1, 2, figsize=(8.0, 3.6), layout="constrained", sharex=True,
+                                 sharey=True)
+        try:
+            for ax, (q, title) in zip(axes, panels, strict=True):
+                for i, pd in enumerate(pds):
+                    row = ds.sel({"per_decade": pd})
+                    n = int(row["n_modes"])
+                    t = row["fast_time"].values
+                    e = np.maximum(row[f"fast_err_{q}"].values, ERROR_FLOOR)
+                    ax.plot(t, e, color=colors[i], marker="o", ms=4, lw=1.2,
+                            label=f"fast, {n} modes ({int(pd)}/decade)")
+                    for tt, ee, rt in zip(t, e, ds["rtol"].values, strict=True):
+                        if i > 0:  # the rtols of the first series label them all
+                            break
+                        ax.annotate(f"{rt:.0e}", (tt, ee), fontsize=5, xytext=(3, 2),
+                                    textcoords="offset points", color=colors[i])
+                    ax.plot(float(row["radau_time"]),
+                            max(float(row[f"radau_err_{q}"]), ERROR_FLOOR), ls="none",
+                            marker="^", ms=6, mfc="none", mec=colors[i],
+                            label=f"Radau rtol 1e-8, {n} modes")
+                ax.set_xscale("log")
+                ax.set_yscale("log")
+                ax.set_xlabel("CPU time per impact (s)")
+                ax.set_ylabel("max relative error over the scenes")
+                ax.set_title(title, loc="left")
+            handles, labels = axes[0].get_legend_handles_labels()
+            fig.legend(handles, labels, loc="outside lower center", ncol=4, fontsize=7)
+            return save_figure(fig, stem)
+        finally:
+            plt.close(fig)

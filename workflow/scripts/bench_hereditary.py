@@ -1,0 +1,18 @@
+"""Snakemake adapter for rule bench_hereditary: work-precision of the fast hereditary solver on
+the BR Prony series, Radau at the pipeline settings timed in the same process."""
+
+from viscoimpact.bench.hereditary import hereditary_summary, hereditary_work_precision
+from viscoimpact.io import read_netcdf, script_log, write_netcdf
+
+smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
+
+with script_log(smk.log[0]) as log:
+    cfg = dict(smk.params.bench)
+    h = cfg["hereditary"]
+    ds = hereditary_work_precision(
+        per_decade=h["per_decade"], rtols=h["rtols"], repeats=h["repeats"],
+        radau_repeats=h["radau_repeats"], log=log.info,
+    )
+    write_netcdf(ds, smk.output[0], config={"bench": cfg})
+    log.info("%s", hereditary_summary(read_netcdf(smk.output[0])))
+    log.info("wrote %s", smk.output[0])
