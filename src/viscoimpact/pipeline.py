@@ -315,7 +315,7 @@ def check_config(cfg: Mapping, basedir: str | Path) -> None:
     her = cfg["hereditary"]
     check_grid(cfg, "hereditary", "lam_min", "lam_max", "n_speeds")
     check_grid(cfg, "hereditary", "one_mode_lam_min", "one_mode_lam_max", "one_mode_n_lam")
-    for key in ("per_decade", "n_steps"):
+    for key in ("per_decade",):
         if not isinstance(her[key], int):
             raise ConfigError(f"invalid config: hereditary.{key} must be an integer; got "
                               f"{her[key]!r}")

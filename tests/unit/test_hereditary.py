@@ -134,9 +134,18 @@ def test_replication_rows():
     datasets, verdicts following the tolerance; and the BR finding itself (full K above (7))."""
     from viscoimpact.replication.approx7 import approx7_rows, br_dataset, one_mode_dataset
 
-    br = br_dataset([0.0254], [0.03, 1.7], rtol=1e-7, n_steps=50)
-    alt = br_dataset([0.0254], [0.03, 1.7], rtol=1e-7, n_steps=50, dashpot=False)
-    one = one_mode_dataset([1e-2, 1.0], [1.0], rtol=1e-7, n_steps=50)
+    br = br_dataset([0.0254], [0.03, 1.7], rtol=1e-7)
+    alt = br_dataset([0.0254], [0.03, 1.7], rtol=1e-7, dashpot=False)
+    one = one_mode_dataset([1e-2, 1.0], [1.0], rtol=1e-7)
+    # the datasets' full model (the fast solver) against Radau, the independent reference
+    mat = br_material()
+    prony = br_prony(mat["C"], mat["T"], mat["q"], 1e-9, 1e3, 3, dashpot=True)
+    Mb, Rb = float(sphere_mass(0.0127, mat["rho_steel"])), 0.0127
+    for j, v in enumerate((0.03, 1.7)):
+        ref = solve_hereditary(prony, Mb, Rb, v, mat["nu"], rtol=1e-10, n_steps=200)
+        assert abs(float(br["K_full"][0, j]) / ref.K - 1) < 1e-7
+        assert abs(float(br["t_full"][0, j]) / ref.t_i - 1) < 1e-7
+    assert "solve_hereditary_fast" in br.attrs["solver"]
     rows = approx7_rows(br, one, tol=0.1, br_alt=alt)
     assert list(rows.columns) == ["id", "quantity", "paper_value", "reproduced_value", "unit",
                                   "rel_diff", "verdict", "note"]
@@ -166,7 +175,7 @@ def test_scattered_grid_gathers_to_the_whole():
     attributes) to one call over the whole grid; parts that disagree are refused."""
     from viscoimpact.replication.approx7 import br_dataset, gather, one_mode_dataset
 
-    kw = {"rtol": 1e-6, "n_steps": 20}
+    kw = {"rtol": 1e-6}
     whole = br_dataset([0.0064, 0.0254], [0.3], per_decade=1, **kw)
     parts = [br_dataset([d], [0.3], per_decade=1, **kw) for d in (0.0064, 0.0254)]
     xr.testing.assert_identical(gather(parts, "diameter"), whole)

@@ -123,7 +123,7 @@ rule bench_plot_stability:
 
 rule bench_hereditary:
     """Work-precision of the fast hereditary solver (BR Prony series over modes per decade and
-    rtol), Radau at the pipeline settings timed in the same process, both against Radau at
+    rtol), Radau at rtol 1e-8 timed in the same process, both against Radau at
     rtol 1e-11."""
     input:
         src=pkg_deps("bench.hereditary", "io"),

@@ -51,13 +51,13 @@ ALL.extend([*rules.models_compute.output, *rules.models_plot.output])
 # The BR balls are solved with both readings of Eq. (10)'s viscosity at t -> 0 (the Newtonian
 # part C T kept or dropped): hereditary.dashpot picks the one of the figure, the other one
 # tells whether the verdict on approximation (7) depends on that choice.
-BR_KEYS = ("diameters", "n_speeds", "lam_min", "lam_max", "per_decade", "rtol", "n_steps")
+BR_KEYS = ("diameters", "n_speeds", "lam_min", "lam_max", "per_decade", "rtol")
 NEWTONIAN = {True: "kept", False: "dropped"}
 BR_MATERIALS_KEYS = ("poisson_ratio_rubber", "density_steel")
 # the gather: the verdicts' tolerance, and which reading of the Newtonian part is the figure's
 GATHER_KEYS = ("tolerance", "dashpot")
 ONE_MODE_KEYS = ("one_mode_g1", "one_mode_lam_min", "one_mode_lam_max", "one_mode_n_lam",
-                 "rtol", "n_steps")
+                 "rtol")
 
 
 N_DIAMETERS, N_G1 = approx7_sizes(config)

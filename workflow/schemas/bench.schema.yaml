@@ -166,7 +166,7 @@ properties:
   hereditary:
     description: >
       Work-precision of the fast hereditary solver (viscoimpact.bench.hereditary) on the BR
-      Prony series, Radau at the pipeline settings timed alongside.
+      Prony series, Radau at rtol 1e-8 timed alongside.
     type: object
     additionalProperties: false
     required: [per_decade, rtols, repeats, radau_repeats]

@@ -5,7 +5,7 @@ description: >
   from data/materials.yaml) and for a one-mode solid.
 type: object
 additionalProperties: false
-required: [diameters, n_speeds, lam_min, lam_max, per_decade, dashpot, rtol, n_steps, tolerance,
+required: [diameters, n_speeds, lam_min, lam_max, per_decade, dashpot, rtol, tolerance,
            one_mode_g1, one_mode_lam_min, one_mode_lam_max, one_mode_n_lam]
 properties:
   diameters:
@@ -43,15 +43,12 @@ properties:
       this material gives the paper's G_i and eta_i exactly.
     type: boolean
   rtol:
-    description: Relative tolerance of the Radau integration of both stages.
+    description: >
+      Local tolerance of the fast hereditary solver (viscoimpact.solve_hereditary_fast, which
+      accepts [1e-12, 1e-2]) on the dimensionless u, y of both stages.
     type: number
-    minimum: 1.0e-13
+    minimum: 1.0e-12
     exclusiveMaximum: 1.0e-3
-  n_steps:
-    description: The loading steps are at most 1/n_steps of the Hertz loading time (sigma).
-    type: integer
-    minimum: 10
-    maximum: 10000
   tolerance:
     description: Relative difference within which (7) counts as agreeing (table verdicts).
     type: number

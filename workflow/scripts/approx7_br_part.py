@@ -1,5 +1,6 @@
 """Snakemake adapter for rule approx7_br_part: one BR ball, full hereditary model vs
-approximation (7).  The science is in viscoimpact.approx7 and viscoimpact.hereditary."""
+approximation (7).  The science is in viscoimpact.replication.approx7 and
+viscoimpact.hereditary_fast."""
 
 from viscoimpact.io import script_log, write_netcdf
 from viscoimpact.materials import load_materials
@@ -17,8 +18,7 @@ with script_log(smk.log[0]) as log:
              i + 1, diameters.size, diameters[i], speeds.size, smk.wildcards.newtonian, cfg)
     br = br_dataset(diameters[i:i + 1], speeds, lam_min=float(cfg["lam_min"]),
                     lam_max=float(cfg["lam_max"]), per_decade=int(cfg["per_decade"]),
-                    rtol=float(cfg["rtol"]), n_steps=int(cfg["n_steps"]),
-                    dashpot=dashpot, materials=materials,
+                    rtol=float(cfg["rtol"]), dashpot=dashpot, materials=materials,
                     nu=float(smk.params.materials["poisson_ratio_rubber"]),
                     rho_steel=float(smk.params.materials["density_steel"]), log=log)
     log.info("K_full/K_7 - 1 from %.3g to %.3g", float(br["dK"].min()), float(br["dK"].max()))

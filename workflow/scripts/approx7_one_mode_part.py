@@ -12,7 +12,6 @@ with script_log(smk.log[0]) as log:
     g1, lam = one_mode_grid(cfg)
     log.info("one-mode solid %d of %d: G_1/G_inf = %g, %d lambda; settings %s", j + 1, g1.size,
              g1[j], lam.size, cfg)
-    one = one_mode_dataset(lam, g1[j:j + 1], rtol=float(cfg["rtol"]), n_steps=int(cfg["n_steps"]),
-                           log=log)
+    one = one_mode_dataset(lam, g1[j:j + 1], rtol=float(cfg["rtol"]), log=log)
     write_netcdf(one, smk.output[0], config={"hereditary": cfg})
     log.info("wrote %s", smk.output[0])

@@ -1,5 +1,5 @@
 """Snakemake adapter for rule bench_hereditary: work-precision of the fast hereditary solver on
-the BR Prony series, Radau at the pipeline settings timed in the same process."""
+the BR Prony series, Radau at rtol 1e-8 timed in the same process."""
 
 from viscoimpact.bench.hereditary import hereditary_summary, hereditary_work_precision
 from viscoimpact.io import read_netcdf, script_log, write_netcdf

@@ -3,8 +3,8 @@
 For the butyl-rubber Prony series of :mod:`viscoimpact.approx7` built with several modes per
 decade, :func:`hereditary_work_precision` times :func:`viscoimpact.hereditary_fast.
 solve_hereditary_fast` at several tolerances (best of a few repeats) and
-:func:`viscoimpact.hereditary.solve_hereditary` at its pipeline settings (rtol 1e-8,
-n_steps 100, config ``hereditary``), interleaved in one run so that both see the same machine,
+:func:`viscoimpact.hereditary.solve_hereditary` at the settings the pipeline used before the
+fast solver (rtol 1e-8, n_steps 100), interleaved in one run so that both see the same machine,
 and compares both with a reference computed another way: the Radau solver at rtol 1e-11 on the
 same series.  Times are CPU seconds of the process per impact (one thread: the fast solver is
 serial numba, Radau is scipy on small matrices), less disturbed by other jobs on a shared
@@ -28,7 +28,7 @@ from ..scales import sphere_mass
 #: BR scenes (ball diameter m, speed m/s): the smallest ball at the highest speed (shortest,
 #: most viscous impact), the largest at the lowest, and one in between
 SCENES = ((0.0064, 1.7), (0.0254, 0.3), (0.0508, 0.03))
-#: the Radau solver as the pipeline runs it (config hereditary: rtol, n_steps)
+#: the Radau solver as the pipeline ran it before the fast solver (rtol 1e-8, n_steps 100)
 RADAU_DEFAULT = {"rtol": 1e-8, "n_steps": 100}
 #: the reference: Radau at rtol 1e-11 (within ~1e-10 of rtol 1e-8, tests/test_hereditary.py)
 RADAU_REFERENCE = {"rtol": 1e-11, "n_steps": 200}
@@ -43,7 +43,7 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
     """Time per impact and max relative error in K and t_i of the fast solver at each
     ``rtols`` for the BR series with each ``per_decade`` (modes per decade on [lam_min,
     lam_max] s, Newtonian mode kept), over the ``scenes`` (diameter m, speed m/s), with the
-    Radau solver at its pipeline settings timed in the same run (``radau_repeats`` times,
+    Radau solver at rtol 1e-8 (RADAU_DEFAULT) timed in the same run (``radau_repeats`` times,
     interleaved with the fast solver's ``repeats``) and both compared with Radau at rtol 1e-11.
     ``log``: a callable for progress lines.  Returns a dataset over (per_decade, rtol, scene).
     """
@@ -113,15 +113,15 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
         "fast_steps": (PR, fast_steps.mean(axis=-1),
                        "fast solver: accepted steps per impact (mean over the scenes)", "1"),
         "radau_time": (("per_decade",), rad_cpu,
-                       "Radau solver at the pipeline settings: CPU time per impact", "s"),
+                       "Radau solver at rtol 1e-8: CPU time per impact", "s"),
         "radau_wall_time": (("per_decade",), rad_wall,
-                            "Radau solver at the pipeline settings: wall time per impact", "s"),
+                            "Radau solver at rtol 1e-8: wall time per impact", "s"),
         "radau_err_K": (("per_decade",), err_rk.max(axis=-1),
-                        "Radau at the pipeline settings: max relative error in K", "1"),
+                        "Radau at rtol 1e-8: max relative error in K", "1"),
         "radau_err_t_i": (("per_decade",), err_rt.max(axis=-1),
-                          "Radau at the pipeline settings: max relative error in t_i", "1"),
+                          "Radau at rtol 1e-8: max relative error in t_i", "1"),
         "time_ratio": (PR, fast_cpu / rad_cpu[:, None],
-                       "fast / Radau (pipeline settings) CPU time per impact", "1"),
+                       "fast / Radau (rtol 1e-8) CPU time per impact", "1"),
         "n_modes": (("per_decade",), n_modes, "modes of the Prony series (Newtonian one included)",
                     "1"),
         "K_reference": (PS, ref_K, "K of the reference (Radau, rtol 1e-11)", "1"),
@@ -148,7 +148,7 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
         "title": "Fast hereditary solver: work against precision, Radau timed alongside",
         "equations": "full hereditary impact, Eqs. (1)-(6), BR Prony series (approx7.br_prony)",
         "reference": f"viscoimpact.solve_hereditary (Radau) at {RADAU_REFERENCE}",
-        "radau_settings": f"{RADAU_DEFAULT} (config hereditary)",
+        "radau_settings": f"{RADAU_DEFAULT} (the pipeline's before the fast solver)",
         "timing": (f"CPU seconds of the process per impact, best of {repeats} (fast) and "
                    f"{radau_repeats} (Radau) interleaved repeats over {ns} scenes; one thread"),
         "prony": f"lam_min {lam_min:g} s, lam_max {lam_max:g} s, Newtonian mode C T kept",
@@ -160,7 +160,7 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
 def hereditary_table(ds: xr.Dataset) -> str:
     """The work-precision dataset of :func:`hereditary_work_precision` as a text table: per
     series (modes per decade) and rtol, the fast solver's CPU ms per impact, its max errors in
-    K and t_i, steps, Radau's ms and error at the pipeline settings, and the time ratio."""
+    K and t_i, steps, Radau's ms and error at rtol 1e-8, and the time ratio."""
     lines = [f"{'per_dec':>7} {'modes':>5} {'rtol':>7} {'fast ms':>8} {'err K':>9} "
              f"{'err t_i':>9} {'steps':>6} {'Radau ms':>9} {'Radau errK':>10} "
              f"{'fast/Radau':>10}"]
@@ -180,7 +180,7 @@ def hereditary_summary(ds: xr.Dataset, target_error: float = 1e-6,
                        target_seconds: float = 5e-3) -> str:
     """Summary lines of the hereditary benchmark for ``summary.txt``: for each series, the
     fastest rtol whose max error in K and t_i is <= ``target_error``, its time against
-    ``target_seconds`` and its speed-up over Radau at the pipeline settings; then the table."""
+    ``target_seconds`` and its speed-up over Radau at rtol 1e-8; then the table."""
     lines = ["Full hereditary model, Eqs. (1)-(6), BR Prony series "
              f"(solve_hereditary_fast; errors against {ds.attrs.get('reference', 'Radau')}):"]
     for pd in ds.per_decade.values:
@@ -196,7 +196,7 @@ def hereditary_summary(ds: xr.Dataset, target_error: float = 1e-6,
         lines.append(
             head + f"{1e3 * t:.2f} ms per impact at rtol {float(ds.rtol.values[j]):.0e} "
             f"(max error {err[j]:.1e}) [target <= {1e3 * target_seconds:g} ms at "
-            f"<= {target_error:.0e}]; Radau (pipeline settings) "
+            f"<= {target_error:.0e}]; Radau (rtol 1e-8) "
             f"{1e3 * float(row.radau_time):.0f} ms, {float(row.radau_time) / t:.0f}x slower")
     lines += ["", hereditary_table(ds)]
     return "\n".join(lines)

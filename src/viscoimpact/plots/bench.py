@@ -129,7 +129,7 @@ def plot_hereditary_work_precision(ds: xr.Dataset, stem: str | os.PathLike) -> l
     """Work-precision of the fast hereditary solver (dataset of
     :func:`viscoimpact.bench.hereditary.hereditary_work_precision`): max relative error in K and
     t_i over the BR scenes against CPU time per impact, one line per Prony series (modes per
-    decade) through the tolerances, and Radau at the pipeline settings on the same series (open
+    decade) through the tolerances, and Radau at rtol 1e-8 on the same series (open
     markers).  Writes ``stem.png`` and ``stem.pdf``."""
     panels = (("K", "restitution coefficient $K$"), ("t_i", "impact duration $t_i$"))
     pds = ds["per_decade"].values

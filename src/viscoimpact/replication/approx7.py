@@ -28,7 +28,8 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from .. import __version__
-from ..hereditary import Prony, prony_from_spectrum, solve_hereditary
+from ..hereditary import Prony, prony_from_spectrum
+from ..hereditary_fast import solve_hereditary_fast
 from ..io import progress
 from ..materials import load_materials, quantity
 from ..paper import PAPER
@@ -36,10 +37,15 @@ from ..scales import impact as _impact_89
 from ..scales import mass_speed_variable, sphere_mass
 from ..spectrum import effective_viscosity, relaxation_modulus, spectrum
 
+#: The full model is solved by the fast solver (exponential collocation, ~3 ms an impact for
+#: the 37-mode BR series at rtol 1e-8, error ~3e-10 in K and t_i against Radau at rtol 1e-11:
+#: results/bench/hereditary.nc); the Radau solver (viscoimpact.solve_hereditary, 0.5-3 s an
+#: impact) is the independent reference it is tested against (tests/unit/test_hereditary.py).
 HEREDITARY_SOLVER = (
-    "viscoimpact.solve_hereditary: Eqs. (1)-(6) for a Prony series; memory variables per mode, "
-    "Eq. (5) inverted with G (no creep function), dtau = 2 x dsigma, scipy Radau (stiff), "
-    "loading history by cubic splines in atan2(x, sqrt(x_m^2 - x^2))"
+    "viscoimpact.solve_hereditary_fast: Eqs. (1)-(6) for a Prony series; Lobatto IIIA "
+    "collocation (5 nodes) in tau for u, y (stage 1) and u, y, zeta = y_m - x^2 (stage 2, Ting's "
+    "form of Eq. 5), the memories convolved exactly with each exp(-t/lambda_k) (exponential "
+    "collocation, no stiffness), numba"
 )
 
 
@@ -106,12 +112,13 @@ def impact_approx7(G_i, eta_i, M: float, R: float, U0: float, nu: float) -> dict
 
 
 def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
-               per_decade: int = 3, rtol: float = 1e-8, n_steps: int = 100,
-               dashpot: bool = True, materials: dict | None = None, nu: float = 0.5,
+               per_decade: int = 3, rtol: float = 1e-8, dashpot: bool = True,
+               materials: dict | None = None, nu: float = 0.5,
                rho_steel: float = 7.8e3, log=None) -> xr.Dataset:
     """Full hereditary model and approximation (7) for steel balls on BR, over diameter x
-    speed: K, t_i of both, their relative differences, beta of (7).  ``log``: a logger for
-    progress lines (:func:`viscoimpact.io.progress`)."""
+    speed: K, t_i of both, their relative differences, beta of (7).  ``rtol``: local tolerance
+    of :func:`viscoimpact.solve_hereditary_fast` (config hereditary.rtol).  ``log``: a logger
+    for progress lines (:func:`viscoimpact.io.progress`)."""
     mat = br_material(materials, nu=nu, rho_steel=rho_steel)
     C, T, q, nu = mat["C"], mat["T"], mat["q"], mat["nu"]
     prony = br_prony(C, T, q, lam_min, lam_max, per_decade, dashpot)
@@ -131,7 +138,7 @@ def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
         R = d[i] / 2
         M = float(sphere_mass(R, mat["rho_steel"]))
         a7 = impact_approx7(G_i, eta_i, M, R, float(v[j]), nu)
-        h = solve_hereditary(prony, M, R, float(v[j]), nu, rtol=rtol, n_steps=n_steps)
+        h = solve_hereditary_fast(prony, M, R, float(v[j]), nu, rtol=rtol)
         out["K_full"][i, j], out["t_full"][i, j] = h.K, h.t_i
         out["hm_full"][i, j], out["hend_full"][i, j] = h.h_m, h.h_end
         out["constraint"][i, j] = h.constraint
@@ -172,8 +179,9 @@ def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
         "solver": HEREDITARY_SOLVER,
         "solver_rtol": float(rtol),
         "tolerance": (
-            f"Radau rtol {rtol:g}, stage-1 steps <= 1/{n_steps} of the Hertz loading; converged "
-            "to < 1e-9 in K, t_i (tests/unit/test_hereditary.py); Prony discretisation of H: "
+            f"fast solver rtol {rtol:g}: within ~3e-10 (rtol 1e-8) to ~3e-8 (rtol 1e-6) of "
+            "Radau at rtol 1e-11 in K, t_i (results/bench/hereditary.nc, "
+            "tests/unit/test_hereditary.py); Prony discretisation of H: "
             f"{per_decade} modes per decade in [{lam_min:g}, {lam_max:g}] s, tails lumped "
             "(changes K by ~4e-6 against 6 per decade on [1e-11, 1e5])"
         ),
@@ -187,12 +195,12 @@ def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
     return ds
 
 
-def one_mode_dataset(lam_over_t0, g1s, rtol: float = 1e-8, n_steps: int = 100,
-                     log=None) -> xr.Dataset:
+def one_mode_dataset(lam_over_t0, g1s, rtol: float = 1e-8, log=None) -> xr.Dataset:
     """One-mode solid G = G_inf (1 + g1 exp(-t/lambda)): full K, tau_i, and the two limits of
     (7), viscous (G_i = G_inf, eta_i = G_inf g1 lambda) and elastic (G_i = G_inf (1 + g1)),
     with (7)'s choice at the full t_i: viscous where lambda < t_i, elastic otherwise.
-    ``log``: a logger for progress lines."""
+    ``rtol``: of :func:`viscoimpact.solve_hereditary_fast`.  ``log``: a logger for progress
+    lines."""
     from ..model import solve_impact
 
     M, R, U0, nu, g_inf = 0.0343, 0.0127, 0.3, 0.5, 1.0e6  # any: the problem is dimensionless
@@ -205,8 +213,8 @@ def one_mode_dataset(lam_over_t0, g1s, rtol: float = 1e-8, n_steps: int = 100,
     tau = np.empty(shape)
     pairs = [(i, j) for i in range(g1a.size) for j in range(lam_r.size)]
     for i, j in pairs if log is None else progress(pairs, log, desc="one-mode impacts"):
-        h = solve_hereditary(Prony(g_inf, [g1a[i] * g_inf], [lam_r[j] * t0]), M, R, U0, nu,
-                             rtol=rtol, n_steps=n_steps)
+        h = solve_hereditary_fast(Prony(g_inf, [g1a[i] * g_inf], [lam_r[j] * t0]), M, R, U0,
+                                  nu, rtol=rtol)
         K[i, j], tau[i, j] = h.K, h.tau_i
     visc = solve_impact(1.0, g1a[:, None] * lam_r[None, :])
     elas = solve_impact(1.0 + g1a[:, None] + 0 * lam_r[None, :], 0.0)
