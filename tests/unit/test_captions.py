@@ -164,7 +164,10 @@ def _fig4_datasets(t_cross):
         {"X_viscoelastic": ("t", 100.0 * t ** 0.8), "t_hertz_legend_as_shear": ("X", c * X),
          "G_legend": ((), 1.4e6), "nr_eta_over_G": ("nr_case", [4.3e-5, 4.9e-5]),
          "t_experiments": ("end", [1e-3, 2e-2]), "speed_experiments": ("end", [0.03, 1.7]),
-         "K_BR_at_t_experiments": ("end", [0.00904802, 0.07672603])},
+         "K_BR_at_t_experiments": ("end", [0.00904802, 0.07672603]),
+         "K_NR": (("nr_case", "t"), np.linspace(0.031, 0.9949, 60).reshape(2, 30)),
+         "eq11_tolerance": ((), 0.1), "eq11_K_min": ((), 0.71812),
+         "t_eq11_min": ("nr_case", [1.7e-3, 1.94e-3])},
         coords={"t": t, "X": X})
     spectrum = xr.Dataset(
         {"E_minute": ((), 1.4e6), "G_e": ((), 1.4e6 / 3), "C": ((), 0.87 * 1.4e6 / 3),
@@ -186,7 +189,8 @@ def test_fig4_numbers():
                 "nr_eta_over_g": "4.3e-5 to 4.9e-5", "t_exp": "1-20", "k_exp": "0.009-0.077",
                 "t_check": "2-20", "paper_g_ratio": "2.7, 1.6", "paper_eta": "2300, 5700",
                 "g_ratio": "2.71, 1.56", "eta": "2290, 5730", "h_slope": "0.466",
-                "paper_h_slope": "0.47"}
+                "paper_h_slope": "0.47", "nr_k": "0.031-0.99", "eq11_tol": "10",
+                "eq11_k_min": "0.718", "nr_t_eq11": "1.7-1.9"}
     for name, value in expected.items():
         assert _sub(text, name) == value, name
     assert _sub(text, "legend_crossing") == ("would cross the viscoelastic curve near "

@@ -166,3 +166,23 @@ def test_curve_durations_at_the_ends_of_the_experiments(data, fig4):
     # the Hertz line is a straight line through the origin
     ratio = fig4["t_hertz"].values / fig4["X"].values
     np.testing.assert_allclose(ratio, ratio[0], rtol=1e-12)
+
+
+def test_nr_lines_from_the_solver_with_eq11_only_where_valid(fig4):
+    """The NR lines of Fig. 4b are K(beta) at beta = (eta_i/G_i)/t_i, checked against the
+    solver itself; Eq. (11) is drawn exactly where it is within 10 % of the solver (no point of
+    the drawn part further off, every dropped point further off), and its edge K is the
+    paper's 'K >= 0.7' region (0.718 measured)."""
+    lam = fig4["nr_eta_over_G"].values
+    t = fig4["t"].values
+    beta = lam[:, None] / t[None, :]
+    K = k_of_beta_exact(beta.ravel()).reshape(beta.shape)
+    np.testing.assert_allclose(fig4["K_NR"].values, K, rtol=2e-3)
+    k11 = 1 - 11.136 * beta
+    err = np.abs(k11 / K - 1)
+    drawn = np.isfinite(fig4["K_NR_eq11"].values)
+    assert drawn.any() and (~drawn).any()
+    assert np.all(err[drawn] <= 0.1 + 1e-9) and np.all(err[~drawn] > 0.1 - 1e-3)
+    np.testing.assert_allclose(fig4["K_NR_eq11"].values[drawn], k11[drawn], rtol=1e-4)
+    assert float(fig4["eq11_K_min"]) == pytest.approx(0.718, abs=1e-3)
+    np.testing.assert_allclose(fig4["t_eq11_min"].values, lam / float(fig4["eq11_beta_max"]))

@@ -2,6 +2,7 @@
 # rubber (duration against (M^2/(R U0))^(1/5), K against duration).
 
 FIG4_MATERIALS_KEYS = ("poisson_ratio_rubber", "density_steel", "nr_duration_for_H")
+FIG4_FIG2_KEYS = ("validity_tolerance",)
 
 
 rule fig4_compute:
@@ -15,6 +16,8 @@ rule fig4_compute:
     params:
         fig4=config["fig4"],
         materials=config_keys("materials", FIG4_MATERIALS_KEYS),
+        # where Eq. (11) is valid, for the NR lines of Fig. 4b
+        fig2=config_keys("fig2", FIG4_FIG2_KEYS),
     log:
         "logs/fig4_compute.log",
     script:

@@ -19,9 +19,12 @@ with script_log(smk.log[0]) as log:
     log.info("BR G/G_e at %s s: %s; eta_i: %s Pa s; H chord slope %.4f",
              br["t_check"].values, br["G_ratio_at"].values, br["eta_closed_at"].values,
              float(br["H_chord_slope"]))
-    f4 = fig4_dataset(data, nu, float(mcfg["density_steel"]), t, float(cfg["tolerance"]))
+    f4 = fig4_dataset(data, nu, float(mcfg["density_steel"]), t, float(cfg["tolerance"]),
+                      validity_tolerance=float(smk.params.fig2["validity_tolerance"]))
+    log.info("Eq. (11) within %g for beta <= %.6g: NR t_i >= %s s", float(f4["eq11_tolerance"]),
+             float(f4["eq11_beta_max"]), f4["t_eq11_min"].values)
     log.info("BR curve t_i over the experiments' X range: %s s", f4["t_curve_at_X_range"].values)
-    cfg_attr = {"fig4": cfg, "materials": mcfg}
+    cfg_attr = {"fig4": cfg, "materials": mcfg, "fig2": dict(smk.params.fig2)}
     write_netcdf(br, smk.output.spectrum, config=cfg_attr)
     write_netcdf(f4, smk.output.impact, config=cfg_attr)
     log.info("wrote %s and %s", smk.output.spectrum, smk.output.impact)

@@ -17,7 +17,7 @@ from .common import _C, STYLE, _plain_log_ticks, _sci, save_figure
 def plot_fig4(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
     """Fig. 4: (a) t_i against (M^2/(R U0))^{1/5}, Hertz line and the BR viscoelastic curve,
     with the range of the experiments; (b) K against t_i, BR from the universal curve and the
-    NR lines of Eq. (11)."""
+    NR lines from it at beta = (eta_i/G_i)/t_i, with Eq. (11) (dashed) where it is valid."""
     t_ms = 1e3 * ds["t"].values
     X = ds["X"].values
     with matplotlib.rc_context(STYLE):
@@ -61,10 +61,15 @@ def plot_fig4(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
             lam = ds["nr_eta_over_G"].values
             ax_b.fill_between(t_ms, ds["K_NR"][0], ds["K_NR"][-1], color=_C["NR"], alpha=0.3,
                               lw=0)
+            tol11 = float(ds["eq11_tolerance"])
             for i in range(lam.size):
                 ax_b.plot(t_ms, ds["K_NR"][i], color=_C["NR"], lw=1.0,
-                          label=(rf"NR, Eq. (11), $\eta_i/G_i$ = {lam[0] * 1e5:g}-"
+                          label=(rf"NR, $K(\beta)$, $\beta = (\eta_i/G_i)/t_i$, "
+                                 rf"$\eta_i/G_i$ = {lam[0] * 1e5:g}-"
                                  rf"{lam[-1] * 1e5:g}$\times10^{{-5}}$ s" if i == 0 else None))
+                ax_b.plot(t_ms, ds["K_NR_eq11"][i], color="k", lw=0.8, ls="--",
+                          label=(f"NR, Eq. (11), where within {100 * tol11:g} % of $K(\\beta)$"
+                                 if i == 0 else None))
             k12 = PAPER_BOUNDS["large_beta"]
             ax_b.axhline(k12, color="0.4", ls=":", lw=0.9)
             ax_b.text(t_ms[0] * 1.05, 1.05 * k12, f"K = {k12:g}: paper's edge of Eq. (12)",

@@ -269,8 +269,10 @@ def fig4_numbers(impact: xr.Dataset, spectrum: xr.Dataset) -> str:
     """Fragment for the caption of Fig. 4 and of the BR spectrum (results/fig4/fig4_impact.nc,
     br_spectrum.nc): the paper's BR constants (E, T, q, C/G_e of Eq. 10, as carried by the
     datasets), the ranges of the experiments, where the Hertz line with the legend's modulus
-    taken as a shear modulus crosses the viscoelastic curve of Eq. (14), the NR eta_i/G_i of
-    Eq. (11), and the paper's BR numbers beside Eq. (10) with the exponent (1-q)/q."""
+    taken as a shear modulus crosses the viscoelastic curve of Eq. (14), the NR eta_i/G_i, the
+    range of the NR lines (universal curve), where Eq. (11) is valid on them (its tolerance,
+    the K above which and the t_i from which), and the paper's BR numbers beside Eq. (10) with
+    the exponent (1-q)/q."""
     t = impact["t"].values
     Xv = impact["X_viscoelastic"].values
     X = impact["X"].values
@@ -303,6 +305,11 @@ def fig4_numbers(impact: xr.Dataset, spectrum: xr.Dataset) -> str:
         "c_over_ge": number(float(spectrum["C"]) / Ge, 4),
         "speeds": span(*impact["speed_experiments"].values),
         "nr_eta_over_g": f"{number(lam.min(), 3)} to {number(lam.max(), 3)}",
+        "nr_k": span(float(impact["K_NR"].min()), float(impact["K_NR"].max()), 2),
+        "eq11_tol": number(100 * float(impact["eq11_tolerance"]), 3),
+        "eq11_k_min": number(impact["eq11_K_min"], 3),
+        "nr_t_eq11": span(1e3 * float(impact["t_eq11_min"].min()),
+                          1e3 * float(impact["t_eq11_min"].max()), 2),
         "t_exp": span(1e3 * t_exp.min(), 1e3 * t_exp.max()),
         "k_exp": span(k_exp.min(), k_exp.max(), 2),
         "t_check": span(1e3 * tc.min(), 1e3 * tc.max()),

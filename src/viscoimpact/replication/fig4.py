@@ -10,7 +10,9 @@ H ~ eta_i/t_i.
 ``fig4_dataset``: (a) t_i against X = (M^2/(R U0))^{1/5}: the Hertz line for the BR minute
 modulus and the viscoelastic curve of Eq. (14) with G_i(t_i); the X range of the balls and
 speeds of the experiments; (b) K against t_i: BR K(beta(t_i)) from the universal curve (cheapest
-model meeting a tolerance, recorded) and the NR lines of Eq. (11).
+model meeting a tolerance, recorded) and the NR lines: the universal curve at
+beta = (eta_i/G_i)/t_i, with Eq. (11) beside it only where Eq. (11) is valid (within
+fig2.validity_tolerance; the paper draws Eq. (11) down to K ~ 0.03, far outside it).
 
 Which modulus is G_e: the shear "minute" modulus E/(2(1+nu)) of the printed tensile modulus E
 (E/3 for incompressible rubber); see viscoimpact.spectrum.
@@ -42,7 +44,14 @@ from ..spectrum import (
     spectrum_local_log_slope,
     time_of_local_slope,
 )
-from ..universal import MODELS, k_to_tolerance, s_of_beta, tau_i_of_s
+from ..universal import (
+    MODELS,
+    k_of_beta,
+    k_to_tolerance,
+    s_of_beta,
+    tau_i_of_s,
+    validity_edges,
+)
 
 
 def _v(dims, data, long_name: str, units: str, **extra) -> tuple:
@@ -195,8 +204,13 @@ def _t_on_curve(X: float, T: float, q: float, C: float, nu: float) -> float:
 
 
 def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
-                 tol: float, n_x: int = 61) -> xr.Dataset:
-    """Fig. 4: (a) t_i against X = (M^2/(R U0))^{1/5}, (b) K against t_i (module docstring)."""
+                 tol: float, n_x: int = 61, validity_tolerance: float = 0.1) -> xr.Dataset:
+    """Fig. 4: (a) t_i against X = (M^2/(R U0))^{1/5}, (b) K against t_i (module docstring).
+
+    The NR lines of (b) are the universal curve at beta = (eta_i/G_i)/t_i (cheapest model
+    meeting ``tol``), and Eq. (11) beside them only where it is within
+    ``validity_tolerance`` of the solver (beta <= the edge of
+    :func:`viscoimpact.universal.validity_edges`, config fig2.validity_tolerance)."""
     p = br_parameters(data, nu)
     T, q, C, Ge = p["T"], p["q"], p["C"], p["G_e"]
     t = np.asarray(t, float)
@@ -216,8 +230,10 @@ def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
     X_visco = fig4a_viscoelastic(t, T, q, C, nu)
     kt = k_to_tolerance(beta, tol)
     lam = mt.quantity(data, "materials.NR.eta_over_G")
-    K_nr = linear_law_restitution(t[None, :], lam[:, None])
-    K_nr = np.where(K_nr > 0, K_nr, np.nan)
+    beta_nr = lam[:, None] / t[None, :]
+    kt_nr = k_to_tolerance(beta_nr, tol)
+    b11 = float(validity_edges(validity_tolerance)[0])
+    K_nr11 = np.where(beta_nr <= b11, linear_law_restitution(t[None, :], lam[:, None]), np.nan)
     t_exp = mt.quantity(data, f"{st}.duration_range")
     t_ends = np.array([_t_on_curve(float(X_lo.min()), T, q, C, nu),
                        _t_on_curve(float(X_hi.max()), T, q, C, nu)])
@@ -264,8 +280,26 @@ def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
                                                                      dtype=np.int8),
                                             "flag_meanings": " ".join(MODELS)}),
             "bound_BR": _v("t", kt["bound"], "relative error bound of K_BR", "1"),
-            "K_NR": _v(("nr_case", "t"), K_nr, "NR line, Eq. (11): K = 1 - 11.136 "
-                       "(eta_i/G_i)/t_i", "1"),
+            "beta_NR": _v(("nr_case", "t"), beta_nr, "NR beta = (eta_i/G_i)/t_i", "1"),
+            "K_NR": _v(("nr_case", "t"), kt_nr["K"], "NR line: K(beta) from the universal "
+                       "curve at beta = (eta_i/G_i)/t_i", "1"),
+            "model_NR": (("nr_case", "t"), kt_nr["model"],
+                         {"long_name": "model that served K_NR (universal.k_to_tolerance)",
+                          "units": "1", "flag_values": np.arange(len(MODELS), dtype=np.int8),
+                          "flag_meanings": " ".join(MODELS)}),
+            "bound_NR": _v(("nr_case", "t"), kt_nr["bound"], "relative error bound of K_NR",
+                           "1"),
+            "K_NR_eq11": _v(("nr_case", "t"), K_nr11, "NR, Eq. (11): K = 1 - 11.136 "
+                            "(eta_i/G_i)/t_i, only where within eq11_tolerance of the solver "
+                            "(beta <= eq11_beta_max), NaN elsewhere", "1"),
+            "eq11_beta_max": _v((), b11, "largest beta at which Eq. (11) is within "
+                                "eq11_tolerance (universal.validity_edges)", "1"),
+            "eq11_K_min": _v((), float(k_of_beta(b11)), "K of the universal curve at "
+                             "eq11_beta_max: Eq. (11) is valid where K is above it", "1"),
+            "eq11_tolerance": _v((), float(validity_tolerance), "validity tolerance of Eq. (11)"
+                                 " (config fig2.validity_tolerance)", "1"),
+            "t_eq11_min": _v("nr_case", lam / b11, "shortest t_i at which Eq. (11) is valid for"
+                             " the NR line", "s"),
             "nr_eta_over_G": _v("nr_case", lam, "NR eta_i/G_i (printed range)", "s"),
             "t_experiments": _v("end", t_exp, "durations of the experiments (printed)", "s"),
             "speed_experiments": _v("end", np.array([u_lo, u_hi]),
@@ -302,8 +336,8 @@ def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
             "equations": "Eq. (10), Eq. (11) (NR), Eq. (14) (duration), Eqs. (8)-(9) via the "
                          "universal curve",
             "solver": SOLVER,
-            "tolerance": (f"K_BR: relative error <= {tol:g} (cheapest model meeting it: "
-                          "universal.k_to_tolerance; model_BR, bound_BR); tau_i(1, s) and "
+            "tolerance": (f"K_BR, K_NR: relative error <= {tol:g} (cheapest model meeting it: "
+                          "universal.k_to_tolerance; model_*, bound_*); tau_i(1, s) and "
                           "s(beta) from the universal-curve interpolant (rel. err. <= 1e-11)"),
             "poisson_ratio": float(nu),
             "data_note": ("the experimental points of Southern & Thomas (1972) are not "
