@@ -32,6 +32,8 @@ API = {
     "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary", "Prony": "hereditary",
     "prony_from_spectrum": "hereditary", "solve_hereditary_fast": "hereditary_fast",
     "solve_hereditary_fast_batch": "hereditary_fast",
+    # the ladder one level up: (7) + the universal curve, or the full hereditary model
+    "restitution": "ladder", "Restitution": "ladder", "Eq10Law": "ladder",
     # your own impact data
     "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
     # the independent high-precision reference of Eqs. (8)-(9)

@@ -1,0 +1,345 @@
+"""The ladder one level up: approximation (7) or the full hereditary model, per scene.
+
+:func:`restitution` serves K, e, t_i and the energy lost for a rigid ball of mass M and radius R
+at speed U0 on a viscoelastic half-space given as a Prony series (:class:`viscoimpact.Prony`)
+or as the (T, q, C) law of Eq. (10) (:class:`Eq10Law`), from the cheapest level that meets a
+relative tolerance:
+
+1. **approximation (7)** (the paper's): G_i = G(t_i) elastic, eta_i = int_0^{t_i} H dlambda
+   viscous, t_i self-consistent, then K(beta) from the cheapest of Eq. (11), Eq. (12), the
+   universal-curve interpolant or the solver (:func:`viscoimpact.universal.k_to_tolerance`);
+2. **the full hereditary model**, Eqs. (1)-(6) (:func:`viscoimpact.solve_hereditary_fast`).
+
+Which one serves is decided by an **error indicator of (7)**.  (7) splits the spectrum at
+lambda = t_i: modes much faster than the impact act as a dashpot of viscosity G_k lambda_k
+(exact as lambda_k/t_i -> 0, error O(lambda_k/t_i)), modes much slower as a spring of
+modulus G_k (exact as t_i/lambda_k -> 0, error O(t_i/lambda_k)).  Only modes with lambda ~ t_i
+are misrepresented, so the indicator is the weight of the spectrum near t_i relative to the
+modulus that carries the impact.  A fast mode's dashpot carries beta_k = (G_k/G_i) x_k
+(x_k = lambda_k/t_i) with a relative error O(x_k): its error in K is O((G_k/G_i) x_k^2); a slow
+mode's spring carries G_k with a relative error O(1/x_k).  Hence::
+
+    I = sum_k G_k w(lambda_k/t_i) / G_i,   w(x) = x^2 (W_FAST + x)/(1 + x)^4
+
+(~W_FAST x^2 and ~1/x at the ends; W_FAST = 27 makes both ends of the one-mode solid follow the
+same law).
+
+at the (7) values t_i, G_i (cheap: one pass over the modes).  Calibrated against the full model
+(:func:`calibration_set`: one-mode solids with G_1/G_inf = 0.1-10 over lambda/t_i = 1e-3-1e3,
+the Eq. (10) law with q = 0.2-0.8 over t_i/T = 1e-3-1e3, and the BR balls and speeds of the
+paper), the error of (7), ``max(|K_7/K_full - 1|, |t_7/t_full - 1|)``, follows
+``A7 * I^P7``; the bound served is :data:`SAFETY` times that, which covers every calibration
+point (the indicator's own accuracy, stated in :data:`INDICATOR_ACCURACY`).  Where the bound
+exceeds the tolerance the full model serves, with its own error bound :data:`FULL_BOUND`
+(Prony discretisation of an Eq. 10 law at 3 modes per decade plus the solver at rtol 1e-8).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import partial
+
+import numpy as np
+from scipy.optimize import brentq
+
+from .hereditary import Prony, prony_from_spectrum
+from .hereditary_fast import solve_hereditary_fast
+from .scales import impact as _impact_89
+from .spectrum import effective_viscosity, relaxation_modulus, spectrum
+from .universal import MODELS, k_to_tolerance
+
+#: the error of (7), max(|K_7/K_full - 1|, |t_7/t_full - 1|) ~ A7 I^P7: least squares in logs
+#: over the 69 scenes of calibration_set() with 1e-6 < error < 0.3 (calibrate(): A 0.6551,
+#: P 0.9478)
+A7, P7 = 0.6551, 0.9478
+#: the served bound is SAFETY A7 I^P7: the largest ratio min(error, 0.3)/(A7 I^P7) over all 141
+#: calibration scenes (3.061), rounded up
+SAFETY = 3.1
+#: how well the indicator predicts the error of (7) over the calibration set (calibrate())
+INDICATOR_ACCURACY = (
+    "error of (7) / (A7 I^P7) in [0.34, 3.06], median 0.91, over the 69 calibration scenes with "
+    "1e-6 < error < 0.3; the bound SAFETY A7 I^P7 is above every calibration error (capped at "
+    "0.3), by a median factor 3.4 (at most 9.0): at tol 1e-2 it accepts (7) on 27 of the 35 "
+    "scenes where (7) is within 1e-2, at 1e-1 on 46 of 55, and never where (7) is not"
+)
+#: relative error bound of the full model as served: Prony discretisation of an Eq. (10) law
+#: (3 modes per decade on [1e-8, 1e8] t_i, tails lumped: 3.5e-6 in K for BR against 8 per
+#: decade on [1e-10, 1e10]) and the solver (~3e-10 at FULL_RTOL)
+FULL_BOUND = 1e-5
+#: local tolerance of the fast solver when the full model serves (~3e-10 in K and t_i)
+FULL_RTOL = 1e-8
+#: w(x) = x^2 (W_FAST + x)/(1 + x)^4: W_FAST x^2 for fast modes, 1/x for slow ones; W_FAST
+#: from the one-mode limits (error/I -> 27 as lambda/t_i -> 0 with W_FAST = 1, -> 0.9 as
+#: lambda/t_i -> inf): the two ends weighted alike
+W_FAST = 27.0
+#: tolerances the ladder can meet: the full model's bound below, a meaningful bound above
+TOL_RANGE = (1e-4, 0.3)
+#: Prony discretisation of an Eq. (10) law: modes per decade and the span around t_i
+PER_DECADE, SPAN_BELOW, SPAN_ABOVE = 3, 1e-8, 1e8
+
+
+@dataclass(frozen=True)
+class Eq10Law:
+    """The relaxation law of Eq. (10): beta(t) = (T/t)^q, G_i = C (1 + beta)^((1-q)/q),
+    H = (1-q) G_i/(1 + (t/T)^q), eta_i = C T (1 + (t/T)^q)^((1-q)/q); ``T`` (s) > 0,
+    0 < ``q`` < 1, ``C`` (Pa, the equilibrium modulus) > 0.  ``dashpot``: keep the Newtonian
+    part eta_i(0) = C T that Eq. (10) implies (see viscoimpact.replication.approx7)."""
+
+    T: float
+    q: float
+    C: float
+    dashpot: bool = True
+
+    def __post_init__(self):
+        for name in ("T", "C"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v)
+                    and v > 0):
+                raise ValueError(f"Eq10Law: {name} must be finite and > 0; got {v!r}")
+        q = self.q
+        if not (isinstance(q, (int, float, np.floating)) and math.isfinite(q) and 0 < q < 1):
+            raise ValueError(f"Eq10Law: q must lie in (0, 1); got {q!r}")
+
+    def G_i(self, t):
+        """G_i(t) of (7), Pa."""
+        return relaxation_modulus(t, self.T, self.q, self.C)
+
+    def eta_i(self, t):
+        """eta_i(t) of (7), Pa s (without C T when the dashpot is dropped)."""
+        eta = effective_viscosity(t, self.T, self.q, self.C)
+        return eta if self.dashpot else eta - self.C * self.T
+
+    def prony(self, lam_min: float, lam_max: float, per_decade: int = PER_DECADE) -> Prony:
+        """Prony series of C [+ C T delta] + int H exp(-t/lambda) dln lambda on
+        [lam_min, lam_max] s (tails lumped: prony_from_spectrum)."""
+        H = partial(spectrum, T=self.T, q=self.q, C=self.C)
+        return prony_from_spectrum(H, lam_min, lam_max, per_decade, self.C,
+                                   eta_extra=self.C * self.T if self.dashpot else 0.0)
+
+
+@dataclass(frozen=True)
+class Restitution:
+    """One impact as served by :func:`restitution` (SI units).
+
+    ``K`` restitution coefficient (energy ratio), ``e = sqrt(K)``, ``t_i`` impact duration (s),
+    ``energy_lost = (1 - K) M U0^2/2`` (J); ``level``: ``"approx7:<model>"`` (the model of
+    :data:`viscoimpact.universal.MODELS` that served K under (7)) or ``"full"``; ``bound``: the
+    relative error bound of K and t_i served; ``indicator``: I of the module docstring;
+    ``approx7_bound``: the estimated error of (7) for this scene (SAFETY A7 I^P7); ``beta_7``,
+    ``t_7``, ``K_7``: (7)'s beta, t_i and K."""
+
+    K: float
+    e: float
+    t_i: float
+    energy_lost: float
+    level: str
+    bound: float
+    indicator: float
+    approx7_bound: float
+    beta_7: float
+    t_7: float
+    K_7: float
+
+
+def _check_material(material):
+    if isinstance(material, Eq10Law):
+        return material
+    if isinstance(material, Prony):
+        G, lam = np.asarray(material.G, float), np.asarray(material.lam, float)
+        if G.size == 0:
+            raise ValueError("material: the Prony series is empty (no modes); an elastic solid "
+                             "is Hertz's impact (viscoimpact.impact with eta_i = 0)")
+        if not (math.isfinite(material.g_inf) and material.g_inf > 0):
+            raise ValueError(f"material: Prony g_inf must be finite and > 0; got "
+                             f"{material.g_inf!r}")
+        bad = np.flatnonzero(~np.isfinite(G) | (G < 0) | ~np.isfinite(lam) | (lam <= 0))
+        if bad.size:
+            k = int(bad[0])
+            raise ValueError(f"material: Prony mode {k} has G = {G[k]!r} Pa, lam = {lam[k]!r} "
+                             "s; moduli must be finite and >= 0, times finite and > 0")
+        return material
+    raise ValueError(f"material must be a viscoimpact.Prony or a viscoimpact.Eq10Law; got "
+                     f"{material!r}")
+
+
+def _check_scalar(name: str, v, lo: float = 0.0, hi: float = math.inf,
+                  lo_open: bool = True) -> float:
+    ok = isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool)
+    x = float(v) if ok else math.nan
+    if not (ok and math.isfinite(x) and (x > lo if lo_open else x >= lo) and x <= hi):
+        raise ValueError(f"{name} must be a finite number in {'(' if lo_open else '['}{lo:g}, "
+                         f"{hi:g}]; got {v!r}")
+    return x
+
+
+def approx7_moduli(material):
+    """(G_i(t), eta_i(t)) of approximation (7) for ``material`` (callables of t in s): Eq. (10)
+    for an :class:`Eq10Law`, :meth:`Prony.approx7` (modes slower than t elastic, faster
+    viscous) for a Prony series."""
+    if isinstance(material, Eq10Law):
+        return material.G_i, material.eta_i
+
+    def G_i(t):
+        return float(material.approx7(t)[0])
+
+    def eta_i(t):
+        return float(material.approx7(t)[1])
+
+    return G_i, eta_i
+
+
+def impact_approx7(G_i, eta_i, M: float, R: float, U0: float, nu: float,
+                   bracket: tuple[float, float] = (1e-12, 1e6)) -> dict:
+    """Approximation (7): t_i solving t_i = t_i^{(8)-(9)}(G_i(t_i), eta_i(t_i)) (brentq in
+    ln t over ``bracket`` s), and K, beta, s there.  ``G_i``, ``eta_i``: callables of t (SI)."""
+
+    def duration(t):
+        return float(_impact_89(G_i(t), eta_i(t), R, U0, nu, M=M).t_i)
+
+    def res(lt):
+        return np.log(duration(np.exp(lt))) - lt
+
+    lo, hi = np.log(bracket[0]), np.log(bracket[1])
+    lt = brentq(res, lo, hi, xtol=1e-14, rtol=1e-14)
+    t = float(np.exp(lt))
+    r = _impact_89(G_i(t), eta_i(t), R, U0, nu, M=M)
+    return {"t_i": float(r.t_i), "K": float(r.K), "beta": float(r.beta), "s": float(r.s),
+            "G_i": float(G_i(t)), "eta_i": float(eta_i(t))}
+
+
+def _weight(x):
+    return x * x * (W_FAST + x) / (1.0 + x) ** 4
+
+
+def approx7_indicator(prony: Prony, t_i: float, G_i: float) -> float:
+    """I = sum_k G_k w(lambda_k/t_i)/G_i, w(x) = x^2 (W_FAST + x)/(1+x)^4: the weight of the
+    spectrum near
+    the impact time, relative to the modulus G_i of (7) (module docstring)."""
+    return float(np.sum(prony.G * _weight(prony.lam / t_i)) / G_i)
+
+
+def prony_of(material, t_i: float) -> Prony:
+    """The Prony series the full model solves: the series itself, or an Eq. (10) law
+    discretised at PER_DECADE modes per decade on [SPAN_BELOW, SPAN_ABOVE] t_i."""
+    if isinstance(material, Prony):
+        return material
+    return material.prony(SPAN_BELOW * t_i, SPAN_ABOVE * t_i)
+
+
+def approx7_bound(indicator: float) -> float:
+    """The error bound of (7) from its indicator: SAFETY A7 I^P7."""
+    return SAFETY * A7 * float(indicator) ** P7 if indicator > 0 else 0.0
+
+
+def restitution(material, M: float, R: float, U0: float, nu: float,
+                tol: float = 1e-2) -> Restitution:
+    """K, e, t_i and the energy lost from the cheapest level whose error is within ``tol``.
+
+    Parameters
+    ----------
+    material : Prony or Eq10Law
+        Relaxation modulus of the half-space: a Prony series (Pa, s; at least one mode) or the
+        (T, q, C) law of Eq. (10).
+    M, R, U0 : float
+        Mass (kg) and radius (m) of the rigid ball, impact speed (m/s); > 0.
+    nu : float
+        Poisson ratio, in [0, 0.5].
+    tol : float
+        Relative error allowed in K and t_i, in :data:`TOL_RANGE`.
+
+    Returns
+    -------
+    Restitution
+        With the level that served and its bound: (7) if ``approx7_bound(I) + curve bound <=
+        tol`` (K from :func:`~viscoimpact.universal.k_to_tolerance` at beta of (7)), else the
+        full model (bound :data:`FULL_BOUND`).
+    """
+    mat = _check_material(material)
+    M = _check_scalar("M", M)
+    R = _check_scalar("R", R)
+    U0 = _check_scalar("U0", U0)
+    nu = _check_scalar("nu", nu, 0.0, 0.5, lo_open=False)
+    lo, hi = TOL_RANGE
+    if not (isinstance(tol, (int, float, np.floating)) and math.isfinite(tol)
+            and lo <= tol <= hi):
+        raise ValueError(f"tol must lie in [{lo:g}, {hi:g}] (the full model's bound "
+                         f"{FULL_BOUND:g} below); got {tol!r}")
+    a7 = impact_approx7(*approx7_moduli(mat), M, R, U0, nu)
+    prony = prony_of(mat, a7["t_i"])
+    ind = approx7_indicator(prony, a7["t_i"], a7["G_i"])
+    b7 = approx7_bound(ind)
+    energy0 = 0.5 * M * U0 * U0
+    if b7 < tol:
+        kt = k_to_tolerance(np.array([a7["beta"]]), min(tol - b7, 0.1 * tol))
+        K = float(kt["K"][0])
+        model = MODELS[int(kt["model"][0])]
+        # the curve's K within its bound of (7)'s K; t_i is (7)'s self-consistent one
+        return Restitution(K=K, e=math.sqrt(K), t_i=a7["t_i"], energy_lost=(1 - K) * energy0,
+                           level=f"approx7:{model}", bound=b7 + float(kt["bound"][0]),
+                           indicator=ind, approx7_bound=b7, beta_7=a7["beta"], t_7=a7["t_i"],
+                           K_7=a7["K"])
+    h = solve_hereditary_fast(prony, M, R, U0, nu, rtol=FULL_RTOL)
+    return Restitution(K=float(h.K), e=math.sqrt(h.K), t_i=float(h.t_i),
+                       energy_lost=(1 - float(h.K)) * energy0, level="full", bound=FULL_BOUND,
+                       indicator=ind, approx7_bound=b7, beta_7=a7["beta"], t_7=a7["t_i"],
+                       K_7=a7["K"])
+
+
+def calibration_set(log=None) -> dict[str, np.ndarray]:
+    """The scenes the indicator is calibrated on, each solved by (7) and by the full model
+    (rtol 1e-8): one-mode solids G_inf (1 + g1 exp(-t/lambda)), g1 = 0.1, 0.3, 1, 3, 10, a 2.54
+    cm steel ball at 0.3 m/s on G_inf = 4e5 Pa, lambda over ~1e-3-1e3 t_i; Eq. (10) laws with
+    C = 4.06e5 Pa and q = 0.2, 0.4, 0.6, 0.8 over t_i/T ~ 1e-3-1e3 (the same ball); and the BR
+    law of the paper (both dashpot readings) for the balls 0.64-5.08 cm at 0.03-1.7 m/s.
+    Returns arrays: ``family`` (0 one mode, 1 Eq. 10 law, 2 BR), ``indicator``, ``err7``
+    (max(|K_7/K_full - 1|, |t_7/t_full - 1|)), ``err_K``, ``err_t``, ``t_over_lambda``
+    (t_i/lambda, t_i/T for the laws), ``K_full``, ``K_7``."""
+    from .scales import scales, sphere_mass
+
+    rows = []
+    M, R, U0, nu, ginf = 0.0343, 0.0127, 0.3, 0.5, 4.0e5
+    t0 = float(scales(ginf, R, U0, nu, M=M).t0)
+    cases = [(0, Prony(ginf, [g1 * ginf], [lam * t0]), M, R, U0, lam)
+             for g1 in (0.1, 0.3, 1.0, 3.0, 10.0) for lam in np.logspace(-3, 3, 13)]
+    cases += [(1, Eq10Law(T=r * t0, q=q, C=ginf), M, R, U0, r)
+              for q in (0.2, 0.4, 0.6, 0.8) for r in np.logspace(-3, 3, 13)]
+    br = Eq10Law(T=1.517e-3, q=0.362, C=0.87 * 1.4e6 / 3)
+    for dashpot in (True, False):
+        law = Eq10Law(br.T, br.q, br.C, dashpot)
+        for d in (0.0064, 0.0127, 0.0254, 0.0508):
+            for v in (0.03, 0.2, 1.7):
+                cases.append((2, law, float(sphere_mass(d / 2, 7.8e3)), d / 2, v, br.T))
+    for n, (fam, mat, Mb, Rb, Ub, lam) in enumerate(cases):
+        a7 = impact_approx7(*approx7_moduli(mat), Mb, Rb, Ub, nu)
+        prony = prony_of(mat, a7["t_i"])
+        ind = approx7_indicator(prony, a7["t_i"], a7["G_i"])
+        h = solve_hereditary_fast(prony, Mb, Rb, Ub, nu, rtol=FULL_RTOL)
+        eK, et = abs(a7["K"] / h.K - 1), abs(a7["t_i"] / h.t_i - 1)
+        lam_s = lam * t0 if fam < 2 else lam
+        rows.append((fam, ind, max(eK, et), eK, et, h.t_i / lam_s, h.K, a7["K"]))
+        if log is not None and (n + 1) % 40 == 0:
+            log.info("calibration: %d/%d scenes", n + 1, len(cases))
+    a = np.array(rows)
+    names = ("family", "indicator", "err7", "err_K", "err_t", "t_over_lambda", "K_full", "K_7")
+    return {k: a[:, i] for i, k in enumerate(names)}
+
+
+def calibrate(cal: dict[str, np.ndarray], floor: float = 1e-6,
+              cap: float | None = None) -> dict[str, float]:
+    """Fit err7 = A I^P (least squares in logs over the scenes with ``floor`` < err7 < ``cap``:
+    above the full model's own error, below the saturation of large errors) and the safety
+    factor: the largest ratio min(err7, cap)/(A I^P) over all scenes, so that SAFETY A I^P
+    bounds every calibration error below ``cap`` and reaches ``cap`` wherever the error does.
+    Also the spread of err7/(A I^P) (the indicator's accuracy).  ``cap``: TOL_RANGE[1]."""
+    cap = TOL_RANGE[1] if cap is None else float(cap)
+    ind, err = cal["indicator"], cal["err7"]
+    m = (err > floor) & (err < cap) & (ind > 0)
+    P, lnA = np.polyfit(np.log(ind[m]), np.log(err[m]), 1)
+    fit = np.exp(lnA) * ind ** P
+    ok = ind > 0
+    ratio = err[m] / fit[m]
+    return {"A": float(np.exp(lnA)), "P": float(P),
+            "safety": float(np.max(np.minimum(err[ok], cap) / fit[ok])),
+            "ratio_median": float(np.median(ratio)), "ratio_min": float(ratio.min()),
+            "ratio_max": float(ratio.max()), "n": int(m.sum()), "n_all": int(ok.sum())}
