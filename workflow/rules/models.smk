@@ -154,3 +154,41 @@ rule approx7_plot:
 
 
 ALL.extend([*rules.approx7_compute.output, *rules.approx7_plot.output])
+
+
+# Where (7) is adequate at 1 % and 10 %: its error against the full model and the bound of the
+# ladder (viscoimpact.restitution), for BR over ball and speed and over the spectrum's breadth.
+
+rule adequacy7_compute:
+    """The error of (7) and the ladder's bound over the BR balls/speeds and spectrum breadths."""
+    input:
+        materials=data_path(config, "materials", "data_file"),
+        src=pkg_deps("replication.adequacy7", "materials", "io"),
+    output:
+        "results/models/approx7_adequacy.nc",
+    params:
+        materials=config_keys("materials", BR_MATERIALS_KEYS),
+    log:
+        "logs/adequacy7_compute.log",
+    script:
+        "../scripts/adequacy7_compute.py"
+
+
+rule adequacy7_plot:
+    """Chart of where (7) is adequate at 1 % and 10 %."""
+    input:
+        nc=rules.adequacy7_compute.output[0],
+        src=pkg_deps("plots.models", "io"),
+    output:
+        png=report("results/models/approx7_adequacy.png", caption="../report/adequacy7.rst",
+                   category="Beyond the paper"),
+        pdf="results/models/approx7_adequacy.pdf",
+    params:
+        stem=lambda wildcards, output: output.png.removesuffix(".png"),
+    log:
+        "logs/adequacy7_plot.log",
+    script:
+        "../scripts/adequacy7_plot.py"
+
+
+ALL.extend([*rules.adequacy7_compute.output, *rules.adequacy7_plot.output])

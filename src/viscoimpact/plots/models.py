@@ -119,3 +119,61 @@ def plot_approx7(br: xr.Dataset, one: xr.Dataset, stem: str | os.PathLike,
             return save_figure(fig, stem)
         finally:
             plt.close(fig)
+
+
+def plot_adequacy(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
+    """Where approximation (7) is adequate (dataset of
+    :func:`viscoimpact.replication.adequacy7.adequacy_dataset`): (a) BR, the error of (7) over
+    ball diameter and speed, its 1 % and 10 % contours (solid) and those of the ladder's bound
+    (dashed); (b) the error against t_i/lambda for each spectrum breadth, bound dashed."""
+    levels = [float(x) for x in ds["level"].values]
+    with matplotlib.rc_context(STYLE):
+        fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(8.0, 3.6), layout="constrained")
+        try:
+            d_cm = 100 * ds["diameter"].values
+            u = ds["speed"].values
+            err = np.log10(np.maximum(ds["err_br"].values, 1e-8))
+            bnd = np.log10(np.maximum(ds["bound_br"].values, 1e-8))
+            m = ax_a.pcolormesh(u, d_cm, err, cmap="viridis", shading="nearest", vmin=-3.0,
+                                vmax=0.5)
+            fig.colorbar(m, ax=ax_a, label=r"$\log_{10}$ error of (7)")
+            for field, ls in ((err, "-"), (bnd, "--")):
+                lv = [x for x in np.log10(levels) if field.min() < x < field.max()]
+                if lv:  # a level the field does not cross has no contour
+                    cs = ax_a.contour(u, d_cm, field, levels=lv, colors="w", linewidths=1.0,
+                                      linestyles=ls)
+                    ax_a.clabel(cs, fmt={x: f"{100 * 10 ** x:g} %" for x in lv}, fontsize=6)
+            lo = float(ds["err_br"].min())
+            if lo > max(levels):
+                ax_a.text(0.03, 0.03, f"(7) off by {100 * lo:.0f}-"
+                          f"{100 * float(ds['err_br'].max()):.0f} % everywhere",
+                          transform=ax_a.transAxes, fontsize=7, color="k",
+                          bbox={"fc": "w", "ec": "none", "alpha": 0.8})
+            ax_a.add_patch(plt.Rectangle((0.03, 0.64), 1.7 - 0.03, 5.08 - 0.64, fill=False,
+                                         ec="r", lw=1.0))
+            ax_a.set_xscale("log")
+            ax_a.set_yscale("log")
+            ax_a.set_xlabel("impact speed $U_0$ (m/s)")
+            ax_a.set_ylabel("steel ball diameter (cm)")
+            ax_a.set_title("(a) BR: error of (7); red: balls and speeds of [11]", loc="left",
+                           fontsize=8)
+            colors = plt.cm.plasma(np.linspace(0.0, 0.8, ds.sizes["spectrum"]))
+            for k, name in enumerate(ds["spectrum"].values):
+                x = ds["t_over_lambda"].values[k]
+                o = np.argsort(x)
+                ax_b.plot(x[o], ds["err_breadth"].values[k][o], color=colors[k], lw=1.3,
+                          label=str(name))
+                ax_b.plot(x[o], ds["bound_breadth"].values[k][o], color=colors[k], lw=0.8,
+                          ls="--")
+            for lev in levels:
+                ax_b.axhline(lev, color="0.4", ls=":", lw=0.9)
+            ax_b.set_xscale("log")
+            ax_b.set_yscale("log")
+            ax_b.set_ylim(1e-6, 10)
+            ax_b.set_xlabel(r"$t_i/\lambda$ ($t_i/T$ for the Eq. (10) laws)")
+            ax_b.set_ylabel("error of (7) (solid), ladder's bound (dashed)")
+            ax_b.set_title("(b) breadth of the spectrum", loc="left", fontsize=8)
+            ax_b.legend(fontsize=6.5, loc="lower center")
+            return save_figure(fig, stem)
+        finally:
+            plt.close(fig)
