@@ -31,7 +31,8 @@ OUTPUTS = ["results/fig2/k_beta.nc", "results/fig2/asymptote_validity.csv",
            "results/models/kv_vs_paper.nc", "results/models/kv_vs_paper_differences.csv",
            "results/models/kv_vs_paper.png", "results/models/approx7_br.nc",
            "results/models/approx7_one_mode.nc", "results/models/approx7_rows.csv",
-           "results/models/approx7.png"]
+           "results/models/approx7.png", "results/models/approx7_adequacy.nc",
+           "results/models/approx7_adequacy.png"]
 VARIABLES = ["K", "s", "tau_i", "tau_m", "y_m", "K_small_beta", "K_large_beta"]
 CSV_COLUMNS = ["asymptote", "beta_min", "beta_max", "K_min", "K_max", "tolerance",
                "paper_claim", "rel_err_at_paper_bound", "confirmed"]

@@ -48,7 +48,7 @@ def _scene(material, M: float, R: float, U0: float, nu: float) -> tuple[float, f
     return err, approx7_bound(ind), float(h.t_i)
 
 
-def adequacy_dataset(n_d: int = 13, n_u: int = 13, n_r: int = 25,
+def adequacy_dataset(n_d: int = 9, n_u: int = 9, n_r: int = 17,
                      qs=(0.2, 0.4, 0.6, 0.8), nu: float = 0.5, rho_steel: float = 7.8e3,
                      materials: dict | None = None, log=None) -> xr.Dataset:
     """The error of (7) and its bound over (diameter 0.3-10 cm, speed 0.01-10 m/s) for BR,
