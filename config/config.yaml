@@ -85,9 +85,11 @@ hereditary:
   per_decade: 3
   # keep the Newtonian part C T that Eq. (10) implies (eta_i -> C T as t -> 0)
   dashpot: true
-  # Radau tolerance; loading steps at most 1/n_steps of the Hertz loading
+  # local tolerance of the fast solver (viscoimpact.solve_hereditary_fast): 1e-8 gives K, t_i
+  # within ~3e-10 of Radau at rtol 1e-11 in ~4 ms an impact (make bench: results/bench/
+  # hereditary.nc); 1e-6 is ~3e-8 in ~3 ms.  Far below the (7)-vs-full differences (>= 1e-2)
+  # and the 1e-6 of Fig. 4b, for a cost that is no longer what limits the grid
   rtol: 1.0e-8
-  n_steps: 100
   # relative difference within which (7) "agrees" in the table verdicts
   tolerance: 0.1
   # one-mode solids G_inf + G_1 exp(-t/lambda): G_1/G_inf and lambda/t0 grid
@@ -161,3 +163,11 @@ bench:
       radau: [1.0e-3, 1.0e-6, 1.0e-9, 1.0e-12]
       lsoda: [1.0e-3, 1.0e-6, 1.0e-9, 1.0e-12]
       taylor: [1.0e-4, 1.0e-8, 1.0e-12, 1.0e-15]
+  hereditary:
+    # the fast hereditary solver on the BR Prony series (config hereditary, Newtonian mode
+    # kept) with these modes per decade, at these rtols (fastest of `repeats`), beside Radau at
+    # the pipeline settings (rtol 1e-8, `radau_repeats` timings), against Radau at rtol 1e-11
+    per_decade: [1, 3, 5]
+    rtols: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10]
+    repeats: 5
+    radau_repeats: 1
