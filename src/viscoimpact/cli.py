@@ -333,8 +333,6 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
         parser.error(f"argument --out: not a directory: {str(out)!r}")
     if args.name is not None and not args.name.strip():
         parser.error("argument --name: must not be empty")
-    import hashlib
-
     from .measurements.read import MeasurementsError, read_impacts
 
     try:
@@ -367,7 +365,7 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
                               paper=paper_br_law(load_materials(), nu=NU_RUBBER), name=name)
     except MeasurementsError as err:
         parser.error(f"argument CSV: {err}")
-    ds.attrs["source_sha256"] = hashlib.sha256(args.csv.read_bytes()).hexdigest()
+    ds.attrs["source_sha256"] = imp.sha256  # of the bytes parsed
     a = ds.attrs
     print(f"T = {a['T_s']:.6g} +- {a['T_s_stderr']:.2g} s, q = {a['q']:.6g} +- "
           f"{a['q_stderr']:.2g}, C = {a['C_Pa']:.6g} +- {a['C_Pa_stderr']:.2g} Pa "

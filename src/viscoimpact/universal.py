@@ -21,11 +21,21 @@ from numpy.polynomial import chebyshev as C
 from scipy.optimize import brentq
 
 from .asymptotics import k_large_beta, k_small_beta
+from .checks import real_array
 from .model import DEFAULT_RTOL, S_MAX, solve_impact
 
 S_RANGE = (1e-6, 1e6)
 #: certified bound of the interpolant's relative error in K and tau_i over S_RANGE
 INTERP_RTOL = 1e-11
+#: K closer to 1 than this (1 - K < K_ELASTIC_GAP) is refused by the inversions s(K): the
+#: solver's K carries an absolute error of a few 1e-16 at s -> 0 (K(s -> 0) = 1 - 4.4e-16), so
+#: s = (1 - K)/3.46 would be mostly rounding error below it (relative error ~4e-4 at the gap)
+K_ELASTIC_GAP = 1e-12
+#: smallest K the inversions s(K) accept: K(s) ~ s^(-10/3) (Eq. 12) reaches it near s = 1e24,
+#: well inside the solver's S_MAX
+K_MIN = 1e-80
+#: bound on the bracket expansions of the inversions (each step moves ln s by 2 or 4)
+_MAX_BRACKET = 64
 _PIECES = 48
 _DEG = 16
 
@@ -106,7 +116,7 @@ def _interpolants() -> dict[str, _Piecewise]:
 
 
 def _s_array(s) -> np.ndarray:
-    a = np.asarray(s, dtype=float)
+    a = real_array("s", s)
     if np.any(~np.isfinite(a) | (a < 0)):
         raise ValueError("s must be finite and >= 0")
     return a
@@ -145,7 +155,7 @@ def beta_range() -> tuple[float, float]:
 
 def s_of_beta(beta) -> np.ndarray:
     """s with beta(s) = s/tau_i(1, s) = beta (interpolant; Newton on the solver outside)."""
-    b = np.asarray(beta, dtype=float)
+    b = real_array("beta", beta)
     if np.any(~np.isfinite(b) | (b <= 0)):
         raise ValueError("beta must be finite and > 0")
     lo, hi = beta_range()
@@ -176,11 +186,38 @@ def _s_of_k_solver(k: float) -> float:
         return float(np.log(-np.log(solve_impact(1.0, np.exp(x)).K))) - target
 
     lo = hi = float(np.log(-np.log(k) / 3.46))  # 1 - K ~ 3.46 s for small s
-    while f(lo) > 0:
+    for _ in range(_MAX_BRACKET):
+        if f(lo) <= 0:
+            break
         lo -= 2.0
-    while f(hi) < 0:
+    else:
+        raise ValueError(f"K = {k!r}: no s brackets it (the solver's K stays below it)")
+    for _ in range(_MAX_BRACKET):
+        if f(hi) >= 0:
+            break
         hi += 2.0
+    else:
+        raise ValueError(f"K = {k!r}: no s brackets it (the solver's K stays above it)")
     return float(np.exp(brentq(f, lo, hi, xtol=1e-14, rtol=1e-15)))
+
+
+def _k_array(K) -> np.ndarray:
+    """K as a float array after the checks of the inversions s(K), naming the value."""
+    k = real_array("K", K)
+    bad = ~np.isfinite(k) | (k <= 0) | (k > 1)
+    if np.any(bad):
+        raise ValueError(f"K must lie in (0, 1]; got {k[bad].ravel()[0]!r}")
+    near1 = (k < 1.0) & (k > 1.0 - K_ELASTIC_GAP)
+    if np.any(near1):
+        raise ValueError(
+            f"K = {k[near1].ravel()[0]!r} is within {K_ELASTIC_GAP:g} of 1: the solver cannot "
+            "tell it from an elastic impact (s = 0); give K = 1 if it is one"
+        )
+    low = k < K_MIN
+    if np.any(low):
+        raise ValueError(f"K = {k[low].ravel()[0]!r} is below K_MIN = {K_MIN:g} (s > 1e24 on the "
+                         "universal curve): use Eq. (12) directly")
+    return k
 
 
 def s_of_k(K) -> np.ndarray:
@@ -191,9 +228,7 @@ def s_of_k(K) -> np.ndarray:
     residual |K(1, s) - K| / K stays below INTERP_RTOL; the relative error in s is that divided
     by |d ln K / d ln s| (about 1 - K for K near 1), i.e. at most ~4e-10 at s = 1e-6.
     """
-    k = np.asarray(K, dtype=float)
-    if np.any(~np.isfinite(k) | (k <= 0) | (k > 1)):
-        raise ValueError("K must lie in (0, 1]")
+    k = _k_array(K)
     p = _interpolants()["lnK"]
     out = np.zeros(k.shape)
     k_hi = float(np.exp(p(np.array([p.a]))[0]))  # K at s = S_RANGE[0]
@@ -239,7 +274,7 @@ def s_of_beta_exact(beta, rtol: float = DEFAULT_RTOL) -> np.ndarray:
 
     beta must lie in the range covered by s in [1e-9, 1e9] (about 3e-10 to 1e10).
     """
-    b = np.asarray(beta, dtype=float)
+    b = real_array("beta", beta)
     lb_table = _log_beta(_LS_TABLE, rtol)
     lb = np.log(b)
     if not np.all(np.isfinite(lb)) or np.any(lb < lb_table[0]) or np.any(lb > lb_table[-1]):
@@ -265,8 +300,11 @@ def k_of_beta_exact(beta, rtol: float = DEFAULT_RTOL) -> np.ndarray:
 
 def beta_of_k_exact(k: float, rtol: float = DEFAULT_RTOL) -> float:
     """beta at which the universal curve has restitution coefficient ``k`` (0 < k < 1)."""
-    if not 0 < k < 1:
-        raise ValueError(f"k must lie in (0, 1); got {k}")
+    k = real_array("k", k)
+    if k.ndim != 0 or not 0 < k < 1:
+        raise ValueError(f"k must be a number in (0, 1); got {k!r}")
+    k = float(k)
+
     def f(ls):
         return float(solve_impact(1.0, np.exp(ls), rtol=rtol).K) - k
     ls = brentq(f, np.log(1e-12), np.log(1e9), xtol=1e-14, rtol=1e-15)
@@ -300,8 +338,8 @@ def validity_edges(tolerance: float, rtol: float = DEFAULT_RTOL) -> tuple[float,
     then located to 1e-12 by root-finding on the solver; ``inf`` where (12) misses the tolerance
     over the whole scan, ``0`` where (11) does.
     """
-    if not 0 < tolerance < 1:
-        raise ValueError(f"tolerance must lie in (0, 1); got {tolerance}")
+    if real_array("tolerance", tolerance).ndim != 0 or not 0 < tolerance < 1:
+        raise ValueError(f"tolerance must be a number in (0, 1); got {tolerance!r}")
     k = solve_impact(1.0, s_of_beta_exact(_SCAN, rtol), rtol=rtol).K
     with np.errstate(invalid="ignore"):
         e_small = np.abs(k_small_beta(_SCAN) - k) / k
@@ -330,21 +368,29 @@ def _s_of_k_scalar(K: float) -> float:
         return float(np.log(k_of_s(np.array([math.exp(x)]))[0])) - target
 
     lo, hi = math.log(S_RANGE[0]), math.log(S_RANGE[1])
-    while f(lo) < 0:  # K closer to 1 than K(1e-6): go left (the solver serves there)
+    # K closer to 1 than K(1e-6): go left (the solver serves there); _k_array keeps K at least
+    # K_ELASTIC_GAP below 1, reached near s = 3e-13, so a few steps suffice
+    for _ in range(_MAX_BRACKET):
+        if f(lo) >= 0:
+            break
         hi, lo = lo, lo - 4.0
-    while f(hi) > 0:
+    else:
+        raise ValueError(f"K = {K!r}: the universal curve does not reach it as s -> 0")
+    for _ in range(_MAX_BRACKET):
+        if f(hi) <= 0:
+            break
         if hi > math.log(S_MAX) - 4.0:
             raise ValueError(f"K = {K!r} is below K(s = {S_MAX:g}) of the universal curve")
         lo, hi = hi, hi + 4.0
+    else:
+        raise ValueError(f"K = {K!r}: the universal curve does not reach it")
     return math.exp(brentq(f, lo, hi, xtol=1e-13, rtol=4 * np.finfo(float).eps))
 
 
 def s_of_k_brent(K) -> np.ndarray:
     """s with K(1, s) = K on the universal curve (K falls from 1 at s = 0 to 0): Brent's
     method on ln k_of_s in ln s.  Private: the lead may swap in universal.s_of_k."""
-    k = np.asarray(K, float)
-    if np.any(~np.isfinite(k) | (k <= 0) | (k > 1)):
-        raise ValueError("K must lie in (0, 1]")
+    k = _k_array(K)
     return np.vectorize(_s_of_k_scalar, otypes=[float])(k)
 
 
@@ -367,9 +413,9 @@ def k_to_tolerance(beta, tol: float, rtol: float = DEFAULT_RTOL) -> dict[str, np
     the rest when ``tol >= INTERP_RTOL``, the solver otherwise or outside the interpolant.
     Returns ``K``, ``model`` (codes into ``MODELS``) and ``bound`` (relative error bound).
     """
-    if not 0 < tol < 1:
-        raise ValueError(f"tol must lie in (0, 1); got {tol}")
-    b = np.asarray(beta, dtype=float)
+    if real_array("tol", tol).ndim != 0 or not 0 < tol < 1:
+        raise ValueError(f"tol must be a number in (0, 1); got {tol!r}")
+    b = real_array("beta", beta)
     if np.any(~np.isfinite(b) | (b <= 0)):
         raise ValueError("beta must be finite and > 0")
     b_small, b_large = _edges(float(tol), float(rtol))

@@ -23,7 +23,8 @@ with script_log(smk.log[0]) as log:
                           paper=paper_br_law(load_materials(smk.input.materials),
                                              nu=float(smk.params.nu_rubber)),
                           name=entry["name"])
-    ds.attrs["source_sha256"] = hashlib.sha256(Path(smk.input.csv).read_bytes()).hexdigest()
+    # the hash of the bytes that were parsed, not of the file as it is now
+    ds.attrs["source_sha256"] = imp.sha256
     a = ds.attrs
     log.info("T = %.6g +- %.2g s, q = %.6g +- %.2g, C = %.6g +- %.2g Pa (%d impacts, "
              "residual sd of ln beta %.3g)", a["T_s"], a["T_s_stderr"], a["q"], a["q_stderr"],
@@ -31,4 +32,10 @@ with script_log(smk.log[0]) as log:
     log.info("paper's BR: T = %.6g s, q = %.6g, C = %.6g Pa", a["paper_T_s"], a["paper_q"],
              a["paper_C_Pa"])
     write_netcdf(ds, smk.output.nc, config={"measurement": entry})
+    # a file rewritten while it was read: fail (Snakemake then removes the output), since the
+    # result would count as up to date (it is newer than the rewritten file)
+    now = hashlib.sha256(Path(smk.input.csv).read_bytes()).hexdigest()
+    if now != imp.sha256:
+        raise RuntimeError(f"{smk.input.csv} changed while this job read it (SHA-256 "
+                           f"{imp.sha256[:12]}... parsed, {now[:12]}... now): rerun")
     log.info("wrote %s", smk.output.nc)

@@ -73,7 +73,7 @@ def fit_beta_law(t, beta) -> BetaFit:
     lnT = -a / b
     J = np.array([[-1.0 / b, a / b**2], [0.0, -1.0]])
     cov = J @ cov_ab @ J.T
-    T = math.exp(lnT)
+    T = math.exp(lnT) if lnT < 709.0 else math.inf
     return BetaFit(T=T, q=q, T_stderr=T * math.sqrt(cov[0, 0]), q_stderr=math.sqrt(cov[1, 1]),
                    a=a, b=b, cov_ab=cov_ab, cov=cov, residual_sd=math.sqrt(s2), n=n, dof=dof)
 
@@ -147,9 +147,33 @@ def invert_impacts(imp: Impacts, nu: float) -> Inversion:
     fit = fit_beta_law(imp.contact_time_s[in_fit], beta[in_fit])
     _check_q(fit.q, fit.q_stderr)
     t = imp.contact_time_s
-    C, C_se = fit_constant(t[in_fit], beta[in_fit], G[in_fit], fit)
-    return Inversion(s=s, tau_i_1s=tau, beta=beta, G_i=G, eta_i=beta * G * imp.contact_time_s,
-                     in_fit=in_fit, fit=fit, C=C, C_stderr=C_se)
+    try:
+        C, C_se = fit_constant(t[in_fit], beta[in_fit], G[in_fit], fit)
+    except OverflowError:
+        C, C_se = math.inf, math.inf
+    out = Inversion(s=s, tau_i_1s=tau, beta=beta, G_i=G, eta_i=beta * G * imp.contact_time_s,
+                    in_fit=in_fit, fit=fit, C=C, C_stderr=C_se)
+    _check_finite(imp, out)
+    return out
+
+
+def _check_finite(imp: Impacts, inv: Inversion) -> None:
+    """Refuse results that are not finite, positive numbers (garbage must not reach a plot)."""
+    for name in ("G_i", "eta_i", "beta"):
+        v = getattr(inv, name)
+        bad = ~np.isfinite(v) | (v < 0) | ((v == 0) & (name == "G_i"))
+        if np.any(bad):
+            j = int(np.flatnonzero(bad)[0])
+            raise MeasurementsError(
+                f"{imp.path}:{int(imp.line[j])}: the inversion gives {name} = {v[j]!r} for this "
+                "impact, outside double precision: check its columns' units (SI)")
+    f = inv.fit
+    for name, v in (("T", f.T), ("q", f.q), ("C", inv.C), ("T_stderr", f.T_stderr),
+                    ("C_stderr", inv.C_stderr)):
+        if not (math.isfinite(v) and v >= 0) or (name in ("T", "C") and v == 0):
+            raise MeasurementsError(
+                f"{imp.path}: the fit gives {name} = {v!r}, not a finite positive number: check "
+                "the columns' units (SI) and ranges")
 
 
 #: defaults of the config's materials.poisson_ratio_rubber and materials.density_steel, which

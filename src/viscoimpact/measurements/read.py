@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import math
+import os
 import re
-from collections.abc import Mapping, Sequence
+import stat
+import warnings
+from collections.abc import Mapping, MutableMapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -14,6 +18,7 @@ import numpy as np
 
 from ..materials import DATA_DIR
 from ..scales import mass_speed_variable, sphere_mass
+from ..universal import K_ELASTIC_GAP, K_MIN
 
 #: columns every file needs, in SI units
 REQUIRED_COLUMNS = ("ball_diameter_m", "ball_density_kg_m3", "speed_m_s", "contact_time_s")
@@ -44,8 +49,47 @@ EXAMPLES_DIR = DATA_DIR / "examples"
 BR_SYNTHETIC_CSV = EXAMPLES_DIR / "br_synthetic.csv"
 
 
+#: physical range of each column (SI), checked at parse time: wide enough for any ball-drop
+#: experiment (a micrometre bead to a 10 m boulder, foam to osmium, creep to ballistic speeds,
+#: picoseconds to hours of contact), narrow enough that every derived quantity (mass, X of
+#: Eq. 14, G_i, eta_i, C) stays a finite, nonzero double
+PHYSICAL_RANGE = {
+    "ball_diameter_m": (1e-6, 10.0),
+    "ball_density_kg_m3": (10.0, 1e5),
+    "speed_m_s": (1e-6, 1e4),
+    "contact_time_s": (1e-12, 1e4),
+}
+
+
+#: size limits of an impact file, checked before it is parsed (a CSV of this size parses in
+#: about 2 s; a file beyond either limit is refused, naming the limit)
+MAX_BYTES = 16 * 2**20
+MAX_ROWS = 100_000
+
+
+#: the longest excerpt of a file's content that an error message quotes
+EXCERPT = 40
+
+
+#: a number as the file format accepts it: ASCII digits, optional sign, point and exponent
+#: (no digit-group separators such as 78_00, no other scripts' digits, no full-width forms)
+_NUMBER = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+_NON_FINITE = {"nan", "+nan", "-nan", "inf", "+inf", "-inf", "infinity", "+infinity",
+               "-infinity"}
+
+
 class MeasurementsError(ValueError):
     """A malformed impact file or measurements config entry."""
+
+
+class MeasurementsWarning(UserWarning):
+    """A suspicious but readable impact file (exact duplicate rows)."""
+
+
+def excerpt(text: str, limit: int = EXCERPT) -> str:
+    """``repr`` of ``text`` cut to about ``limit`` characters: what an error may quote of a
+    file (a file's content, say /proc/self/environ, must not be echoed into logs)."""
+    return repr(text) if len(text) <= limit else repr(text[:limit]) + f"... ({len(text)} chars)"
 
 
 @dataclass(frozen=True)
@@ -62,6 +106,10 @@ class Impacts:
     #: which column K came from: "K", "e" (K = e^2) or "K,e" (both, checked consistent)
     restitution_source: str
     synthetic: np.ndarray
+    #: SHA-256 (hex) of the bytes that were parsed (the provenance of the results)
+    sha256: str = ""
+    #: (line, line of the earlier identical row) for each exact duplicate row
+    duplicates: tuple = ()
 
     @property
     def n(self) -> int:
@@ -99,19 +147,29 @@ def _where(path: Path, line: int, col: str) -> str:
 def _number(path: Path, line: int, col: str, text: str) -> float:
     if not text:
         raise MeasurementsError(f"{_where(path, line, col)}: empty cell")
-    try:
-        x = float(text)
-    except ValueError:
-        raise MeasurementsError(f"{_where(path, line, col)}: not a number: {text!r}") from None
+    if text.lower() in _NON_FINITE:
+        raise MeasurementsError(f"{_where(path, line, col)}: must be finite; got {excerpt(text)}")
+    if not _NUMBER.fullmatch(text):
+        raise MeasurementsError(
+            f"{_where(path, line, col)}: not a number: {excerpt(text)} (write ASCII digits with "
+            "an optional sign, decimal point and exponent, as 0.016 or 1.6e-2)"
+        )
+    x = float(text)
     if not math.isfinite(x):
-        raise MeasurementsError(f"{_where(path, line, col)}: must be finite; got {text!r}")
+        raise MeasurementsError(f"{_where(path, line, col)}: must be finite; got {excerpt(text)}")
     return x
 
 
 def _positive(path: Path, line: int, col: str, text: str) -> float:
     x = _number(path, line, col, text)
     if not x > 0:
-        raise MeasurementsError(f"{_where(path, line, col)}: must be > 0; got {text!r}")
+        raise MeasurementsError(f"{_where(path, line, col)}: must be > 0; got {excerpt(text)}")
+    lo, hi = PHYSICAL_RANGE[col]
+    if not lo <= x <= hi:
+        raise MeasurementsError(
+            f"{_where(path, line, col)}: must lie in [{lo:g}, {hi:g}] (the physical range "
+            f"the inversion accepts, SI units); got {excerpt(text)}"
+        )
     return x
 
 
@@ -121,15 +179,53 @@ def _ratio(path: Path, line: int, col: str, text: str) -> float:
         what = "the energy ratio K" if col == "K" else "the velocity ratio e"
         hint = f" (a percentage? write {x / 100:g})" if 1 < x <= 100 else ""
         raise MeasurementsError(
-            f"{_where(path, line, col)}: {what} must lie in (0, 1]; got {text!r}{hint}"
+            f"{_where(path, line, col)}: {what} must lie in (0, 1]; got {excerpt(text)}{hint}"
         )
     return x
 
 
-def _rows(path: Path) -> list[tuple[int, list[str]]]:
+_FILE_KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
+               (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+               (stat.S_ISSOCK, "a socket"))
+_PSEUDO_FS = ("/proc", "/sys", "/dev")
+
+
+def read_bytes(path: str | Path) -> bytes:
+    """The bytes of an impact file, after checking that it is a regular file (not a
+    directory, FIFO, device or kernel pseudo-file such as /proc/self/environ) within
+    MAX_BYTES; MeasurementsError naming the file otherwise."""
+    p = Path(path)
+    try:
+        st = os.stat(p)
+    except FileNotFoundError:
+        raise MeasurementsError(f"{p}: no such file") from None
+    except OSError as err:
+        raise MeasurementsError(f"{p}: cannot read it: {err.strerror}") from None
+    if not stat.S_ISREG(st.st_mode):
+        kind = next((k for test, k in _FILE_KINDS if test(st.st_mode)), "not a regular file")
+        raise MeasurementsError(f"{p}: {kind}, not a regular file: give a CSV file")
+    real = os.path.realpath(p)
+    if any(real == d or real.startswith(d + "/") for d in _PSEUDO_FS):
+        raise MeasurementsError(f"{p}: a kernel pseudo-file ({real}), not a data file")
+    if st.st_size > MAX_BYTES:
+        raise MeasurementsError(
+            f"{p}: {st.st_size} bytes, above the limit of {MAX_BYTES} bytes "
+            f"(viscoimpact.measurements.read.MAX_BYTES) for an impact file"
+        )
+    try:
+        with open(p, "rb") as fh:
+            data = fh.read(MAX_BYTES + 1)
+    except OSError as err:
+        raise MeasurementsError(f"{p}: cannot read it: {err.strerror}") from None
+    if len(data) > MAX_BYTES:
+        raise MeasurementsError(f"{p}: above the limit of {MAX_BYTES} bytes for an impact file")
+    return data
+
+
+def _rows(path: Path, data: bytes) -> list[tuple[int, list[str]]]:
     """(first physical line, fields) of every row that is not blank or a '#' comment."""
     try:
-        text = path.read_text(encoding="utf-8-sig")
+        text = data.decode("utf-8-sig")
     except UnicodeDecodeError as err:
         raise MeasurementsError(
             f"{path}: not UTF-8 text ({err.reason} at byte {err.start})"
@@ -142,9 +238,15 @@ def _rows(path: Path) -> list[tuple[int, list[str]]]:
             start, line = line, reader.line_num + 1
             if not row or all(not f.strip() for f in row) or row[0].lstrip().startswith("#"):
                 continue
+            if len(out) > MAX_ROWS:  # the header and MAX_ROWS data rows
+                raise MeasurementsError(
+                    f"{path}:{start}: more than {MAX_ROWS} data rows, the limit "
+                    "(viscoimpact.measurements.read.MAX_ROWS) for an impact file"
+                )
             out.append((start, [f.strip() for f in row]))
     except csv.Error as err:
-        raise MeasurementsError(f"{path}:{reader.line_num}: not valid CSV: {err}") from None
+        raise MeasurementsError(
+            f"{path}:{reader.line_num}: not valid CSV: {excerpt(str(err), 80)}") from None
     return out
 
 
@@ -155,14 +257,14 @@ def _header(path: Path, line: int, header: list[str]) -> dict[str, int]:
             raise MeasurementsError(f"{path}:{line}: header field {j + 1} is empty")
         if h in seen:
             raise MeasurementsError(
-                f"{path}:{line}: column '{h}' appears twice in the header "
+                f"{path}:{line}: column {excerpt(h)} appears twice in the header "
                 f"(fields {seen[h] + 1} and {j + 1})"
             )
         seen[h] = j
     unknown = [h for h in header if h not in ALLOWED_COLUMNS]
     if unknown:
         raise MeasurementsError(
-            f"{path}:{line}: column '{unknown[0]}': unknown column; allowed: "
+            f"{path}:{line}: column {excerpt(unknown[0])}: unknown column; allowed: "
             f"{', '.join(ALLOWED_COLUMNS)} (SI units)"
         )
     missing = [c for c in REQUIRED_COLUMNS if c not in seen]
@@ -194,7 +296,21 @@ def _restitution(path: Path, line: int, f: dict[str, str]) -> float:
                 f"{path}:{line}: columns 'K' and 'e' disagree: K = {f['K']} but e^2 = "
                 f"{e * e:.6g} (K = e^2 to within the printed digits, +-{tol:.2g})"
             )
-    return K if K is not None else e * e
+    k = K if K is not None else e * e
+    col = "K" if K is not None else "e"
+    text = f[col]
+    # the range the inversion s(K) resolves (viscoimpact.universal.K_MIN, K_ELASTIC_GAP)
+    if k < K_MIN:
+        raise MeasurementsError(
+            f"{_where(path, line, col)}: K must be >= {K_MIN:g} (the universal curve's range "
+            f"the inversion accepts); got {excerpt(text)}"
+        )
+    if 1.0 - K_ELASTIC_GAP < k < 1.0:
+        raise MeasurementsError(
+            f"{_where(path, line, col)}: K is within {K_ELASTIC_GAP:g} of 1, closer than the "
+            f"solver resolves: write 1 for an elastic impact; got {excerpt(text)}"
+        )
+    return k
 
 
 def read_impacts(path: str | Path) -> Impacts:
@@ -207,14 +323,20 @@ def read_impacts(path: str | Path) -> Impacts:
     empty or header-only file; fewer than MIN_DISTINCT_TIMES distinct contact times with K < 1.
     """
     p = Path(path)
-    if not p.is_file():
-        raise MeasurementsError(f"{p}: no such file")
-    rows = _rows(p)
+    return parse_impacts(p, read_bytes(p))
+
+
+def parse_impacts(path: str | Path, data: bytes) -> Impacts:
+    """:func:`read_impacts` on the bytes ``data`` of the file ``path`` (named in errors)."""
+    p = Path(path)
+    rows = _rows(p, data)
     if not rows:
         raise MeasurementsError(f"{p}: empty file (no header)")
     hline, header = rows[0]
     idx = _header(p, hline, header)
     cols: dict[str, list] = {c: [] for c in (*REQUIRED_COLUMNS, "K", "synthetic", "line")}
+    first: dict[tuple, int] = {}
+    dups: list[tuple[int, int]] = []
     for line, row in rows[1:]:
         if len(row) != len(header):
             raise MeasurementsError(
@@ -222,13 +344,19 @@ def read_impacts(path: str | Path) -> Impacts:
                 f"got {len(row)}"
             )
         f = {c: row[j] for c, j in idx.items()}
+        key = tuple(row)
+        if key in first:
+            dups.append((line, first[key]))
+        else:
+            first[key] = line
         for c in REQUIRED_COLUMNS:
             cols[c].append(_positive(p, line, c, f[c]))
         cols["K"].append(_restitution(p, line, f))
         flag = f.get("synthetic", "false").lower()
         if flag not in ("true", "false"):
             raise MeasurementsError(
-                f"{_where(p, line, 'synthetic')}: must be true or false; got {f['synthetic']!r}"
+                f"{_where(p, line, 'synthetic')}: must be true or false; got "
+                f"{excerpt(f['synthetic'])}"
             )
         cols["synthetic"].append(flag == "true")
         cols["line"].append(line)
@@ -245,17 +373,37 @@ def read_impacts(path: str | Path) -> Impacts:
             f"got {distinct.size}"
         )
     src = ",".join(c for c in RESTITUTION_COLUMNS if c in idx)
+    if dups:
+        warnings.warn(duplicates_message(p, dups, len(cols["line"])), MeasurementsWarning,
+                      stacklevel=2)
     return Impacts(
         path=str(p), line=np.asarray(cols["line"], dtype=np.int64),
         **{c: np.asarray(cols[c], float) for c in REQUIRED_COLUMNS},
         K=K, restitution_source=src, synthetic=np.asarray(cols["synthetic"], dtype=bool),
+        sha256=hashlib.sha256(data).hexdigest(), duplicates=tuple(dups),
     )
 
 
-def check_entries(entries: Sequence[Mapping], key: str = "measurements") -> list[dict]:
+def duplicates_message(path: Path, dups: Sequence[tuple[int, int]], n: int) -> str:
+    """The warning about exact duplicate rows: they count as independent impacts and shrink
+    every standard error (by sqrt(copies) if each row is repeated alike)."""
+    shown = ", ".join(f"{a} (= line {b})" for a, b in dups[:5])
+    more = f" and {len(dups) - 5} more" if len(dups) > 5 else ""
+    return (f"{path}: {len(dups)} of {n} data rows repeat an earlier row exactly: lines "
+            f"{shown}{more}; each counts as a separate impact and shrinks the standard errors: "
+            "remove them if they were copied twice")
+
+
+def check_entries(entries: Sequence[Mapping], key: str = "measurements",
+                  known_good: MutableMapping[str, list[str]] | None = None) -> list[dict]:
     """Check the config's measurement entries beyond the schema: each name a safe identifier
-    and unique, each file present and well-formed (:func:`read_impacts`).  Raises
-    :class:`MeasurementsError` naming the config key; returns the entries as dicts."""
+    and unique, each file path free of braces (Snakemake would expand ``{name}`` in it), each
+    file present, regular and well-formed (:func:`read_impacts`).  Raises
+    :class:`MeasurementsError` naming the config key; returns the entries as dicts.
+
+    ``known_good`` maps the SHA-256 of files that passed before to the warnings they gave: such
+    a file is not parsed again (its warnings are repeated), and files that pass are added.
+    """
     names: dict[str, int] = {}
     out = []
     for i, e in enumerate(entries):
@@ -263,21 +411,41 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements") -> list
         name = e.get("name")
         if not (isinstance(name, str) and re.fullmatch(NAME_PATTERN, name)):
             raise MeasurementsError(
-                f"{where}.name: must match {NAME_PATTERN} (letters, digits, _); got {name!r}"
+                f"{where}.name: must match {NAME_PATTERN} (letters, digits, _); got "
+                f"{excerpt(str(name))}"
             )
         if name in names:
             raise MeasurementsError(
                 f"{where}.name: {name!r} is already the name of {key}[{names[name]}]"
             )
         names[name] = i
-        path = Path(e["file"])
-        if not path.is_file():
+        file = str(e["file"])
+        if "{" in file or "}" in file:
+            raise MeasurementsError(
+                f"{where}.file: braces are not allowed in a file path (Snakemake reads "
+                f"{{...}} as a wildcard); rename the file; got {excerpt(file, 80)}"
+            )
+        path = Path(file)
+        if not path.exists() and not path.is_symlink():
             raise MeasurementsError(
                 f"{where}.file: no such file: {path} (relative paths are relative to the "
                 f"working directory {Path.cwd()})"
             )
         try:
-            read_impacts(path)
+            data = read_bytes(path)
+            digest = hashlib.sha256(data).hexdigest()
+            if known_good is not None and digest in known_good:
+                for msg in known_good[digest]:
+                    warnings.warn(msg, MeasurementsWarning, stacklevel=2)
+            else:
+                with warnings.catch_warnings(record=True) as caught:
+                    warnings.simplefilter("always", MeasurementsWarning)
+                    parse_impacts(path, data)
+                msgs = [str(w.message) for w in caught if w.category is MeasurementsWarning]
+                for w in caught:
+                    warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+                if known_good is not None:
+                    known_good[digest] = msgs
         except MeasurementsError as err:
             raise MeasurementsError(f"{where} ({name}): {err}") from None
         out.append(dict(e))
