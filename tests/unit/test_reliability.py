@@ -1,0 +1,306 @@
+"""Issue 16 (reliability): extreme, hostile or unlucky input gives a clear error, never a hang
+or silent garbage.  Each test names the row of the issue it reproduces."""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import os
+import signal
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from measurement_cases import GOOD_ROWS, HEADER
+from viscoimpact import universal
+from viscoimpact.asymptotics import COEFF_3460
+from viscoimpact.measurements import read
+from viscoimpact.measurements.read import (
+    MAX_BYTES,
+    MAX_ROWS,
+    MeasurementsError,
+    MeasurementsWarning,
+    check_entries,
+    read_impacts,
+)
+
+SRC = Path(__file__).resolve().parents[2] / "src"
+
+
+@contextlib.contextmanager
+def within(seconds: int):
+    """Fail (instead of hanging the suite) if the block runs longer than ``seconds``."""
+    def alarm(signum, frame):
+        raise TimeoutError(f"still running after {seconds} s")
+
+    old = signal.signal(signal.SIGALRM, alarm)
+    signal.alarm(seconds)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def csv_file(tmp_path: Path, rows: list[str], header: str = HEADER, name="m.csv") -> Path:
+    p = tmp_path / name
+    p.write_text(header + "\n" + "\n".join(rows) + "\n")
+    return p
+
+
+def replaced(row: int, col: int, value: str) -> list[str]:
+    rows = [r.split(",") for r in GOOD_ROWS]
+    rows[row][col] = value
+    return [",".join(r) for r in rows]
+
+
+# --- row 5: K within rounding of 1 -----------------------------------------------------------
+
+@pytest.mark.parametrize("inverse", [universal.s_of_k_brent, universal.s_of_k])
+@pytest.mark.parametrize("k", [0.9999999999999999, 1 - 4.4e-16, 1 - 1e-13])
+def test_k_next_to_one_raises_within_a_second(inverse, k):
+    universal.k_of_s(1.0)  # the interpolant, built once, is not what is timed
+    with within(2), pytest.raises(ValueError, match="within 1e-12 of 1.*K = 1"):
+        inverse(k)
+
+
+@pytest.mark.parametrize("inverse", [universal.s_of_k_brent, universal.s_of_k])
+def test_k_just_resolved_follows_the_hertz_slope(inverse):
+    # 1 - K = 3.4603 s + O(s^2) as s -> 0 (asymptotics.k_small_s): at 1 - K = 1e-11 the
+    # solver's absolute error in K (~4e-16) leaves s accurate to ~1e-4
+    k = 1.0 - 1e-11
+    with within(5):
+        s = float(inverse(k))
+    assert s == pytest.approx(1e-11 / COEFF_3460, rel=2e-4)
+
+
+def test_k_next_to_one_refused_at_parse_time(tmp_path):
+    p = csv_file(tmp_path, replaced(1, 4, "0.9999999999999999"))
+    with pytest.raises(MeasurementsError, match=r"m\.csv:3: column 'K': K is within 1e-12"):
+        read_impacts(p)
+
+
+# --- row 6: solve_impact(1e308, 1) hangs in the compiled kernel -----------------------------
+
+@pytest.mark.slow
+@pytest.mark.xfail(reason="fixed in the speed branch", strict=False)
+@pytest.mark.parametrize("args", ["1e308, 1.0", "[1.0, 1e308], [1.0, 1.0]"])
+def test_huge_g1_raises_instead_of_hanging(args):
+    code = (f"from viscoimpact import solve_impact\ntry:\n    solve_impact({args})\n"
+            "except ValueError as e:\n    print('ValueError', e)\n")
+    env = {**os.environ, "PYTHONPATH": str(SRC)}
+    try:
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             timeout=10, env=env)
+    except subprocess.TimeoutExpired:
+        pytest.fail("solve_impact did not return within 10 s")
+    assert out.stdout.startswith("ValueError g1"), out.stdout + out.stderr
+
+
+# --- rows 9, 10: every column's physical range at parse time ---------------------------------
+
+@pytest.mark.parametrize(("col", "value"), [
+    (0, "1e-300"), (0, "1e300"), (1, "1e300"), (1, "1e-300"), (2, "1e300"), (2, "1e-300"),
+    (3, "1e300"), (3, "1e-300"), (4, "1e-300"),
+])
+def test_out_of_physical_range_is_named_at_parse_time(tmp_path, col, value):
+    name = HEADER.split(",")[col]
+    p = csv_file(tmp_path, replaced(2, col, value))
+    with pytest.raises(MeasurementsError, match=rf"m\.csv:4: column '{name}': "):
+        read_impacts(p)
+
+
+def test_the_physical_ranges_give_finite_results_at_their_corners():
+    # the extreme corners of PHYSICAL_RANGE through the forward formulas stay finite and > 0
+    from viscoimpact.scales import mass_speed_variable, sphere_mass
+
+    lo = {c: r[0] for c, r in read.PHYSICAL_RANGE.items()}
+    hi = {c: r[1] for c, r in read.PHYSICAL_RANGE.items()}
+    for d in (lo, hi):
+        for rho in (lo, hi):
+            for u in (lo, hi):
+                R = 0.5 * d["ball_diameter_m"]
+                M = sphere_mass(R, rho["ball_density_kg_m3"])
+                X = mass_speed_variable(M, R, u["speed_m_s"])
+                for t in (lo["contact_time_s"], hi["contact_time_s"]):
+                    for tau in (universal.tau_i_of_s(1e24), universal.tau_i_of_s(0.0)):
+                        G = (X * tau / t) ** 2.5
+                        assert np.isfinite(G) and G > 0
+
+
+# --- row 12: duplicates, ASCII numerals only --------------------------------------------------
+
+def test_duplicate_rows_are_warned_about(tmp_path):
+    rows = GOOD_ROWS + [GOOD_ROWS[1], GOOD_ROWS[1], GOOD_ROWS[3]]
+    p = csv_file(tmp_path, rows)
+    with pytest.warns(MeasurementsWarning, match=r"3 of 7 data rows repeat.*lines 6 \(= line 3\)"):
+        imp = read_impacts(p)
+    assert imp.duplicates == ((6, 3), (7, 3), (8, 5))
+
+
+def test_distinct_rows_give_no_warning(tmp_path):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        read_impacts(csv_file(tmp_path, GOOD_ROWS))
+
+
+@pytest.mark.parametrize("cell", ["0.01_6", "٠.٠١٦", "０.０１６", "0x10", "1e", ".", "0,016"])
+def test_only_ascii_decimal_numbers(tmp_path, cell):
+    rows = [r.replace("0.016", cell) for r in GOOD_ROWS] if "," not in cell else None
+    if rows is None:
+        rows = [GOOD_ROWS[0].replace("0.016", '"0,016"'), *GOOD_ROWS[1:]]
+    with pytest.raises(MeasurementsError, match=r"m\.csv:2: column 'K': not a number"):
+        read_impacts(csv_file(tmp_path, rows))
+
+
+def test_speed_cell_with_digit_separator(tmp_path):
+    # the issue's example: 78_00 in a numeric column
+    with pytest.raises(MeasurementsError, match=r"m\.csv:2: column 'ball_density_kg_m3'"):
+        read_impacts(csv_file(tmp_path, replaced(0, 1, "78_00")))
+
+
+# --- row 13: non-real arrays at the public API ------------------------------------------------
+
+BAD_ARRAYS = {
+    "complex": np.array([0.5 + 0.1j]),
+    "complex scalar": 0.5 + 0j,
+    "datetime64": np.array(["2024-01-01"], dtype="datetime64[D]"),
+    "timedelta64": np.array([3], dtype="timedelta64[s]"),
+    "huge int": 10**400,
+    "string": "0.5",
+    "bool": np.array([True]),
+    "object": np.array([object()]),
+}
+
+
+@pytest.mark.parametrize("what", BAD_ARRAYS)
+@pytest.mark.parametrize(("fn", "arg"), [
+    (universal.k_of_s, "s"), (universal.tau_i_of_s, "s"), (universal.s_of_beta, "beta"),
+    (universal.k_of_beta, "beta"), (universal.s_of_k, "K"), (universal.s_of_k_brent, "K"),
+    (universal.s_of_beta_exact, "beta"), (universal.k_of_beta_exact, "beta"),
+    (lambda x: universal.k_to_tolerance(x, 1e-3), "beta"),
+])
+def test_universal_refuses_non_real_arrays(fn, arg, what):
+    with pytest.raises(ValueError, match=rf"^{arg} must be a real number"):
+        fn(BAD_ARRAYS[what])
+
+
+def test_huge_int_message_says_why():
+    with pytest.raises(ValueError, match="too large for a float"):
+        universal.k_of_s(10**400)
+
+
+def test_real_input_of_every_kind_still_works():
+    # Python int, NumPy int and float32 give the float64 answer
+    ref = universal.k_of_s(np.array([2.0]))
+    for x in ([2], np.array([2], dtype=np.int32), np.array([2.0], dtype=np.float32)):
+        np.testing.assert_array_equal(universal.k_of_s(x), ref)
+
+
+# --- row 16: non-regular files, no echo of a file's content -----------------------------------
+
+def test_proc_file_is_refused_without_echo(tmp_path, monkeypatch):
+    monkeypatch.setenv("VISCOIMPACT_SECRET_PROBE", "do-not-echo-me")
+    with pytest.raises(MeasurementsError) as err:
+        read_impacts("/proc/self/environ")
+    assert "pseudo-file" in str(err.value) and "do-not-echo-me" not in str(err.value)
+
+
+@pytest.mark.parametrize("kind", ["directory", "FIFO", "character device"])
+def test_non_regular_files_are_named_as_such(tmp_path, kind):
+    if kind == "directory":
+        p = tmp_path
+    elif kind == "FIFO":
+        p = tmp_path / "fifo"
+        os.mkfifo(p)
+    else:
+        p = Path("/dev/zero")
+    with within(5), pytest.raises(MeasurementsError, match=f"{kind}.*not a regular file"):
+        read_impacts(p)
+
+
+def test_errors_quote_only_an_excerpt(tmp_path):
+    secret = "x" * 5000
+    bad_header = tmp_path / "h.csv"
+    bad_header.write_text(secret + "," + HEADER + "\n" + "\n".join(GOOD_ROWS))
+    bad_cell = csv_file(tmp_path, replaced(0, 0, "1" * 3000 + "z"))
+    for p in (bad_header, bad_cell):
+        with pytest.raises(MeasurementsError) as err:
+            read_impacts(p)
+        assert len(str(err.value)) < 400, str(err.value)[:200]
+
+
+# --- row 8: size and row limits, no re-parse of an unchanged file ------------------------------
+
+def test_file_above_the_size_limit_is_refused_before_reading(tmp_path):
+    p = tmp_path / "big.csv"
+    with open(p, "wb") as fh:  # sparse: the test writes no data
+        fh.truncate(MAX_BYTES + 1)
+    with within(2), pytest.raises(MeasurementsError, match=f"above the limit of {MAX_BYTES}"):
+        read_impacts(p)
+
+
+def test_file_above_the_row_limit_is_refused(tmp_path, monkeypatch):
+    monkeypatch.setattr(read, "MAX_ROWS", 10)
+    p = csv_file(tmp_path, [GOOD_ROWS[i % 4].replace(",0.3,", f",0.{i + 1},")
+                            for i in range(11)])
+    with pytest.raises(MeasurementsError, match=r"m\.csv:12: more than 10 data rows"):
+        read_impacts(p)
+    assert MAX_ROWS == 100_000  # the documented limit (docs/own-data.md)
+
+
+def test_unchanged_file_is_not_parsed_again(tmp_path, monkeypatch):
+    p = csv_file(tmp_path, GOOD_ROWS + [GOOD_ROWS[0]])
+    calls = []
+    real = read.parse_impacts
+    monkeypatch.setattr(read, "parse_impacts", lambda *a: calls.append(a) or real(*a))
+    entries = [{"name": "m", "file": str(p)}]
+    good: dict = {}
+    for _ in range(3):
+        with pytest.warns(MeasurementsWarning, match="repeat an earlier row"):
+            check_entries(entries, known_good=good)
+    assert len(calls) == 1  # the duplicate warning is repeated from the cache
+    p.write_text(p.read_text().replace("0.016", "0.9999999999999999"))
+    with pytest.raises(MeasurementsError, match="within 1e-12"):
+        check_entries(entries, known_good=good)
+
+
+def test_pipeline_cache_survives_a_restart_and_the_checker_version(tmp_path, monkeypatch):
+    from viscoimpact import pipeline
+
+    repo = Path(__file__).resolve().parents[2]
+    p = csv_file(tmp_path, GOOD_ROWS)
+    cache = tmp_path / "cache.json"
+    cfg = {"measurements": [{"name": "m", "file": str(p)}]}
+    calls = []
+    real = read.parse_impacts
+    monkeypatch.setattr(read, "parse_impacts", lambda *a: calls.append(a) or real(*a))
+    pipeline.checked_measurements(cfg, repo, cache=cache)
+    pipeline.checked_measurements(cfg, repo, cache=cache)
+    assert len(calls) == 1 and cache.is_file()
+    monkeypatch.setattr(pipeline, "_checker_stamp", lambda: "another version of the checks")
+    pipeline.checked_measurements(cfg, repo, cache=cache)
+    assert len(calls) == 2
+
+
+# --- row 4: braces in a file path -------------------------------------------------------------
+
+def test_braces_in_a_file_path_are_refused(tmp_path):
+    p = csv_file(tmp_path, GOOD_ROWS, name="{name}.csv")
+    csv_file(tmp_path, ["garbage"], name="m.csv")
+    with pytest.raises(MeasurementsError, match=r"measurements\[0\]\.file: braces"):
+        check_entries([{"name": "m", "file": str(p)}])
+
+
+# --- row 3: the hash recorded is that of the bytes parsed -------------------------------------
+
+def test_hash_is_of_the_parsed_bytes(tmp_path):
+    p = csv_file(tmp_path, GOOD_ROWS)
+    data = p.read_bytes()
+    imp = read.parse_impacts(p, data)
+    p.write_text("rewritten\n")  # after the read: the recorded hash is the parsed content's
+    assert imp.sha256 == hashlib.sha256(data).hexdigest()
