@@ -262,8 +262,24 @@ def check_materials_config(cfg: Mapping, basedir: str | Path) -> None:
             raise ConfigError(f"invalid data file {section}.{key}: {err}") from None
 
     data = read("materials", "data_file", load_materials)
-    read("materials", "ed_table", read_ed_csv)
+    table = read("materials", "ed_table", read_ed_csv)
     read("replication", "paper_numbers", load_paper_numbers, data)
+    check_fig3_speeds(cfg, data, table)
+
+
+def check_fig3_speeds(cfg: Mapping, data: dict, table) -> None:
+    """fig3.u0_min no smaller than the speed at which the Fig. 3 line leaves the solver's s
+    range (replication.fig3.min_speed), naming the key and the bound."""
+    from .replication.fig3 import min_speed
+
+    lo = min_speed(data, table, float(cfg["materials"]["poisson_ratio_glassy"]))
+    u = cfg["fig3"]["u0_min"]
+    if u < lo:
+        raise ConfigError(
+            f"invalid config: fig3.u0_min: must be >= {lo:.3g} m/s for these materials (below "
+            f"it the similarity parameter s of some sphere falls under 1e-9, outside the "
+            f"solver's range); got {u!r}"
+        )
 
 
 def check_bench_config(cfg: Mapping) -> None:

@@ -304,3 +304,39 @@ def test_hash_is_of_the_parsed_bytes(tmp_path):
     imp = read.parse_impacts(p, data)
     p.write_text("rewritten\n")  # after the read: the recorded hash is the parsed content's
     assert imp.sha256 == hashlib.sha256(data).hexdigest()
+
+
+# --- row 11: config keys whose range the code needs -------------------------------------------
+
+def _shipped_config():
+    import yaml
+
+    return yaml.safe_load((Path(__file__).resolve().parents[2] / "config" / "config.yaml")
+                          .read_text())
+
+
+def test_fig3_u0_min_below_the_solver_range_is_named():
+    from viscoimpact import pipeline
+
+    cfg = _shipped_config()
+    cfg["fig3"]["u0_min"] = 1.0e-100
+    with pytest.raises(pipeline.ConfigError, match=r"fig3\.u0_min: must be >= .* got 1e-100"):
+        pipeline.check_config(cfg, Path(__file__).resolve().parents[2])
+
+
+@pytest.mark.slow
+def test_fig3_min_speed_is_where_the_figure_starts_failing():
+    # the bound against fig3_dataset itself: just inside it computes, just outside it fails
+    from viscoimpact.materials import load_materials, read_ed_csv
+    from viscoimpact.pipeline import data_path
+    from viscoimpact.replication.fig3 import fig3_dataset, min_speed
+
+    repo = Path(__file__).resolve().parents[2]
+    cfg = _shipped_config()
+    data = load_materials(data_path(cfg, repo, "materials", "data_file"))
+    table = read_ed_csv(data_path(cfg, repo, "materials", "ed_table"))
+    nu, tol = cfg["materials"]["poisson_ratio_glassy"], cfg["fig3"]["tolerance"]
+    lo = min_speed(data, table, nu)
+    fig3_dataset(data, table, nu, np.array([lo * 1.01, 1.0]), tol)
+    with pytest.raises(ValueError, match="beta must lie"):
+        fig3_dataset(data, table, nu, np.array([lo / 1.5, 1.0]), tol)

@@ -78,20 +78,8 @@ def t_i_speed_exponent(G: float, rho: float, R: float, nu: float,
     return float(np.log(t[1] / t[0]) / np.log(U0[1] / U0[0]))
 
 
-def fig3_dataset(data: dict, table: mt.EdTable, nu: float, u0: np.ndarray,
-                 tol: float) -> xr.Dataset:
-    """Everything drawn in Fig. 3 and the numbers derived from it (see the module docstring).
-
-    ``nu``: Poisson ratio of the glassy polymers; ``u0``: speeds (m/s) of the lines; ``tol``:
-    relative error allowed in E_d of the full-solver line.
-    """
-    u0 = np.asarray(u0, float)
-    c1 = small_s_slope()
-    coeff = eq13_coefficient(c1)
-    tau_el = float(solve_impact(1.0, 0.0).tau_i)
-    samples = _samples(data, table)
-    n_s = len(samples)
-
+def _sample_parameters(data: dict, table: mt.EdTable, nu: float, samples, coeff: float):
+    """Fits per material, and per sphere the moduli, density, radius and eta_i of Eq. (13)."""
     # fits per material (PS pooled over its sphere diameters)
     fits = {}
     for mat in MATERIALS:
@@ -115,6 +103,45 @@ def fig3_dataset(data: dict, table: mt.EdTable, nu: float, u0: np.ndarray,
     use_law3 = np.isfinite(eta_law3)
     eta = np.where(use_law3, eta_law3, eta_fit)
     route = np.array(["law III" if u else "fixed-exponent fit" for u in use_law3])
+
+    return (fits, published, law3, G, rho, R, c_fit, c_fit_se, eta_fit, eta_law3, eta,
+            route)
+
+
+#: the similarity parameters s = g2/g1^(3/5) at which the full-solver line of Fig. 3 can be
+#: computed (viscoimpact.universal.s_of_beta_exact inverts beta over s in [1e-9, 1e9])
+S_LINE_RANGE = (1e-9, 1e9)
+
+
+def min_speed(data: dict, table: mt.EdTable, nu: float) -> float:
+    """The smallest impact speed U0 (m/s) at which every sphere's s is >= S_LINE_RANGE[0]: the
+    lower bound of config key fig3.u0_min that fig3_dataset can serve (s is proportional to
+    U0^(1/5), the scales after Eq. 9).  There is no upper bound of its own: s grows only as
+    U0^(1/5), and at large s Eq. (12) serves the line."""
+    samples = _samples(data, table)
+    coeff = eq13_coefficient(small_s_slope_closed_form())
+    par = _sample_parameters(data, table, nu, samples, coeff)
+    G, rho, R, eta = par[3], par[4], par[5], par[10]
+    s1 = np.asarray(similarity_parameter(G, eta, R, 1.0, nu, rho=rho), float)
+    return float(np.max((S_LINE_RANGE[0] / s1) ** 5))
+
+
+def fig3_dataset(data: dict, table: mt.EdTable, nu: float, u0: np.ndarray,
+                 tol: float) -> xr.Dataset:
+    """Everything drawn in Fig. 3 and the numbers derived from it (see the module docstring).
+
+    ``nu``: Poisson ratio of the glassy polymers; ``u0``: speeds (m/s) of the lines; ``tol``:
+    relative error allowed in E_d of the full-solver line.
+    """
+    u0 = np.asarray(u0, float)
+    c1 = small_s_slope()
+    coeff = eq13_coefficient(c1)
+    tau_el = float(solve_impact(1.0, 0.0).tau_i)
+    samples = _samples(data, table)
+    n_s = len(samples)
+
+    fits, published, law3, G, rho, R, c_fit, c_fit_se, eta_fit, eta_law3, eta, route = \
+        _sample_parameters(data, table, nu, samples, coeff)
 
     # the data points
     mat_p = table.material
