@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from measurement_cases import GOOD_ROWS, HEADER
+
 from viscoimpact import universal
 from viscoimpact.asymptotics import COEFF_3460
 from viscoimpact.measurements import read
