@@ -13,6 +13,7 @@ only library versions, so nothing time- or path-dependent is embedded (checked b
 from __future__ import annotations
 
 import contextlib
+import errno
 import glob
 import json
 import logging
@@ -32,6 +33,35 @@ import xarray as xr
 from . import __version__
 
 NETCDF_ENGINE = "netcdf4"
+
+#: a write that fails while its file system has less free space than this is reported as a
+#: full disk (the NetCDF library says only "HDF error")
+LOW_SPACE_BYTES = 1 << 20
+
+
+class CorruptResultError(OSError):
+    """An intermediate result that exists but cannot be read (truncated, corrupt)."""
+
+
+def _free_bytes(directory: Path) -> int | None:
+    try:
+        st = os.statvfs(directory)
+    except OSError:
+        return None
+    blocks = st.f_bfree if os.geteuid() == 0 else st.f_bavail  # root may use reserved blocks
+    return blocks * st.f_frsize
+
+
+def _disk_full_error(dest: Path, err: BaseException) -> OSError | None:
+    """ENOSPC naming ``dest`` if the write of ``dest`` failed (``err``) on a full disk."""
+    if isinstance(err, OSError) and err.errno == errno.ENOSPC:
+        return None  # says so already
+    free = _free_bytes(dest.parent)
+    if free is None or free >= LOW_SPACE_BYTES:
+        return None
+    return OSError(errno.ENOSPC, f"No space left on device: writing {dest} failed with "
+                   f"{free} bytes free on its file system ({type(err).__name__}: "
+                   f"{str(err)[:200]}); free some space and rerun", str(dest))
 
 
 def _umask() -> int:
@@ -67,9 +97,12 @@ def atomic_path(path: str | os.PathLike, suffix: str = "") -> Iterator[Path]:
         with open(tmp, "rb") as fh:
             os.fsync(fh.fileno())
         os.replace(tmp, dest)
-    except BaseException:
+    except BaseException as err:
+        full = _disk_full_error(dest, err) if isinstance(err, Exception) else None
         with contextlib.suppress(FileNotFoundError):
             tmp.unlink()
+        if full is not None:
+            raise full from err
         raise
 
 
@@ -95,9 +128,26 @@ def write_netcdf(
 
 
 def read_netcdf(path: str | os.PathLike) -> xr.Dataset:
-    """Read a NetCDF file fully into memory (the file is closed on return)."""
-    with xr.open_dataset(path, engine=NETCDF_ENGINE) as ds:
-        return ds.load()
+    """Read a NetCDF file fully into memory (the file is closed on return).
+
+    A file that exists but cannot be read (truncated, overwritten, corrupt) raises
+    :class:`CorruptResultError` naming it and saying how to rebuild it; a missing file raises
+    FileNotFoundError as usual."""
+    p = Path(path)
+    try:
+        with xr.open_dataset(p, engine=NETCDF_ENGINE) as ds:
+            return ds.load()
+    except FileNotFoundError:
+        raise
+    except (OSError, ValueError, RuntimeError, KeyError, IndexError) as err:
+        if not p.is_file():
+            raise
+        raise CorruptResultError(
+            errno.EIO,
+            f"{p} is not a readable NetCDF file (truncated or corrupt: {str(err)[:200]}); "
+            f"rebuild it: `snakemake --forcerun {p}` (or delete it and rerun snakemake)",
+            str(p),
+        ) from err
 
 
 def write_csv(df: pd.DataFrame, path: str | os.PathLike) -> Path:

@@ -340,3 +340,54 @@ def test_fig3_min_speed_is_where_the_figure_starts_failing():
     fig3_dataset(data, table, nu, np.array([lo * 1.01, 1.0]), tol)
     with pytest.raises(ValueError, match="beta must lie"):
         fig3_dataset(data, table, nu, np.array([lo / 1.5, 1.0]), tol)
+
+
+# --- rows 14, 15: a corrupt intermediate result, a full disk ----------------------------------
+
+def _dataset(n=1000):
+    import xarray as xr
+
+    return xr.Dataset({"x": ("i", np.arange(float(n)), {"long_name": "x", "units": "1"})})
+
+
+@pytest.mark.parametrize("damage", ["truncate", "garbage", "empty"])
+def test_corrupt_netcdf_is_named_with_the_way_to_rebuild_it(tmp_path, damage):
+    from viscoimpact.io import CorruptResultError, read_netcdf, write_netcdf
+
+    p = write_netcdf(_dataset(), tmp_path / "k_beta.nc")
+    data = p.read_bytes()
+    p.write_bytes({"truncate": data[: len(data) // 2], "garbage": b"\x89HDF" + b"x" * 100,
+                   "empty": b""}[damage])
+    with pytest.raises(CorruptResultError, match=r"k_beta\.nc is not a readable NetCDF.*"
+                       r"rebuild it: `snakemake --forcerun .*k_beta\.nc`"):
+        read_netcdf(p)
+    with pytest.raises(FileNotFoundError):
+        read_netcdf(tmp_path / "missing.nc")
+
+
+@pytest.fixture
+def tiny_fs(tmp_path):
+    """A 64 KiB tmpfs (root only), unmounted afterwards."""
+    mnt = tmp_path / "mnt"
+    mnt.mkdir()
+    if os.geteuid() != 0 or subprocess.run(
+            ["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(mnt)],
+            capture_output=True).returncode != 0:
+        pytest.skip("needs root and mount (a tmpfs of 64 KiB)")
+    try:
+        yield mnt
+    finally:
+        subprocess.run(["umount", str(mnt)], check=False)
+
+
+def test_full_disk_says_so_and_leaves_nothing(tiny_fs):
+    from viscoimpact.io import write_csv, write_netcdf
+
+    with pytest.raises(OSError, match="No space left on device") as err:
+        write_netcdf(_dataset(100_000), tiny_fs / "big.nc")
+    assert "big.nc" in str(err.value)
+    import pandas as pd
+
+    with pytest.raises(OSError, match="No space left on device"):
+        write_csv(pd.DataFrame({"x": np.arange(100_000.0)}), tiny_fs / "big.csv")
+    assert list(tiny_fs.iterdir()) == []
