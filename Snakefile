@@ -3,14 +3,27 @@
 # workflow/rules/, the science in src/viscoimpact/.
 import os
 
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version, validate
 
+from viscoimpact import pipeline as _pipeline
+
 min_version("9.0")
+
+# config files: plain, bounded YAML (docs/reliability.md).  The workflow's own file is checked
+# before Snakemake loads it; a --configfile has been loaded (and a YTE template in it run) by
+# Snakemake before this Snakefile starts, so its check can only stop the run, not undo that.
+_CONFIGFILE = os.path.join(workflow.basedir, "config", "config.yaml")
+try:
+    for _f in [_CONFIGFILE, *workflow.overwrite_configfiles]:
+        _pipeline.check_config_file(_f)
+except _pipeline.ConfigError as err:
+    raise WorkflowError(str(err)) from None
 
 
 # the workflow's own config, found beside this Snakefile whatever the working directory
 # (--directory); --configfile and --config override its values
-configfile: os.path.join(workflow.basedir, "config", "config.yaml")
+configfile: _CONFIGFILE
 
 
 include: "workflow/rules/common.smk"
@@ -18,7 +31,10 @@ include: "workflow/rules/common.smk"
 
 # stop on a bad config before any job, with a message naming the key
 try:
+    _pipeline.check_config_size(config)
     validate(config, "workflow/schemas/config.schema.yaml")
+except _pipeline.ConfigError as err:
+    raise WorkflowError(str(err)) from None
 except WorkflowError as err:
     raise config_error(err) from None
 check_config(config)

@@ -127,6 +127,9 @@ def _looks_numeric(x: Any) -> bool:
         return False
 
 
+_YAML11_EXPONENT = re.compile(r"[+-]?[0-9]+[eE][+-]?[0-9]+")
+
+
 def config_message(err: BaseException) -> str | None:
     """A short message naming the config key, from snakemake.utils.validate's error (whose
     text would otherwise be dominated by a dump of the schema); None if it has no key."""
@@ -134,10 +137,88 @@ def config_message(err: BaseException) -> str | None:
     if cause is None or not hasattr(cause, "absolute_path"):
         return None
     key = ".".join(str(p) for p in cause.absolute_path) or "(top level)"
-    msg = f"invalid config: {key}: {cause.message}"
+    text = cause.message if len(cause.message) <= 300 else cause.message[:300] + "..."
+    msg = f"invalid config: {key}: {text}"
     if cause.validator == "type" and _looks_numeric(cause.instance):
-        msg += f" (YAML reads {cause.instance} as a string: write it with a decimal point, 1.0e-4)"
+        x = cause.instance
+        if _YAML11_EXPONENT.fullmatch(x) and "number" in str(cause.validator_value):
+            msg += f" (YAML reads {x} as a string: write it with a decimal point, 1.0e-4)"
+        else:
+            msg += (f" (the string {x!r}: `--config section={{key: value}}` passes the values "
+                    "of a nested mapping as strings; give nested settings in a --configfile)")
     return msg
+
+
+# --- config files: bounded, plain YAML ------------------------------------------------------
+
+#: bounds on a config file, checked before validation: its size, the YAML aliases in it, and
+#: the number of nodes (mappings, sequences, scalars) of the loaded config, aliases expanded
+MAX_CONFIG_BYTES = 1 << 20
+MAX_CONFIG_ALIASES = 100
+MAX_CONFIG_NODES = 100_000
+
+
+def check_config_file(path: str | Path) -> None:
+    """A config file must be a regular file of at most MAX_CONFIG_BYTES, plain YAML (no
+    ``!!python`` or other tags that construct objects; at most MAX_CONFIG_ALIASES aliases) and
+    must not ask for YTE templating (``__use_yte__``: Snakemake would evaluate Python in it).
+    Cheap (the YAML is scanned, not expanded); raises ConfigError naming file and line."""
+    p = Path(path)
+    if not p.is_file():
+        return  # Snakemake reports a missing config file itself
+    size = p.stat().st_size
+    if size > MAX_CONFIG_BYTES:
+        raise ConfigError(f"config file {p}: {size} bytes, above the limit of "
+                          f"{MAX_CONFIG_BYTES} (viscoimpact.pipeline.MAX_CONFIG_BYTES)")
+    text = p.read_bytes()[:MAX_CONFIG_BYTES].decode("utf-8", errors="replace")
+    aliases = 0
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, yaml.AliasEvent):
+                aliases += 1
+                if aliases > MAX_CONFIG_ALIASES:
+                    line = event.start_mark.line + 1
+                    raise ConfigError(
+                        f"config file {p}:{line}: more than {MAX_CONFIG_ALIASES} YAML aliases "
+                        "(*name), the limit (viscoimpact.pipeline.MAX_CONFIG_ALIASES)")
+            tag = getattr(event, "tag", None)
+            if tag and not tag.startswith("tag:yaml.org,2002:") or (
+                    tag and tag.startswith("tag:yaml.org,2002:python")):
+                line = event.start_mark.line + 1
+                raise ConfigError(
+                    f"config file {p}:{line}: the YAML tag {tag[:60]!r} is not allowed: a "
+                    "config file holds plain values (numbers, strings, lists, mappings)")
+            if (isinstance(event, yaml.ScalarEvent) and event.value == "__use_yte__"):
+                line = event.start_mark.line + 1
+                raise ConfigError(
+                    f"config file {p}:{line}: __use_yte__ is refused: Snakemake would run it "
+                    "as a YTE template (Python code) before any check; give plain values")
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f":{mark.line + 1}:{mark.column + 1}" if mark is not None else ""
+        problem = getattr(err, "problem", None) or str(err)
+        raise ConfigError(f"config file {p}{where}: not valid YAML: {str(problem)[:200]}"
+                          ) from None
+
+
+def check_config_size(cfg: Any, limit: int = MAX_CONFIG_NODES) -> None:
+    """At most ``limit`` nodes in the loaded config, counting a node reached through several
+    aliases each time (what validation would walk): a few KB of nested YAML aliases (a
+    "billion laughs") expand to 10^7 nodes, which validation would take gigabytes for.
+    Stops counting at the limit, so it costs at most ``limit`` steps."""
+    n = 0
+    todo = [cfg]
+    while todo:
+        node = todo.pop()
+        n += 1
+        if n > limit:
+            raise ConfigError(
+                f"invalid config: more than {limit} values (YAML aliases expanded), the limit "
+                "(viscoimpact.pipeline.MAX_CONFIG_NODES): a config file with nested aliases?")
+        if isinstance(node, Mapping):
+            todo.extend(node.values())
+        elif isinstance(node, list | tuple):
+            todo.extend(node)
 
 
 def config_subset(cfg: Mapping, section: str, keys: Sequence[str]) -> dict:

@@ -391,3 +391,74 @@ def test_full_disk_says_so_and_leaves_nothing(tiny_fs):
     with pytest.raises(OSError, match="No space left on device"):
         write_csv(pd.DataFrame({"x": np.arange(100_000.0)}), tiny_fs / "big.csv")
     assert list(tiny_fs.iterdir()) == []
+
+
+# --- rows 7, 17, 19: config files bounded, plain, messages naming the real cause --------------
+
+LAUGHS = "\n".join(["a0: &a0 [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]"] + [
+    f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]" for i in range(1, 7)]) + "\n"
+
+
+def test_billion_laughs_is_stopped_within_the_node_budget():
+    import yaml
+
+    from viscoimpact import pipeline
+
+    cfg = yaml.safe_load(LAUGHS)  # 10^7 leaves, shared: cheap to load, not to walk
+    with within(2), pytest.raises(pipeline.ConfigError, match="more than 100000 values"):
+        pipeline.check_config_size(cfg)
+    pipeline.check_config_size(_shipped_config())
+
+
+def test_config_file_aliases_are_bounded(tmp_path):
+    from viscoimpact import pipeline
+
+    p = tmp_path / "c.yaml"
+    p.write_text("a: &a 1\nb: [" + ", ".join(["*a"] * 101) + "]\n")
+    with pytest.raises(pipeline.ConfigError, match=r"c\.yaml:2: more than 100 YAML aliases"):
+        pipeline.check_config_file(p)
+    p.write_text("x" * (pipeline.MAX_CONFIG_BYTES + 1))
+    with pytest.raises(pipeline.ConfigError, match="above the limit"):
+        pipeline.check_config_file(p)
+
+
+@pytest.mark.parametrize(("text", "match"), [
+    ("fig2:\n  n_beta: !!python/object/apply:os.getcwd []\n",
+     r":2: the YAML tag 'tag:yaml.org,2002:python/object/apply:os.getcwd' is not allowed"),
+    ("fig2: !custom {}\n", r":1: the YAML tag '!custom' is not allowed"),
+    ("__use_yte__: true\nfig2: {}\n", r":1: __use_yte__ is refused"),
+    ("fig2:\n\tn_beta: 5\n", r":2:1: not valid YAML"),
+])
+def test_config_file_that_is_not_plain_yaml_is_named(tmp_path, text, match):
+    from viscoimpact import pipeline
+
+    p = tmp_path / "c.yaml"
+    p.write_text(text)
+    with pytest.raises(pipeline.ConfigError, match=match):
+        pipeline.check_config_file(p)
+    pipeline.check_config_file(Path(__file__).resolve().parents[2] / "config" / "config.yaml")
+
+
+def _schema_error(instance, expected):
+    import jsonschema
+    from snakemake.exceptions import WorkflowError
+
+    try:
+        jsonschema.validate({"fig2": {"k": instance}}, {"properties": {"fig2": {
+            "properties": {"k": {"type": expected}}}}})
+    except jsonschema.ValidationError:
+        try:
+            raise WorkflowError("validation failed")
+        except WorkflowError as err:
+            return err
+
+
+def test_string_hint_names_the_real_cause():
+    from viscoimpact import pipeline
+
+    # --config 'fig2={n_beta: 5}': Snakemake's parser gives nested values as strings
+    msg = pipeline.config_message(_schema_error("5", "integer"))
+    assert "--config" in msg and "decimal point" not in msg
+    # 1e-4 without a point: YAML 1.1 reads it as a string
+    msg = pipeline.config_message(_schema_error("1e-4", "number"))
+    assert "decimal point" in msg
