@@ -38,8 +38,13 @@ except _pipeline.ConfigError as err:
 except WorkflowError as err:
     raise config_error(err) from None
 check_config(config)
-# a run killed with SIGKILL leaves Snakemake's lock behind: drop it if no other run is alive
-clear_stale_locks()
+if workflow.is_main_process:
+    # a run killed with SIGKILL leaves Snakemake's lock behind: drop it if no other run is
+    # alive; each run shares the run lock while it lives, and removes only its own lock files
+    clear_stale_locks()
+    _pipeline.protect_other_runs_locks()
+    # the jobs' outputs move into place only while this process is alive (io.atomic_path)
+    _pipeline.mark_run()
 
 
 # each figure's rule file appends its final outputs to ALL (common.smk)

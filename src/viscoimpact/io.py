@@ -64,6 +64,52 @@ def _disk_full_error(dest: Path, err: BaseException) -> OSError | None:
                    f"{str(err)[:200]}); free some space and rerun", str(dest))
 
 
+#: environment variable naming the run that started a job (viscoimpact.pipeline.RUN_ENV)
+RUN_ENV = "VISCOIMPACT_RUN"
+
+
+def _start_time(pid: int) -> str | None:
+    """The start time of process ``pid`` (clock ticks since boot, /proc/<pid>/stat field 22),
+    None if there is no such process (or no /proc)."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return None
+    return stat.rsplit(")", 1)[1].split()[19]
+
+
+def run_identity(pid: int) -> str:
+    """``host:pid:start-time`` of process ``pid``: names a run even after its pid is reused."""
+    import socket
+
+    return f"{socket.gethostname()}:{pid}:{_start_time(pid)}"
+
+
+class OrphanedJobError(RuntimeError):
+    """A job whose run has ended (killed) must not move its output into place."""
+
+
+def check_run_alive(dest: Path | None = None) -> None:
+    """Raise OrphanedJobError if this process is a job of a run (``RUN_ENV`` set by the
+    Snakefile) that is no longer alive on this host.  A run killed with SIGKILL leaves its
+    jobs running; a later run may already have written newer results, which the orphan's
+    stale output must not overwrite.  Jobs on another host (a cluster) are not checked."""
+    import socket
+
+    run = os.environ.get(RUN_ENV)
+    if not run:
+        return
+    host, _, rest = run.partition(":")
+    pid_text, _, start = rest.partition(":")
+    if host != socket.gethostname() or not pid_text.isdigit():
+        return
+    if _start_time(int(pid_text)) != start:
+        what = f" {dest}" if dest is not None else ""
+        raise OrphanedJobError(
+            f"the snakemake run that started this job (pid {pid_text}) has ended: not moving"
+            f"{what} into place (a job of a killed run must not overwrite newer results)")
+
+
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
@@ -76,7 +122,9 @@ def atomic_path(path: str | os.PathLike, suffix: str = "") -> Iterator[Path]:
 
     The parent directory is created if missing.  On any exception the temporary file is
     removed and ``path`` is left untouched.  ``suffix`` is appended to the temporary name
-    (some writers pick the format from the extension).  A temporary file of ``path`` left by
+    (some writers pick the format from the extension).  In a job of the workflow, the output
+    is moved into place only while the run that started the job is alive
+    (:func:`check_run_alive`).  A temporary file of ``path`` left by
     a writer that was killed (SIGKILL: no cleanup runs) is removed first, so a rerun leaves
     none behind; two processes must not write the same path at once.
     """
@@ -96,6 +144,7 @@ def atomic_path(path: str | os.PathLike, suffix: str = "") -> Iterator[Path]:
         os.chmod(tmp, 0o666 & ~_umask())
         with open(tmp, "rb") as fh:
             os.fsync(fh.fileno())
+        check_run_alive(dest)
         os.replace(tmp, dest)
     except BaseException as err:
         full = _disk_full_error(dest, err) if isinstance(err, Exception) else None

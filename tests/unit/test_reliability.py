@@ -462,3 +462,91 @@ def test_string_hint_names_the_real_cause():
     # 1e-4 without a point: YAML 1.1 reads it as a string
     msg = pipeline.config_message(_schema_error("1e-4", "number"))
     assert "decimal point" in msg
+
+
+# --- rows 1, 2: orphaned jobs, the run lock protects every run's locks ------------------------
+
+_HOLD = ("import sys, time; sys.path.insert(0, sys.argv[2]); from viscoimpact import pipeline "
+         "as pl; print(pl.clear_stale_locks(sys.argv[1]), flush=True); time.sleep(60)")
+_ONCE = ("import sys; sys.path.insert(0, sys.argv[2]); from viscoimpact import pipeline as pl; "
+         "print(pl.clear_stale_locks(sys.argv[1]))")
+
+
+def _start_run(workdir: Path) -> tuple[subprocess.Popen, str]:
+    proc = subprocess.Popen([sys.executable, "-c", _HOLD, str(workdir), str(SRC)],
+                            stdout=subprocess.PIPE, text=True)
+    return proc, proc.stdout.readline().strip()
+
+
+def test_second_runs_locks_survive_the_first_runs_exit(tmp_path):
+    locks = tmp_path / ".snakemake" / "locks"
+    a, first = _start_run(tmp_path)  # run A: finds no other run
+    try:
+        b, second = _start_run(tmp_path)  # run B, started during A, writes its lock
+        try:
+            locks.mkdir(parents=True, exist_ok=True)
+            (locks / "1.output.lock").write_text("results/measurements/m/spectrum.nc\n")
+            a.kill()
+            a.wait()
+            # run C, started once A has exited and while B lives: B's lock must stay
+            c = subprocess.run([sys.executable, "-c", _ONCE, str(tmp_path), str(SRC)],
+                               capture_output=True, text=True, timeout=60)
+            assert c.stdout.strip() == "False", c.stderr
+            assert (locks / "1.output.lock").exists()
+        finally:
+            b.kill()
+            b.wait()
+    finally:
+        a.kill()
+        a.wait()
+    assert (first, second) == ("False", "False")  # nothing stale to clear at their starts
+    # once every run is gone, the lock files left behind are stale: the next run clears them
+    c = subprocess.run([sys.executable, "-c", _ONCE, str(tmp_path), str(SRC)],
+                       capture_output=True, text=True, timeout=60)
+    assert c.stdout.strip() == "True" and not locks.exists()
+
+
+def test_snakemake_removes_only_its_own_lock_files(tmp_path):
+    from snakemake.persistence.file import FilePersistence
+
+    from viscoimpact import pipeline
+
+    assert pipeline.protect_other_runs_locks()
+    lockdir = tmp_path / "locks"
+    lockdir.mkdir()
+    for name in ("0.input.lock", "0.output.lock", "1.output.lock"):
+        (lockdir / name).write_text("x")
+
+    class Run:  # the state FilePersistence._delete_locks works on
+        _lockdir = str(lockdir)
+        _lockfile = {"input": str(lockdir / "0.input.lock"),
+                     "output": str(lockdir / "0.output.lock")}
+
+    FilePersistence._delete_locks(Run())
+    assert sorted(p.name for p in lockdir.iterdir()) == ["1.output.lock"]
+    Run._lockfile = {"output": str(lockdir / "1.output.lock")}
+    FilePersistence._delete_locks(Run())
+    assert not lockdir.exists()  # the last run out removes the directory
+
+
+def test_an_orphaned_job_does_not_move_its_output_into_place(tmp_path, monkeypatch):
+    from viscoimpact import io, pipeline
+
+    dest = tmp_path / "k_beta.csv"
+    dest.write_text("newer result of the rerun\n")
+    run = subprocess.Popen(["sleep", "60"])
+    env: dict = {}
+    identity = io.run_identity(run.pid)
+    run.kill()
+    run.wait()
+    monkeypatch.setenv(pipeline.RUN_ENV, identity)
+    with pytest.raises(io.OrphanedJobError, match=f"pid {run.pid}.* has ended"):
+        with io.atomic_path(dest) as tmp:
+            tmp.write_text("stale result of the killed run\n")
+    assert dest.read_text() == "newer result of the rerun\n"
+    assert list(tmp_path.iterdir()) == [dest]
+    # a job of a live run (this process) writes as usual
+    pipeline.mark_run(env)
+    monkeypatch.setenv(pipeline.RUN_ENV, env[pipeline.RUN_ENV])
+    io.write_text("from a live run\n", dest)
+    assert dest.read_text() == "from a live run\n"
