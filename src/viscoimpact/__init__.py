@@ -40,6 +40,11 @@ API = {
 
 __all__ = ["__version__", *API]
 
+# before any module compiles with numba: a writable cache directory, or a warning (issue 16)
+from ._numba_cache import configure as _configure_numba_cache  # noqa: E402
+
+_configure_numba_cache()
+
 
 def __getattr__(name: str):
     module = API.get(name)

@@ -1,0 +1,61 @@
+"""Where numba caches the compiled solvers, decided before numba is imported.
+
+numba caches ``@njit(cache=True)`` functions beside their source (``__pycache__``) or in the
+user-wide cache (``$XDG_CACHE_HOME/numba``, ``~/.cache/numba``); when neither is writable (a
+read-only installed package and a read-only HOME) its first compile raises ``RuntimeError:
+cannot cache function ...: no locator available``.  :func:`configure` then points
+``NUMBA_CACHE_DIR`` at a private directory under the temporary directory, with a warning, so
+the solvers run (and cache for this machine's later processes).  An explicit
+``NUMBA_CACHE_DIR`` is left alone.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+import warnings
+from pathlib import Path
+
+
+def _can_write(directory: Path) -> bool:
+    """numba's own test (caching._CacheLocator.ensure_cache_path): create it, write a file."""
+    try:
+        os.makedirs(directory, exist_ok=True)
+        tempfile.TemporaryFile(dir=directory).close()
+    except OSError:
+        return False
+    return True
+
+
+def _user_cache() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "numba"
+
+
+def configure() -> str | None:
+    """Set NUMBA_CACHE_DIR to a writable temporary directory if numba has no writable cache
+    location of its own; return the directory set (None if nothing was changed)."""
+    if os.environ.get("NUMBA_CACHE_DIR"):
+        return None
+    if _can_write(Path(__file__).resolve().parent / "__pycache__") or _can_write(_user_cache()):
+        return None
+    uid = os.getuid() if hasattr(os, "getuid") else "user"
+    chosen = Path(tempfile.gettempdir()) / f"viscoimpact-numba-{uid}"
+    if not _can_write(chosen):
+        try:
+            chosen = Path(tempfile.mkdtemp(prefix="viscoimpact-numba-"))
+        except OSError:
+            warnings.warn("viscoimpact: no writable directory for numba's cache (package, "
+                          f"{_user_cache()}, {tempfile.gettempdir()}): set NUMBA_CACHE_DIR",
+                          RuntimeWarning, stacklevel=2)
+            return None
+    os.environ["NUMBA_CACHE_DIR"] = str(chosen)
+    if "numba" in sys.modules:  # numba read its config already
+        sys.modules["numba"].core.config.CACHE_DIR = str(chosen)
+    warnings.warn(
+        f"viscoimpact: neither the package directory nor {_user_cache()} is writable: numba "
+        f"caches the compiled solvers in {chosen} (set NUMBA_CACHE_DIR to choose)",
+        RuntimeWarning, stacklevel=2,
+    )
+    return str(chosen)
