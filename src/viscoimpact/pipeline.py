@@ -18,6 +18,7 @@ from __future__ import annotations
 import fcntl
 import functools
 import math
+import os
 import re
 import shutil
 from collections.abc import Iterator, Mapping, Sequence
@@ -127,6 +128,9 @@ def _looks_numeric(x: Any) -> bool:
         return False
 
 
+_YAML11_EXPONENT = re.compile(r"[+-]?[0-9]+[eE][+-]?[0-9]+")
+
+
 def config_message(err: BaseException) -> str | None:
     """A short message naming the config key, from snakemake.utils.validate's error (whose
     text would otherwise be dominated by a dump of the schema); None if it has no key."""
@@ -134,10 +138,88 @@ def config_message(err: BaseException) -> str | None:
     if cause is None or not hasattr(cause, "absolute_path"):
         return None
     key = ".".join(str(p) for p in cause.absolute_path) or "(top level)"
-    msg = f"invalid config: {key}: {cause.message}"
+    text = cause.message if len(cause.message) <= 300 else cause.message[:300] + "..."
+    msg = f"invalid config: {key}: {text}"
     if cause.validator == "type" and _looks_numeric(cause.instance):
-        msg += f" (YAML reads {cause.instance} as a string: write it with a decimal point, 1.0e-4)"
+        x = cause.instance
+        if _YAML11_EXPONENT.fullmatch(x) and "number" in str(cause.validator_value):
+            msg += f" (YAML reads {x} as a string: write it with a decimal point, 1.0e-4)"
+        else:
+            msg += (f" (the string {x!r}: `--config section={{key: value}}` passes the values "
+                    "of a nested mapping as strings; give nested settings in a --configfile)")
     return msg
+
+
+# --- config files: bounded, plain YAML ------------------------------------------------------
+
+#: bounds on a config file, checked before validation: its size, the YAML aliases in it, and
+#: the number of nodes (mappings, sequences, scalars) of the loaded config, aliases expanded
+MAX_CONFIG_BYTES = 1 << 20
+MAX_CONFIG_ALIASES = 100
+MAX_CONFIG_NODES = 100_000
+
+
+def check_config_file(path: str | Path) -> None:
+    """A config file must be a regular file of at most MAX_CONFIG_BYTES, plain YAML (no
+    ``!!python`` or other tags that construct objects; at most MAX_CONFIG_ALIASES aliases) and
+    must not ask for YTE templating (``__use_yte__``: Snakemake would evaluate Python in it).
+    Cheap (the YAML is scanned, not expanded); raises ConfigError naming file and line."""
+    p = Path(path)
+    if not p.is_file():
+        return  # Snakemake reports a missing config file itself
+    size = p.stat().st_size
+    if size > MAX_CONFIG_BYTES:
+        raise ConfigError(f"config file {p}: {size} bytes, above the limit of "
+                          f"{MAX_CONFIG_BYTES} (viscoimpact.pipeline.MAX_CONFIG_BYTES)")
+    text = p.read_bytes()[:MAX_CONFIG_BYTES].decode("utf-8", errors="replace")
+    aliases = 0
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, yaml.AliasEvent):
+                aliases += 1
+                if aliases > MAX_CONFIG_ALIASES:
+                    line = event.start_mark.line + 1
+                    raise ConfigError(
+                        f"config file {p}:{line}: more than {MAX_CONFIG_ALIASES} YAML aliases "
+                        "(*name), the limit (viscoimpact.pipeline.MAX_CONFIG_ALIASES)")
+            tag = getattr(event, "tag", None)
+            if tag and not tag.startswith("tag:yaml.org,2002:") or (
+                    tag and tag.startswith("tag:yaml.org,2002:python")):
+                line = event.start_mark.line + 1
+                raise ConfigError(
+                    f"config file {p}:{line}: the YAML tag {tag[:60]!r} is not allowed: a "
+                    "config file holds plain values (numbers, strings, lists, mappings)")
+            if (isinstance(event, yaml.ScalarEvent) and event.value == "__use_yte__"):
+                line = event.start_mark.line + 1
+                raise ConfigError(
+                    f"config file {p}:{line}: __use_yte__ is refused: Snakemake would run it "
+                    "as a YTE template (Python code) before any check; give plain values")
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f":{mark.line + 1}:{mark.column + 1}" if mark is not None else ""
+        problem = getattr(err, "problem", None) or str(err)
+        raise ConfigError(f"config file {p}{where}: not valid YAML: {str(problem)[:200]}"
+                          ) from None
+
+
+def check_config_size(cfg: Any, limit: int = MAX_CONFIG_NODES) -> None:
+    """At most ``limit`` nodes in the loaded config, counting a node reached through several
+    aliases each time (what validation would walk): a few KB of nested YAML aliases (a
+    "billion laughs") expand to 10^7 nodes, which validation would take gigabytes for.
+    Stops counting at the limit, so it costs at most ``limit`` steps."""
+    n = 0
+    todo = [cfg]
+    while todo:
+        node = todo.pop()
+        n += 1
+        if n > limit:
+            raise ConfigError(
+                f"invalid config: more than {limit} values (YAML aliases expanded), the limit "
+                "(viscoimpact.pipeline.MAX_CONFIG_NODES): a config file with nested aliases?")
+        if isinstance(node, Mapping):
+            todo.extend(node.values())
+        elif isinstance(node, list | tuple):
+            todo.extend(node)
 
 
 def config_subset(cfg: Mapping, section: str, keys: Sequence[str]) -> dict:
@@ -262,8 +344,24 @@ def check_materials_config(cfg: Mapping, basedir: str | Path) -> None:
             raise ConfigError(f"invalid data file {section}.{key}: {err}") from None
 
     data = read("materials", "data_file", load_materials)
-    read("materials", "ed_table", read_ed_csv)
+    table = read("materials", "ed_table", read_ed_csv)
     read("replication", "paper_numbers", load_paper_numbers, data)
+    check_fig3_speeds(cfg, data, table)
+
+
+def check_fig3_speeds(cfg: Mapping, data: dict, table) -> None:
+    """fig3.u0_min no smaller than the speed at which the Fig. 3 line leaves the solver's s
+    range (replication.fig3.min_speed), naming the key and the bound."""
+    from .replication.fig3 import min_speed
+
+    lo = min_speed(data, table, float(cfg["materials"]["poisson_ratio_glassy"]))
+    u = cfg["fig3"]["u0_min"]
+    if u < lo:
+        raise ConfigError(
+            f"invalid config: fig3.u0_min: must be >= {lo:.3g} m/s for these materials (below "
+            f"it the similarity parameter s of some sphere falls under 1e-9, outside the "
+            f"solver's range); got {u!r}"
+        )
 
 
 def check_bench_config(cfg: Mapping) -> None:
@@ -332,9 +430,62 @@ def measurement_defaults(basedir: str | Path) -> dict:
     return {k: v["default"] for k, v in props.items() if "default" in v}
 
 
-def checked_measurements(cfg: Mapping, basedir: str | Path) -> dict[str, dict]:
+#: files that passed the measurement checks, by SHA-256, so that an unchanged file is not
+#: parsed again at every start (relative to the working directory)
+CHECKED_CACHE = Path(".snakemake") / "viscoimpact" / "measurements_checked.json"
+
+
+def _checker_stamp() -> str:
+    """What the cache of checked files depends on: the checking code and its limits."""
+    import hashlib
+
+    from . import __version__, universal
+    from .measurements import read
+
+    h = hashlib.sha256(__version__.encode())
+    for mod in (read, universal):
+        h.update(Path(mod.__file__).read_bytes())
+    return h.hexdigest()
+
+
+def _load_checked(path: Path, stamp: str) -> dict[str, list[str]]:
+    import json
+
+    try:
+        if path.stat().st_size > 2**20:
+            return {}
+        data = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+    if not isinstance(data, dict) or data.get("stamp") != stamp:
+        return {}
+    good = data.get("good")
+    ok = isinstance(good, dict) and all(
+        isinstance(v, list) and all(isinstance(m, str) for m in v) for v in good.values())
+    return dict(good) if ok else {}
+
+
+def _save_checked(path: Path, stamp: str, good: dict[str, list[str]]) -> None:
+    import json
+
+    from .io import write_text
+
+    try:
+        # keep the cache small: the most recent files only
+        items = list(good.items())[-256:]
+        write_text(json.dumps({"stamp": stamp, "good": dict(items)}), path)
+    except OSError:  # a read-only working directory: no cache, nothing else changes
+        pass
+
+
+def checked_measurements(cfg: Mapping, basedir: str | Path,
+                         cache: str | Path | None = CHECKED_CACHE) -> dict[str, dict]:
     """name -> config entry (schema defaults filled in), after checking every file at parse
-    time: a malformed file stops the run before any job, naming file, line and column."""
+    time: a malformed file stops the run before any job, naming file, line and column.
+
+    A file that passed before (same SHA-256 of its bytes, same checking code) is not parsed
+    again: the file ``cache`` (None: no cache) records them, so that ``snakemake -n`` does not
+    pay for parsing a large measurement file at every start."""
     entries = cfg.get("measurements") or []
     if not entries:
         return {}
@@ -342,10 +493,15 @@ def checked_measurements(cfg: Mapping, basedir: str | Path) -> dict[str, dict]:
     entries = [{**defaults, **e} for e in entries]
     from .measurements.read import MeasurementsError, check_entries
 
+    stamp = _checker_stamp() if cache is not None else ""
+    good = _load_checked(Path(cache), stamp) if cache is not None else None
+    before = dict(good) if good is not None else None
     try:
-        checked = check_entries(entries)
+        checked = check_entries(entries, known_good=good)
     except MeasurementsError as err:
         raise ConfigError(f"invalid config: {err}") from None
+    if cache is not None and good != before:
+        _save_checked(Path(cache), stamp, good)
     return {e["name"]: e for e in checked}
 
 
@@ -362,21 +518,24 @@ def approx7_sizes(cfg: Mapping, basedir: str | Path) -> tuple[int, int]:
 
 # --- recovery after a killed run ------------------------------------------------------------
 
-#: held (flock) by every snakemake process running this workflow, for the process's lifetime
+#: held (flock) by every snakemake process running this workflow, for the process's lifetime:
+#: shared by each live run, exclusive only for the instant in which a run that found no other
+#: alive clears the lock files a dead run left behind
 RUN_FLOCK = Path(".snakemake") / "viscoimpact.flock"
 _run_flock = None
 
 
-def clear_stale_locks(workdir: str | Path = ".") -> bool:
+def clear_stale_locks(workdir: str | Path = ".", wait: float = 30.0) -> bool:
     """Remove Snakemake's directory lock when it is provably stale; return whether it did.
 
     Snakemake locks a working directory with files under .snakemake/locks/ and deletes them on
     exit, but a run killed with SIGKILL (or a power loss) leaves them behind, and every later
     run stops with LockException until `snakemake --unlock`.  Each run of this workflow holds
-    an OS lock (flock) on RUN_FLOCK while it lives; the kernel drops it when the process dies,
-    however it dies.  Getting it thus proves that no other run of this workflow is active in
-    this directory, so lock files there are left over from a dead run.  If another run holds
-    it, nothing is touched and Snakemake's own lock check applies as usual.
+    a shared OS lock (flock) on RUN_FLOCK while it lives; the kernel drops it when the process
+    dies, however it dies.  Getting it *exclusively* thus proves that no other run of this
+    workflow is alive in this directory, so lock files there are left over from dead runs:
+    they are removed, and the lock is turned into a shared one.  If another run is alive,
+    nothing is touched (whichever run came first) and Snakemake's own lock check applies.
     """
     global _run_flock
     if _run_flock is not None:
@@ -386,12 +545,69 @@ def clear_stale_locks(workdir: str | Path = ".") -> bool:
     fh = open(flock, "a")  # not inherited by the jobs' processes (PEP 446)
     try:
         fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except OSError:  # another live run holds it (or flock is unsupported here)
-        fh.close()
+    except OSError:  # another live run holds it: share it
+        import time
+
+        deadline = time.monotonic() + wait
+        while True:
+            try:
+                fcntl.flock(fh, fcntl.LOCK_SH | fcntl.LOCK_NB)
+                break
+            except OSError:  # a run is clearing stale locks (an instant) or flock unsupported
+                if time.monotonic() > deadline:
+                    fh.close()
+                    return False
+                time.sleep(0.05)
+        _run_flock = fh
         return False
     _run_flock = fh  # kept open, so the lock lasts as long as this process
     locks = Path(workdir) / ".snakemake" / "locks"
+    cleared = False
     if locks.is_dir() and any(locks.iterdir()):
         shutil.rmtree(locks)
+        cleared = True
+    fcntl.flock(fh, fcntl.LOCK_SH)  # let other runs start beside this one
+    return cleared
+
+
+#: environment variable naming the run (host, pid, process start time) that started a job:
+#: viscoimpact.io.atomic_path refuses to move a job's output into place once that run is gone
+RUN_ENV = "VISCOIMPACT_RUN"
+
+
+def mark_run(environ: dict | None = None) -> str:
+    """Record this process as the run of its jobs (``RUN_ENV`` in the environment the jobs
+    inherit); returns the value.  Called by the Snakefile in the main snakemake process."""
+    from .io import run_identity
+
+    env = os.environ if environ is None else environ
+    env[RUN_ENV] = run_identity(os.getpid())
+    return env[RUN_ENV]
+
+
+def protect_other_runs_locks() -> bool:
+    """Make Snakemake remove only its own lock files on exit, not the whole locks directory
+    with the lock files of other runs beside it (Snakemake 9: FilePersistence._delete_locks
+    ends with shutil.rmtree of .snakemake/locks).  Returns whether the patch applied."""
+    try:
+        from snakemake.persistence.file import FilePersistence
+    except ImportError:  # pragma: no cover - another Snakemake layout: nothing to patch
+        return False
+    if getattr(FilePersistence._delete_locks, "_viscoimpact", False):
         return True
-    return False
+
+    def _delete_locks(self) -> None:
+        for lockfile in self._lockfile.values():
+            try:
+                os.remove(lockfile)
+            except FileNotFoundError:
+                pass
+        self._lockfile.clear()
+        try:
+            os.rmdir(self._lockdir)  # only if no other run's lock file is left in it
+        except OSError:
+            pass
+
+    _delete_locks._viscoimpact = True
+    FilePersistence._delete_locks = _delete_locks
+    return True
