@@ -72,6 +72,12 @@ models:
   rtol: 1.0e-15
   # relative differences in K whose first crossings (equal s, equal beta) are tabulated
   thresholds: [0.01, 0.1, 0.5]
+  # the contact laws of DEM and multibody codes against the paper's model for the paper's
+  # materials with their balls and speeds (results/models/contact_laws.nc): materials, speeds
+  # per material, and the tolerances of the adequacy table
+  laws_materials: [BR, NR, PMMA, PS]
+  laws_n_speeds: 17
+  laws_tolerances: [0.01, 0.1]
 
 hereditary:
   # Beyond the paper: full hereditary impact, Eqs. (1)-(6), against approximation (7); balls,

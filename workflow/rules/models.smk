@@ -154,3 +154,57 @@ rule approx7_plot:
 
 
 ALL.extend([*rules.approx7_compute.output, *rules.approx7_plot.output])
+
+
+# Which contact law should a DEM or multibody user pick?  The laws of the codes calibrated as
+# their users calibrate them, against the paper's model for the paper's materials and balls.
+LAWS_KEYS = ("laws_materials", "laws_n_speeds", "laws_tolerances")
+LAWS_MATERIALS_KEYS = ("poisson_ratio_glassy", "poisson_ratio_rubber")
+
+
+rule contact_laws_compute:
+    """e(U0), t_c(U0) of each DEM/multibody contact law and of the paper's model for the
+    paper's materials with their balls and speeds; where each law is within each tolerance."""
+    input:
+        materials=data_path(config, "materials", "data_file"),
+        src=pkg_deps("replication.contact_laws", "materials", "io"),
+    output:
+        nc="results/models/contact_laws.nc",
+        csv="results/models/contact_laws_adequacy.csv",
+    params:
+        models=config_keys("models", LAWS_KEYS),
+        materials=config_keys("materials", LAWS_MATERIALS_KEYS),
+    log:
+        "logs/contact_laws_compute.log",
+    script:
+        "../scripts/contact_laws_compute.py"
+
+
+rule contact_laws_plot:
+    """Draw the laws beside the model with their errors (no re-solve), and write the numbers
+    its caption quotes."""
+    input:
+        nc=rules.contact_laws_compute.output.nc,
+        csv=rules.contact_laws_compute.output.csv,
+        src=pkg_deps("plots.contact_laws", "replication.captions", "io"),
+    output:
+        png=report(
+            "results/models/contact_laws.png",
+            caption="../report/contact_laws.rst",
+            category="Beyond the paper",
+        ),
+        pdf=report(
+            "results/models/contact_laws.pdf",
+            caption="../report/contact_laws.rst",
+            category="Beyond the paper",
+        ),
+        numbers="results/models/contact_laws_numbers.rst",
+    params:
+        stem=lambda wildcards, output: output.png.removesuffix(".png"),
+    log:
+        "logs/contact_laws_plot.log",
+    script:
+        "../scripts/contact_laws_plot.py"
+
+
+ALL.extend([*rules.contact_laws_compute.output, *rules.contact_laws_plot.output])

@@ -4,7 +4,7 @@ description: >
   impact (no attraction, and attraction to y = 0) on a grid of s = g2/g1^(3/5).
 type: object
 additionalProperties: false
-required: [s_min, s_max, n_s, rtol, thresholds]
+required: [s_min, s_max, n_s, rtol, thresholds, laws_materials, laws_n_speeds, laws_tolerances]
 properties:
   s_min:
     description: Smallest s of the log-spaced grid (solvers verified for s >= 1e-6).
@@ -32,6 +32,31 @@ properties:
     description: >
       Relative differences in K at which to report where the Kelvin-Voigt K first departs
       from the paper's, at equal s and at equal beta.
+    type: array
+    minItems: 1
+    items:
+      type: number
+      exclusiveMinimum: 0
+      exclusiveMaximum: 1
+  laws_materials:
+    description: >
+      The paper's materials whose impacts (their balls and speeds, data/materials.yaml) the
+      contact laws of DEM and multibody codes are compared on (results/models/contact_laws.nc).
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items:
+      type: string
+      enum: [BR, NR, PMMA, PS]
+  laws_n_speeds:
+    description: Number of log-spaced speeds over each material's experimental range.
+    type: integer
+    minimum: 3
+    maximum: 1000
+  laws_tolerances:
+    description: >
+      Relative errors in e and t_c for which the adequacy table gives the speed range where
+      each law is within them (results/models/contact_laws_adequacy.csv).
     type: array
     minItems: 1
     items:

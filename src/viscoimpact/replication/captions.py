@@ -378,3 +378,49 @@ def measurements_numbers(ds: xr.Dataset, boot: xr.Dataset | None = None) -> str:
     else:
         values["bootstrap"] = "no bootstrap"
     return substitutions(values)
+
+
+def _within(table: pd.DataFrame, material: str, law: str, quantity: str, tol: float) -> str:
+    """The speed range (m/s) about U_ref where a law is within ``tol`` (adequacy_table row)."""
+    row = table[(table["material"] == material) & (table["law"] == law)
+                & (table["quantity"] == quantity) & np.isclose(table["tolerance"], tol)]
+    if row.empty:
+        return "-"
+    r = row.iloc[0]
+    if not np.isfinite(r["U_low"]):
+        return "none"
+    if r["whole_low"] and r["whole_high"]:
+        return "all"
+    return span(r["U_low"], r["U_high"])
+
+
+def contact_laws_numbers(ds: xr.Dataset, table: pd.DataFrame) -> str:
+    """Fragment for the caption of the contact-law figure (results/models/contact_laws.nc and
+    contact_laws_adequacy.csv): per material its ball, speeds and calibration (e, t_i at
+    U_ref), the law closest to the model in e, and a table of each law's largest error in e
+    and t_c over the speeds with the speed ranges where it is within each tolerance."""
+    tols = sorted({float(t) for t in table["tolerance"]})
+    mats = [str(m) for m in ds["material"].values]
+    cases, best, rows = [], [], []
+    for m in mats:
+        d = ds.sel(material=m)
+        U = d["speed"].values[np.isfinite(d["speed"].values)]
+        cases.append(f"{m}: M = {number(1e3 * float(d['ball_mass']))} g, R = "
+                     f"{number(1e3 * float(d['ball_radius']))} mm, {U.size} speeds "
+                     f"{span(U.min(), U.max())} m/s, U_ref = {number(float(d['U_ref']))} m/s "
+                     f"(e = {number(float(d['e_ref']))}, t_i = "
+                     f"{number(1e3 * float(d['t_ref']), 3)} ms)")
+        err_e = np.nanmax(np.abs(d["rel_err_e"].values), axis=1)
+        err_t = np.nanmax(np.abs(d["rel_err_t"].values), axis=1)
+        laws = [str(x) for x in d["law"].values]
+        i = int(np.nanargmin(err_e))
+        best.append(f"{m} {laws[i]} ({percent(err_e[i], 2)})")
+        for j, law in enumerate(laws):
+            rows.append([m, law, percent(err_e[j], 2), percent(err_t[j], 2)]
+                        + [_within(table, m, law, q, t) for t in tols for q in ("e", "t_c")])
+    header = ["material", "law", "max |err e|", "max |err t_c|"] + [
+        f"{q} within {percent(t, 2)} (m/s)" for t in tols for q in ("e", "t_c")]
+    values = {"cases": "; ".join(cases), "best_e": ", ".join(best),
+              "tolerances": _join([percent(t, 2) for t in tols])}
+    return substitutions(values) + "\n" + list_table(
+        header, rows, "Each law against the paper's model over the speed range")

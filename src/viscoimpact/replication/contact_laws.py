@@ -1218,3 +1218,102 @@ def write_exports(directory, material, M: float, R: float, U_ref: float, *,
     restitution_table(material, M, R, grid, nu).to_csv(p, index=False, float_format="%.10g")
     paths["table"] = p
     return paths
+
+
+# --------------------------------------------------------------------------------------------
+# the paper's materials side by side (results/models/contact_laws.nc)
+# --------------------------------------------------------------------------------------------
+
+#: per-material attributes of :func:`compare_laws` kept as variables over ``material``
+_CASE_ATTRS = {
+    "U_ref_m_s": ("U_ref", "reference speed at which the laws are calibrated", "m/s"),
+    "e_ref": ("e_ref", "model's e at U_ref", "1"),
+    "t_ref_s": ("t_ref", "model's t_i at U_ref", "s"),
+    "M_kg": ("ball_mass", "ball mass M", "kg"),
+    "R_m": ("ball_radius", "ball radius R", "m"),
+    "nu": ("poisson_ratio", "Poisson ratio of the polymer", "1"),
+    "G_ref_Pa": ("G_ref", "model's G_i at U_ref (the Hertz laws' modulus)", "Pa"),
+    "eta_ref_Pa_s": ("eta_ref", "model's eta_i at U_ref", "Pa s"),
+}
+
+
+def paper_comparison(names: Sequence[str] = MATERIALS, n_speeds: int = 25,
+                     nu: dict[str, float] | None = None, *, no_tension: bool = False,
+                     data: dict | None = None) -> xr.Dataset:
+    """:func:`compare_laws` for the paper's materials with their balls and speeds
+    (:func:`paper_case`: a 2.54 cm steel ball on BR, NR at 0.03-1.7 m/s; the PMMA and PS
+    spheres at 35-200 m/s; laws calibrated at the geometric middle of each range), gathered
+    over a ``material`` dimension; the speeds of a material are ``speed(material, point)``.
+
+    ``nu``: Poisson ratio by material name (default :data:`DEFAULT_NU` for all);
+    ``data``: the contents of data/materials.yaml (default: the shipped file).
+    """
+    names = list(names)
+    bad = [n for n in names if n not in MATERIALS]
+    if bad or not names or len(set(names)) != len(names):
+        raise ValueError(f"names must be distinct materials of {MATERIALS}; got {names!r}")
+    if isinstance(n_speeds, bool) or not isinstance(n_speeds, int | np.integer) or n_speeds < 3:
+        raise ValueError(f"n_speeds must be an integer >= 3; got {n_speeds!r}")
+    nus = {n: DEFAULT_NU for n in names} | dict(nu or {})
+    parts = []
+    for n in names:
+        c = paper_case(n, n_speeds=int(n_speeds), nu=nus[n])
+        mat = c["material"] if data is None else paper_material(n, nus[n], data)
+        ds = compare_laws(mat, c["M"], c["R"], c["speeds"], c["U_ref"], nus[n],
+                          no_tension=no_tension)
+        a = ds.attrs
+        ds = ds.assign_coords(point=("speed", np.arange(ds.sizes["speed"])))
+        ds = ds.swap_dims({"speed": "point"}).reset_coords("speed")
+        for key, (var, long_name, units) in _CASE_ATTRS.items():
+            ds[var] = ((), float(a[key]), {"long_name": long_name, "units": units})
+        ds["material_source"] = ((), a["material_source"])
+        ds["calibration"] = ((), a["calibration"])
+        ds.attrs = {}
+        parts.append(ds)
+    out = xr.concat(parts, dim=pd.Index(np.array(names, dtype=object), name="material"),
+                    join="outer",
+                    combine_attrs="override", coords="minimal", compat="override")
+    out["speed"].attrs = {"long_name": "impact speed U0 (NaN: beyond this material's grid)",
+                          "units": "m/s"}
+    out["material"].attrs = {"long_name": "the paper's material (data/materials.yaml)",
+                             "units": "1"}
+    out["point"].attrs = {"long_name": "index of the speed on the material's grid",
+                          "units": "1"}
+    out["material_source"].attrs = {"long_name": "where the material's moduli come from",
+                                    "units": "1"}
+    out["calibration"].attrs = {"long_name": "each law's calibrated parameters (JSON, SI)",
+                                "units": "1"}
+    out.attrs = {
+        "title": "Contact laws of DEM and multibody codes against the paper's impact model, "
+                 "the paper's materials",
+        "equations": "paper: Eqs. (8)-(9) with approximation (7), BR moduli from Eq. (10) at "
+                     "the self-consistent t_i (Eq. 14); laws: viscoimpact.replication."
+                     "contact_laws (formulas and sources in its docstring)",
+        "solver": "paper's model: viscoimpact.scales.impact (Taylor series, rtol 1e-15); "
+                  "laws: closed forms and quadratures, DOP853 rtol 1e-10 for hertz_const_e",
+        "calibration": "constant-e laws: e = model's e at U_ref, linear stiffness from t_i("
+                       "U_ref); Hertz laws: k = (4/3) E* sqrt(R) from the model's G_i at "
+                       "U_ref; multibody laws: chi(e_ref), v0 = U_ref; Kelvin-Voigt A: least "
+                       "squares in e over the speed range; Drake: e and t_c exact at U_ref",
+        "no_tension": int(no_tension),
+        "package_version": __version__,
+    }
+    return out
+
+
+def case_dataset(ds: xr.Dataset, material: str) -> xr.Dataset:
+    """The :func:`compare_laws`-shaped dataset of one material of :func:`paper_comparison`
+    (dimension ``speed`` again, its attributes restored)."""
+    sub = ds.sel(material=material)
+    sub = sub.isel(point=np.flatnonzero(np.isfinite(sub["speed"].values)))
+    attrs = {key: float(sub[var]) for key, (var, _l, _u) in _CASE_ATTRS.items()}
+    sub = sub.drop_vars([v for v, _l, _u in _CASE_ATTRS.values()]
+                        + ["material_source", "calibration", "material"])
+    sub = sub.set_coords("speed").swap_dims({"point": "speed"}).drop_vars("point")
+    return sub.assign_attrs(material=material, **attrs)
+
+
+def paper_adequacy(ds: xr.Dataset, tolerances: Sequence[float] = (0.01, 0.1)) -> pd.DataFrame:
+    """:func:`adequacy_table` of every material of :func:`paper_comparison`, one table."""
+    return pd.concat([adequacy_table(case_dataset(ds, str(m)), tolerances)
+                      for m in ds["material"].values], ignore_index=True)
