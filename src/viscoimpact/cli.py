@@ -191,6 +191,16 @@ def build_parser() -> argparse.ArgumentParser:
                      help="number of pairs-bootstrap resamples of the fit (0: none; default 2000)")
     inv.add_argument("--seed", type=_integer("seed", *SEED), default=1, metavar="SEED",
                      help="seed of the bootstrap's random numbers, an integer (default 1)")
+    inv.add_argument("--law", choices=("spectrum", "constant"), default="spectrum",
+                     help=("material law of the restitution-only fit (rows without contact "
+                           "times): spectrum = Eq. (10), constant = constant G_i, eta_i"))
+    inv.add_argument("--modulus", type=_positive("modulus"), metavar="PA",
+                     help=("a known modulus, Pa: G_i (constant) or the relaxed C (spectrum); "
+                           "selects the restitution-only fit"))
+    inv.add_argument("--modulus-kind", choices=("shear", "young"), default="shear",
+                     help="--modulus is a shear (default) or Young's modulus")
+    inv.add_argument("--gravity", type=_positive("gravity"), default=9.80665, metavar="G",
+                     help="g for drop heights and bounce intervals, m/s^2 (default 9.80665)")
     inv.set_defaults(run=_invert, subparser=inv)
 
     exp = sub.add_parser(
@@ -387,9 +397,20 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     from .measurements.read import MeasurementsError, read_impacts
 
     try:
-        imp = read_impacts(args.csv)
+        imp = read_impacts(args.csv, args.gravity)
     except MeasurementsError as err:
         parser.error(f"argument CSV: {err}")
+    from .measurements.identify import plan, shear_modulus, uses_identify
+
+    rentry = {"law": args.law, "poisson_ratio": args.poisson,
+              "modulus_Pa": None if args.modulus is None else shear_modulus(
+                  args.modulus, args.modulus_kind, args.poisson)}
+    if uses_identify(imp, rentry):
+        try:
+            plan(imp, args.law, rentry["modulus_Pa"])
+        except MeasurementsError as err:
+            parser.error(f"argument CSV: {err}")
+        return _invert_restitution(parser, args, imp, rentry)
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as err:
@@ -436,6 +457,45 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     ds = read_netcdf(nc)
     written += plot_measurement(ds, out / "spectrum", boot=boot)
     written.append(write_fragment([measurements_numbers(ds, boot)], out / "spectrum_numbers.rst"))
+    for path in written:
+        print(f"wrote {path}")
+    return 0
+
+
+def _invert_restitution(parser, args, imp, entry) -> int:
+    """The restitution-only fit (rules measurements_restitution, _plot) into --out."""
+    import hashlib
+
+    from .io import read_netcdf, write_netcdf
+    from .measurements.identify import restitution_dataset
+    from .measurements.read import MeasurementsError
+    from .plots.restitution_fit import plot_restitution_fit
+    from .replication.captions import restitution_fit_numbers, write_fragment
+
+    out: Path = args.out
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        parser.error(f"argument --out: cannot create {str(out)!r}: {err.strerror}")
+    name = args.name if args.name is not None else args.csv.stem
+    print(f"read {imp.n} impacts ({int(imp.has_time.sum())} with a contact time) from "
+          f"{imp.path} (speed from {imp.speed_source}): restitution-only fit, law {args.law}")
+    try:
+        ds = restitution_dataset(imp, {**entry, "name": name}, name=name)
+    except MeasurementsError as err:
+        parser.error(f"argument CSV: {err}")
+    ds.attrs["source_sha256"] = hashlib.sha256(args.csv.read_bytes()).hexdigest()
+    a = ds.attrs
+    for k in ("q", "T_s", "C_Pa", "T_C25", "G_i_Pa", "eta_i_Pa_s", "P_eta_over_G35"):
+        if k in a:
+            print(f"{k} = {a[k]:.6g} +- {a[k + '_stderr']:.2g}")
+    print(f"not identifiable: {a['not_identifiable']}; {a['notes']}")
+    cfg = {"name": name, "file": str(args.csv), "poisson_ratio": args.poisson,
+           "law": args.law, "modulus_Pa": entry["modulus_Pa"], "gravity_m_s2": args.gravity}
+    nc = write_netcdf(ds, out / "restitution_fit.nc", config={"measurement": cfg})
+    ds = read_netcdf(nc)
+    written = [nc, *plot_restitution_fit(ds, out / "restitution_fit"),
+               write_fragment([restitution_fit_numbers(ds)], out / "restitution_fit_numbers.rst")]
     for path in written:
         print(f"wrote {path}")
     return 0

@@ -93,8 +93,59 @@ rule measurements_plot:
         "../scripts/measurements_plot.py"
 
 
+rule measurements_restitution:
+    """Fit what the impacts identify when contact times are missing (or a modulus is given,
+    or the constant-moduli law is chosen): least squares in ln K and ln t_i."""
+    input:
+        csv=lambda wildcards: measurement(wildcards)["file"],
+        src=pkg_deps("measurements.read", "measurements.identify", "io"),
+    output:
+        nc="results/measurements/{name}/restitution_fit.nc",
+    wildcard_constraints:
+        name=MEASUREMENT_NAME,
+    params:
+        entry=measurement,
+    log:
+        "logs/measurements_restitution/{name}.log",
+    script:
+        "../scripts/measurements_restitution.py"
+
+
+rule measurements_restitution_plot:
+    """Draw the restitution-only fit and write the numbers its caption quotes."""
+    input:
+        nc=rules.measurements_restitution.output.nc,
+        src=pkg_deps("plots.restitution_fit", "replication.captions", "io"),
+    output:
+        png=report(
+            "results/measurements/{name}/restitution_fit.png",
+            caption="../report/restitution_fit.rst",
+            category="Bring your own impact data",
+            subcategory="{name}",
+        ),
+        pdf=report(
+            "results/measurements/{name}/restitution_fit.pdf",
+            caption="../report/restitution_fit.rst",
+            category="Bring your own impact data",
+            subcategory="{name}",
+        ),
+        numbers="results/measurements/{name}/restitution_fit_numbers.rst",
+    wildcard_constraints:
+        name=MEASUREMENT_NAME,
+    params:
+        stem=lambda wildcards, output: output.png.removesuffix(".png"),
+    log:
+        "logs/measurements_restitution_plot/{name}.log",
+    script:
+        "../scripts/measurements_restitution_plot.py"
+
+
 for _name, _entry in MEASUREMENTS.items():
     _dir = f"results/measurements/{_name}"
+    if _entry["inversion"] == "restitution":
+        ALL.extend(f"{_dir}/restitution_fit.{x}" for x in ("nc", "png", "pdf"))
+        ALL.append(f"{_dir}/restitution_fit_numbers.rst")
+        continue
     ALL.extend([f"{_dir}/spectrum.nc", f"{_dir}/spectrum.png", f"{_dir}/spectrum.pdf",
                 f"{_dir}/spectrum_numbers.rst"])
     if _entry["bootstrap_resamples"] > 0:

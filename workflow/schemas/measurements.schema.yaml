@@ -48,3 +48,33 @@ items:
       minimum: 10
       maximum: 10000
       default: 200
+    law:
+      description: >
+        Material law of the restitution-only fit (rows without contact_time_s, or a given
+        modulus): spectrum = Eq. (10)'s beta = (T/t_i)^q, G_i = C (1 + beta)^((1-q)/q);
+        constant = the paper's two-parameter model with constant G_i, eta_i (docs/own-data.md).
+        A file with a contact time on every row and law spectrum is inverted as the paper does.
+      type: string
+      enum: [spectrum, constant]
+      default: spectrum
+    modulus_Pa:
+      description: >
+        A known modulus of the polymer (Pa): G_i for law constant, the relaxed modulus C
+        (G_i as t_i -> infinity) for law spectrum.  Optional; makes the restitution-only fit
+        separate the parameters that K alone cannot.
+      type: number
+      exclusiveMinimum: 0
+      maximum: 1.0e+12
+    modulus_kind:
+      description: shear (G) or young (E, G = E/(2(1+nu)) with this entry's poisson_ratio).
+      type: string
+      enum: [shear, young]
+      default: shear
+    gravity_m_s2:
+      description: >
+        g (m/s^2) for drop/rebound heights (U0 = sqrt(2 g h0)) and bounce intervals
+        (U = g dt/2); no air drag.
+      type: number
+      minimum: 1.0
+      maximum: 30.0
+      default: 9.80665

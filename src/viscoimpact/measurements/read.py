@@ -16,18 +16,31 @@ from ..materials import DATA_DIR
 from ..scales import mass_speed_variable, sphere_mass
 
 #: columns every file needs, in SI units
-REQUIRED_COLUMNS = ("ball_diameter_m", "ball_density_kg_m3", "speed_m_s", "contact_time_s")
+REQUIRED_COLUMNS = ("ball_diameter_m", "ball_density_kg_m3")
 
 
-#: at least one of these: K the energy restitution, e the velocity ratio (K = e^2)
+#: the impact speed and restitution, in one of three forms (a file uses one):
+#: measured speed with K or e; drop and rebound heights; successive bounce intervals of one
+#: throw (U_n = g dt_n / 2, e_n = dt_{n+1}/dt_n)
+SPEED_COLUMNS = ("speed_m_s",)
+HEIGHT_COLUMNS = ("drop_height_m", "rebound_height_m")
+BOUNCE_COLUMNS = ("bounce_interval_s",)
+
+
+#: at least one of these with speed_m_s: K the energy restitution, e the velocity ratio
 RESTITUTION_COLUMNS = ("K", "e")
 
 
-#: optional: true/false per row, true for generated (not measured) impacts
-OPTIONAL_COLUMNS = ("synthetic",)
+#: optional: the contact time (s; a cell may be empty), true/false for generated impacts
+OPTIONAL_COLUMNS = ("contact_time_s", "synthetic")
 
 
-ALLOWED_COLUMNS = (*REQUIRED_COLUMNS, *RESTITUTION_COLUMNS, *OPTIONAL_COLUMNS)
+ALLOWED_COLUMNS = ("ball_diameter_m", "ball_density_kg_m3", "speed_m_s", "contact_time_s",
+                   *RESTITUTION_COLUMNS, "synthetic", *HEIGHT_COLUMNS, *BOUNCE_COLUMNS)
+
+
+#: standard gravity (m/s^2), the default of a measurement entry's gravity_m_s2
+STANDARD_GRAVITY = 9.80665
 
 
 #: the fit beta = (T/t_i)^q needs this many distinct contact times among impacts with K < 1
@@ -57,11 +70,26 @@ class Impacts:
     ball_diameter_m: np.ndarray
     ball_density_kg_m3: np.ndarray
     speed_m_s: np.ndarray
+    #: NaN where the row gives none
     contact_time_s: np.ndarray
     K: np.ndarray
-    #: which column K came from: "K", "e" (K = e^2) or "K,e" (both, checked consistent)
+    #: which column K came from: "K", "e" (K = e^2), "K,e" (both, checked consistent),
+    #: "drop_height_m,rebound_height_m" (K = h1/h0) or "bounce_interval_s"
     restitution_source: str
     synthetic: np.ndarray
+    #: where the speed came from: "speed_m_s", "drop_height_m" or "bounce_interval_s"
+    speed_source: str = "speed_m_s"
+    #: gravity used for heights and bounce intervals (m/s^2)
+    gravity_m_s2: float = STANDARD_GRAVITY
+
+    @property
+    def has_time(self) -> np.ndarray:
+        """True for the impacts with a contact time."""
+        return np.isfinite(self.contact_time_s)
+
+    @property
+    def all_times(self) -> bool:
+        return bool(np.all(self.has_time))
 
     @property
     def n(self) -> int:
@@ -169,13 +197,49 @@ def _header(path: Path, line: int, header: list[str]) -> dict[str, int]:
     if missing:
         raise MeasurementsError(
             f"{path}:{line}: column '{missing[0]}': missing from the header; required: "
-            f"{', '.join(REQUIRED_COLUMNS)} and K or e"
+            f"{', '.join(REQUIRED_COLUMNS)}, and speed_m_s with K or e, or drop_height_m with "
+            "rebound_height_m, or bounce_interval_s"
         )
-    if not any(c in seen for c in RESTITUTION_COLUMNS):
+    forms = [f for f, cols in (("speed", SPEED_COLUMNS), ("heights", HEIGHT_COLUMNS),
+                               ("bounce", BOUNCE_COLUMNS)) if any(c in seen for c in cols)]
+    if not forms:
+        raise MeasurementsError(
+            f"{path}:{line}: column 'speed_m_s': missing from the header; give speed_m_s with "
+            "K or e, or drop_height_m and rebound_height_m, or bounce_interval_s"
+        )
+    if len(forms) > 1:
+        cols = {"speed": "speed_m_s", "heights": "drop_height_m", "bounce": "bounce_interval_s"}
+        raise MeasurementsError(
+            f"{path}:{line}: column '{cols[forms[1]]}': a file gives the impacts in one form; "
+            f"this header has both {cols[forms[0]]} and {cols[forms[1]]}"
+        )
+    form = forms[0]
+    if form == "speed" and not any(c in seen for c in RESTITUTION_COLUMNS):
         raise MeasurementsError(
             f"{path}:{line}: column 'K': missing from the header; give K (energy restitution) "
             "or e (velocity ratio, K = e^2)"
         )
+    if form != "speed":
+        extra = [c for c in RESTITUTION_COLUMNS if c in seen]
+        if extra:
+            raise MeasurementsError(
+                f"{path}:{line}: column '{extra[0]}': not with "
+                f"{'drop/rebound heights' if form == 'heights' else 'bounce intervals'}, "
+                "which give the restitution themselves"
+            )
+    if form == "heights":
+        for c in HEIGHT_COLUMNS:
+            if c not in seen:
+                raise MeasurementsError(
+                    f"{path}:{line}: column '{c}': missing from the header; drop and rebound "
+                    "heights go together"
+                )
+    if form == "bounce" and "contact_time_s" in seen:
+        raise MeasurementsError(
+            f"{path}:{line}: column 'contact_time_s': not with bounce intervals (one row per "
+            "flight, not per impact)"
+        )
+    seen["__form__"] = form  # type: ignore[assignment]
     return seen
 
 
@@ -197,24 +261,67 @@ def _restitution(path: Path, line: int, f: dict[str, str]) -> float:
     return K if K is not None else e * e
 
 
-def read_impacts(path: str | Path) -> Impacts:
+def _optional_time(path: Path, line: int, f: dict[str, str]) -> float:
+    text = f.get("contact_time_s", "")
+    return math.nan if not text else _positive(path, line, "contact_time_s", text)
+
+
+def _bounces(p: Path, lines: list[int], dt: np.ndarray, D: np.ndarray, rho: np.ndarray,
+             g: float) -> tuple[np.ndarray, np.ndarray, list[int]]:
+    """Impact speeds U = g dt_n/2 and K = (dt_{n+1}/dt_n)^2 of one throw's flights."""
+    if dt.size < 2:
+        raise MeasurementsError(
+            f"{p}:{lines[0]}: column 'bounce_interval_s': one interval gives no impact; a throw"
+            " needs >= 2 successive bounce intervals (impact n+1 lies between flights n and "
+            "n+1)")
+    for c, v in (("ball_diameter_m", D), ("ball_density_kg_m3", rho)):
+        bad = np.flatnonzero(v != v[0])
+        if bad.size:
+            raise MeasurementsError(
+                f"{_where(p, lines[bad[0]], c)}: the bounce intervals of a file are one throw "
+                f"of one ball; got {v[bad[0]]:g} after {v[0]:g} on line {lines[0]}")
+    for n in range(dt.size - 1):
+        if dt[n + 1] > dt[n]:
+            raise MeasurementsError(
+                f"{_where(p, lines[n + 1], 'bounce_interval_s')}: the interval grows "
+                f"({dt[n + 1]:g} s after {dt[n]:g} s on line {lines[n]}): e = dt_(n+1)/dt_n "
+                "> 1 (not successive bounces of one throw?)")
+    return 0.5 * g * dt[:-1], (dt[1:] / dt[:-1]) ** 2, lines[1:]
+
+
+def read_impacts(path: str | Path, gravity: float = STANDARD_GRAVITY) -> Impacts:
     """Read and check an impact CSV (columns in any order, '#' comment lines allowed).
 
+    The impacts come in one of three forms: ``speed_m_s`` with ``K`` or ``e``; drop and rebound
+    heights ``drop_height_m``, ``rebound_height_m`` (U0 = sqrt(2 g h0), K = e^2 = h1/h0, no air
+    drag); or the successive ``bounce_interval_s`` of one throw (free flights between impacts:
+    impact n+1 at U = g dt_n/2 with e = dt_{n+1}/dt_n, no drag).  ``contact_time_s`` is
+    optional, and a cell of it may be empty (that impact has no measured duration).
+    ``gravity``: g in m/s^2.
+
     Raises :class:`MeasurementsError` naming the file, the line and the column on: a missing,
-    unknown, empty or duplicated header column; a row with the wrong number of fields; an
-    empty, non-numeric or non-finite cell; a non-positive diameter, density, speed or time;
-    K or e outside (0, 1]; K and e both given but K != e^2 beyond their printed digits; an
-    empty or header-only file; fewer than MIN_DISTINCT_TIMES distinct contact times with K < 1.
+    unknown, empty or duplicated header column; two forms in one header; a row with the wrong
+    number of fields; an empty, non-numeric or non-finite cell; a non-positive diameter,
+    density, speed, height, interval or time; K or e outside (0, 1]; K and e both given but
+    K != e^2 beyond their printed digits; a rebound height above the drop height; a growing
+    bounce interval, a single interval, or a change of ball within a throw; an empty or
+    header-only file; a file whose rows all have contact times but fewer than
+    MIN_DISTINCT_TIMES distinct ones with K < 1.
     """
     p = Path(path)
     if not p.is_file():
         raise MeasurementsError(f"{p}: no such file")
+    g = float(gravity)
+    if not (math.isfinite(g) and g > 0):
+        raise MeasurementsError(f"gravity must be a positive number (m/s^2); got {gravity!r}")
     rows = _rows(p)
     if not rows:
         raise MeasurementsError(f"{p}: empty file (no header)")
     hline, header = rows[0]
     idx = _header(p, hline, header)
-    cols: dict[str, list] = {c: [] for c in (*REQUIRED_COLUMNS, "K", "synthetic", "line")}
+    form = idx.pop("__form__")
+    cols: dict[str, list] = {c: [] for c in (*REQUIRED_COLUMNS, "speed_m_s", "contact_time_s",
+                                             "K", "synthetic", "line", "dt")}
     for line, row in rows[1:]:
         if len(row) != len(header):
             raise MeasurementsError(
@@ -224,7 +331,22 @@ def read_impacts(path: str | Path) -> Impacts:
         f = {c: row[j] for c, j in idx.items()}
         for c in REQUIRED_COLUMNS:
             cols[c].append(_positive(p, line, c, f[c]))
-        cols["K"].append(_restitution(p, line, f))
+        if form == "speed":
+            cols["speed_m_s"].append(_positive(p, line, "speed_m_s", f["speed_m_s"]))
+            cols["K"].append(_restitution(p, line, f))
+        elif form == "heights":
+            h0 = _positive(p, line, "drop_height_m", f["drop_height_m"])
+            h1 = _positive(p, line, "rebound_height_m", f["rebound_height_m"])
+            if h1 > h0:
+                raise MeasurementsError(
+                    f"{_where(p, line, 'rebound_height_m')}: the rebound height "
+                    f"{f['rebound_height_m']} m exceeds the drop height "
+                    f"{f['drop_height_m']} m (e = sqrt(h1/h0) > 1)")
+            cols["speed_m_s"].append(math.sqrt(2.0 * g * h0))
+            cols["K"].append(h1 / h0)
+        else:
+            cols["dt"].append(_positive(p, line, "bounce_interval_s", f["bounce_interval_s"]))
+        cols["contact_time_s"].append(_optional_time(p, line, f))
         flag = f.get("synthetic", "false").lower()
         if flag not in ("true", "false"):
             raise MeasurementsError(
@@ -234,21 +356,39 @@ def read_impacts(path: str | Path) -> Impacts:
         cols["line"].append(line)
     if not cols["line"]:
         raise MeasurementsError(f"{p}:{hline}: header only, no data rows")
+    lines = cols["line"]
+    if form == "bounce":
+        U, K, lines = _bounces(p, lines, np.asarray(cols["dt"]), np.asarray(
+            cols["ball_diameter_m"]), np.asarray(cols["ball_density_kg_m3"]), g)
+        n = U.size
+        cols["speed_m_s"], cols["K"] = list(U), list(K)
+        for c in (*REQUIRED_COLUMNS, "contact_time_s"):
+            cols[c] = cols[c][1:]
+        # an impact is synthetic if either flight around it is
+        syn = np.asarray(cols["synthetic"])
+        cols["synthetic"] = list(syn[:-1] | syn[1:])
+        assert len(cols["K"]) == n
     K = np.asarray(cols["K"], float)
     t = np.asarray(cols["contact_time_s"], float)
-    distinct = np.unique(t[K < 1.0])
-    if distinct.size < MIN_DISTINCT_TIMES:
-        lines = cols["line"]
-        raise MeasurementsError(
-            f"{p}:{lines[0]}-{lines[-1]}: column 'contact_time_s': the fit beta = (T/t_i)^q "
-            f"needs impacts at >= {MIN_DISTINCT_TIMES} distinct contact times with K < 1; "
-            f"got {distinct.size}"
-        )
-    src = ",".join(c for c in RESTITUTION_COLUMNS if c in idx)
+    if np.all(np.isfinite(t)):
+        distinct = np.unique(t[K < 1.0])
+        if distinct.size < MIN_DISTINCT_TIMES:
+            raise MeasurementsError(
+                f"{p}:{lines[0]}-{lines[-1]}: column 'contact_time_s': the fit beta = "
+                f"(T/t_i)^q needs impacts at >= {MIN_DISTINCT_TIMES} distinct contact times "
+                f"with K < 1; got {distinct.size} (leave the cells empty where no time was "
+                "measured: the restitution-only fit, docs/own-data.md)"
+            )
+    src = {"speed": ",".join(c for c in RESTITUTION_COLUMNS if c in idx),
+           "heights": ",".join(HEIGHT_COLUMNS), "bounce": "bounce_interval_s"}[form]
     return Impacts(
-        path=str(p), line=np.asarray(cols["line"], dtype=np.int64),
+        path=str(p), line=np.asarray(lines, dtype=np.int64),
         **{c: np.asarray(cols[c], float) for c in REQUIRED_COLUMNS},
+        speed_m_s=np.asarray(cols["speed_m_s"], float), contact_time_s=t,
         K=K, restitution_source=src, synthetic=np.asarray(cols["synthetic"], dtype=bool),
+        speed_source={"speed": "speed_m_s", "heights": "drop_height_m",
+                      "bounce": "bounce_interval_s"}[form],
+        gravity_m_s2=g,
     )
 
 
@@ -277,8 +417,15 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements") -> list
                 f"working directory {Path.cwd()})"
             )
         try:
-            read_impacts(path)
+            imp = read_impacts(path, e.get("gravity_m_s2", STANDARD_GRAVITY))
+            from .identify import entry_modulus, plan, uses_identify
+
+            restitution = uses_identify(imp, e)
+            if restitution:
+                plan(imp, e.get("law", "spectrum"), entry_modulus(e))
         except MeasurementsError as err:
             raise MeasurementsError(f"{where} ({name}): {err}") from None
-        out.append(dict(e))
+        # the restitution-only fit has no bootstrap (its covariance gives the errors)
+        out.append({**e, "inversion": "restitution" if restitution else "times",
+                    **({"bootstrap_resamples": 0} if restitution else {})})
     return out

@@ -424,3 +424,24 @@ def contact_laws_numbers(ds: xr.Dataset, table: pd.DataFrame) -> str:
               "tolerances": _join([percent(t, 2) for t in tols])}
     return substitutions(values) + "\n" + list_table(
         header, rows, "Each law against the paper's model over the speed range")
+
+
+#: the physical quantities a restitution-only fit may report, with units for the caption
+_RESTITUTION_QUANTITIES = (("q", "q", ""), ("T_s", "T", " s"), ("C_Pa", "C", " Pa"),
+                           ("T_C25", "T C^(2/5)", " s Pa^(2/5)"), ("G_i_Pa", "G_i", " Pa"),
+                           ("eta_i_Pa_s", "eta_i", " Pa s"),
+                           ("P_eta_over_G35", "eta_i/G_i^(3/5)", " Pa^(2/5) s"))
+
+
+def restitution_fit_numbers(ds: xr.Dataset) -> str:
+    """Fragment for the caption of a restitution-only fit (restitution_fit.nc): the law, the
+    fitted quantities with their standard errors, what is not identifiable and why."""
+    a = ds.attrs
+    fitted = [f"{label} = {number(a[k], 4)} +- {number(a[k + '_stderr'], 2)}{unit}"
+              for k, label, unit in _RESTITUTION_QUANTITIES if k in a]
+    return substitutions({
+        "law": str(a["law"]), "fitted": "; ".join(fitted),
+        "not_identifiable": str(a["not_identifiable"]), "notes": str(a["notes"]),
+        "n_impacts": str(int(a["n_impacts"])), "n_times": str(int(a["n_contact_times"])),
+        "speed_source": str(a["speed_source"]), "residual_sd": number(a["residual_sd"], 3),
+    })

@@ -1,0 +1,404 @@
+"""Inversion of impacts that lack contact times: what e(U0) data identify, and the fit of it.
+
+The model's restitution depends on the ball and speed only through X = (M^2/(R U0))^{1/5}
+(Eq. 14), and on the material only through combinations of its parameters:
+
+* **constant moduli** (the paper's two-parameter model, approximation (7) with G_i, eta_i
+  constant): ``s = g2/g1^{3/5} = eta_i U0^{1/5} [2/(pi kappa (1-nu) rho)]^{2/5}/(R G_i^{3/5})``
+  is ``P phi(M, R, U0, nu)`` with ``P = eta_i/G_i^{3/5}``, and ``K = K(1, s)``: restitution
+  data identify P alone, at any number of balls and speeds (the ball enters through phi, which
+  is known).  G_i comes from a given modulus, or from contact times: ``t_i = tau_i(1, s)
+  [3(1-nu)/(8 G_i)]^{2/5} X`` (Eq. 14); then eta_i = P G_i^{3/5}.
+* **the law of Eq. (10)**, ``beta = (T/t_i)^q``, ``G_i = C (1 + beta)^{(1-q)/q}``: with the
+  self-consistent t_i of Eq. (14), ``ln X = ln T + (2/5) ln C + f(beta; q, nu)``, so K(X)
+  identifies q and ``L = ln(T C^{2/5})`` but not T and C apart.  One contact time fixes
+  ``t_i = T beta^{-1/q}`` (T, then C); a given modulus fixes C (the relaxed modulus, G_i -> C
+  as t_i -> infinity).
+
+:func:`plan` decides from the data and what the user gives what is fitted (and refuses what is
+not identifiable, naming what would make it so); :func:`fit_restitution` fits it by least
+squares in ln K (every impact) and ln t_i (impacts with a contact time), residuals weighted
+alike (relative errors), with the covariance ``s^2 (J'J)^{-1}`` (``s^2 = RSS/(n - p)``) and
+standard errors of derived quantities by the delta method.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from .. import universal
+from ..scales import similarity_parameter
+from ..universal import s_of_k_brent
+from .read import Impacts, MeasurementsError
+
+LAWS = ("spectrum", "constant")
+#: s range of the universal interpolant (K and tau_i to 1e-11), where the fit's roots lie
+S_LO, S_HI = 1e-6, 1e6
+#: condition number of the scaled Jacobian beyond which the fit counts as not identifiable
+MAX_CONDITION = 1e8
+
+
+def shear_modulus(modulus: float, kind: str, nu: float) -> float:
+    """G from a given modulus: itself (``shear``) or E/(2(1+nu)) (``young``)."""
+    if kind == "shear":
+        return float(modulus)
+    if kind == "young":
+        return float(modulus) / (2.0 * (1.0 + float(nu)))
+    raise MeasurementsError(f"modulus_kind must be 'shear' or 'young'; got {kind!r}")
+
+
+@dataclass(frozen=True)
+class Plan:
+    """What :func:`fit_restitution` fits: the law, the parameters (natural logs except q), the
+    fixed modulus (Pa, shear) if any, and what is not identifiable with the reason."""
+
+    law: str
+    params: tuple[str, ...]
+    modulus: float | None
+    not_identifiable: tuple[str, ...] = ()
+    reason: str = ""
+
+
+def plan(imp: Impacts, law: str = "spectrum", modulus: float | None = None) -> Plan:
+    """The parameters these impacts identify under ``law`` with an optional known ``modulus``
+    (shear, Pa: G_i for ``constant``, the relaxed C for ``spectrum``).  Raises
+    :class:`MeasurementsError` if too few distinct X (or impacts) remain for any fit."""
+    if law not in LAWS:
+        raise MeasurementsError(f"law must be one of {LAWS}; got {law!r}")
+    n_t = int(imp.has_time.sum())
+    lossy = imp.K < 1.0
+    nX = np.unique(np.round(np.log(imp.mass_speed[lossy]), 12)).size
+    where = f"{imp.path}:{imp.line[0]}-{imp.line[-1]}"
+    if law == "constant":
+        if modulus is not None:
+            p, miss, why = ("ln_eta",), (), ""
+        elif n_t:
+            p, miss, why = ("ln_G", "ln_eta"), (), ""
+        else:
+            p, miss = ("ln_P",), ("G_i", "eta_i")
+            why = ("with constant G_i, eta_i the restitution depends on eta_i/G_i^(3/5) only "
+                   "(s = g2/g1^(3/5)), whatever the balls and speeds; give modulus_Pa, or "
+                   "contact_time_s on at least one row, to separate them")
+        need_x = 1
+    else:
+        if modulus is not None:
+            p, miss, why = ("q", "ln_T"), (), ""
+        elif n_t:
+            p, miss, why = ("q", "ln_T", "ln_C"), (), ""
+        else:
+            p, miss = ("q", "ln_TC25"), ("T", "C")
+            why = ("with the law of Eq. (10) and the self-consistent t_i of Eq. (14) the "
+                   "restitution depends on q and T C^(2/5) only (through X = (M^2/(R U0))^(1/5),"
+                   " whatever the balls); give modulus_Pa (the relaxed modulus C), or "
+                   "contact_time_s on at least one row, to separate T and C")
+        need_x = 2
+    if nX < need_x:
+        raise MeasurementsError(
+            f"{where}: the {law} law needs impacts with K < 1 at >= {need_x} distinct "
+            f"X = (M^2/(R U0))^(1/5) (ball and speed); got {nX}")
+    n_obs = imp.n + n_t
+    if n_obs <= len(p):
+        raise MeasurementsError(
+            f"{where}: {n_obs} data (K of {imp.n} impacts, {n_t} contact times) for "
+            f"{len(p)} parameters {p}: no degree of freedom left for the errors")
+    return Plan(law, p, None if modulus is None else float(modulus), miss, why)
+
+
+def _root_spectrum(lnX: np.ndarray, q: float, L: float, nu: float) -> np.ndarray:
+    """ln s solving ln X(s) = ln X for the law of Eq. (10): bisection in ln s, vectorised."""
+    c = 0.4 * math.log(8.0 / (3.0 * (1.0 - nu)))
+
+    def lnx(ls):
+        s = np.exp(ls)
+        tau = universal.tau_i_of_s(s)
+        lb = ls - np.log(tau)
+        return L + c - lb / q - np.log(tau) + 0.4 * (1.0 - q) / q * np.log1p(np.exp(lb))
+
+    lo = np.full(lnX.shape, math.log(S_LO))
+    hi = np.full(lnX.shape, math.log(S_HI))
+    f_lo, f_hi = lnx(lo) - lnX, lnx(hi) - lnX
+    bad = ~((f_lo > 0) & (f_hi < 0))
+    for _ in range(64):
+        mid = 0.5 * (lo + hi)
+        fm = lnx(mid) - lnX
+        up = fm > 0
+        lo = np.where(up, mid, lo)
+        hi = np.where(up, hi, mid)
+    ls = 0.5 * (lo + hi)
+    return np.where(bad, np.where(f_lo <= 0, math.log(S_LO), math.log(S_HI)), ls)
+
+
+def forward(theta: Mapping[str, float], imp: Impacts, nu: float, law: str) -> dict:
+    """The model's s, beta, K, t_i, G_i, eta_i at the impacts for the parameters ``theta``
+    (keys of the full parameterisation: ``ln_P``/``ln_G``/``ln_eta`` or ``q``, ``ln_T``,
+    ``ln_C``, ``ln_TC25``)."""
+    X = imp.mass_speed
+    if law == "constant":
+        if "ln_P" in theta:
+            G, eta = 1.0, math.exp(theta["ln_P"])
+        else:
+            G, eta = math.exp(theta["ln_G"]), math.exp(theta["ln_eta"])
+        s = np.clip(similarity_parameter(G, eta, imp.ball_radius_m, imp.speed_m_s, nu,
+                                         M=imp.ball_mass_kg), S_LO, S_HI)
+        tau = universal.tau_i_of_s(s)
+        t = tau * (3.0 * (1.0 - nu) / (8.0 * G)) ** 0.4 * X
+        return {"s": s, "beta": s / tau, "K": universal.k_of_s(s), "t_i": t,
+                "G_i": np.full(X.shape, G), "eta_i": np.full(X.shape, eta)}
+    q = theta["q"]
+    L = theta["ln_TC25"] if "ln_TC25" in theta else theta["ln_T"] + 0.4 * theta["ln_C"]
+    s = np.exp(_root_spectrum(np.log(X), q, L, nu))
+    tau = universal.tau_i_of_s(s)
+    beta = s / tau
+    lnT = theta.get("ln_T", L)  # without T, t_i is that of T = T C^(2/5) (unused)
+    t = np.exp(lnT - np.log(beta) / q)
+    Gr = math.exp((L - lnT) / 0.4) if "ln_TC25" not in theta else 1.0
+    G = Gr * (1.0 + beta) ** ((1.0 - q) / q)
+    return {"s": s, "beta": beta, "K": universal.k_of_s(s), "t_i": t, "G_i": G,
+            "eta_i": beta * G * t}
+
+
+@dataclass(frozen=True)
+class RestitutionFit:
+    """The least-squares fit of :func:`fit_restitution`: ``values`` and ``stderr`` of the
+    fitted parameters and of the derived physical quantities (SI), their covariance ``cov``
+    (order of ``plan.params``), the model at the impacts, and the residuals."""
+
+    plan: Plan
+    theta: dict[str, float]
+    cov: np.ndarray
+    values: dict[str, float]
+    stderr: dict[str, float]
+    model: dict[str, np.ndarray]
+    residual_sd: float
+    dof: int
+    n_obs: int
+    condition: float
+    notes: list[str] = field(default_factory=list)
+
+
+def _start(imp: Impacts, nu: float, pl: Plan) -> np.ndarray:
+    s = np.clip(s_of_k_brent(np.minimum(imp.K, 1.0 - 1e-9)), S_LO, S_HI)
+    phi = similarity_parameter(1.0, 1.0, imp.ball_radius_m, imp.speed_m_s, nu,
+                               M=imp.ball_mass_kg)
+    lnP = float(np.median(np.log(s / phi)))
+    tau = universal.tau_i_of_s(s)
+    t_obs = imp.contact_time_s
+    if pl.law == "constant":
+        if pl.params == ("ln_P",):
+            return np.array([lnP])
+        if pl.modulus is not None:
+            return np.array([lnP + 0.6 * math.log(pl.modulus)])
+        ht = imp.has_time
+        G = float(np.median(3.0 * (1.0 - nu) / 8.0 * (tau[ht] * imp.mass_speed[ht]
+                                                        / t_obs[ht]) ** 2.5))
+        return np.array([math.log(G), lnP + 0.6 * math.log(G)])
+    q = 0.4
+    beta = s / tau
+    c = 0.4 * math.log(8.0 / (3.0 * (1.0 - nu)))
+    L = float(np.median(np.log(imp.mass_speed) - c + np.log(beta) / q + np.log(tau)
+                        - 0.4 * (1.0 - q) / q * np.log1p(beta)))
+    if pl.params == ("q", "ln_TC25"):
+        return np.array([q, L])
+    if pl.modulus is not None:
+        return np.array([q, L - 0.4 * math.log(pl.modulus)])
+    ht = imp.has_time
+    lnT = float(np.median(np.log(t_obs[ht]) + np.log(beta[ht]) / q))
+    return np.array([q, lnT, (L - lnT) / 0.4])
+
+
+def _theta(pl: Plan, x: np.ndarray) -> dict[str, float]:
+    th = dict(zip(pl.params, (float(v) for v in x), strict=True))
+    if pl.modulus is not None:
+        th["ln_C" if pl.law == "spectrum" else "ln_G"] = math.log(pl.modulus)
+    return th
+
+
+def fit_restitution(imp: Impacts, nu: float, law: str = "spectrum",
+                    modulus: float | None = None) -> RestitutionFit:
+    """Fit what the impacts identify (:func:`plan`) by least squares in ln K and ln t_i.
+
+    Raises :class:`MeasurementsError` if the fit does not converge (with the last iterate), if
+    its Jacobian is rank deficient (condition > MAX_CONDITION: not identifiable from these
+    data), or if the fitted q leaves (0, 1)."""
+    pl = plan(imp, law, modulus)
+    ht = imp.has_time
+    lnK = np.log(imp.K)
+    lnt = np.log(imp.contact_time_s[ht])
+
+    def resid(x):
+        m = forward(_theta(pl, x), imp, nu, law)
+        r = [np.log(m["K"]) - lnK]
+        if ht.any() and pl.params != ("q", "ln_TC25") and pl.params != ("ln_P",):
+            r.append(np.log(m["t_i"][ht]) - lnt)
+        return np.concatenate(r)
+
+    x0 = _start(imp, nu, pl)
+    lb = np.full(x0.size, -np.inf)
+    ub = np.full(x0.size, np.inf)
+    if law == "spectrum":
+        lb[0], ub[0] = 0.02, 0.98
+    res = least_squares(resid, x0, bounds=(lb, ub), x_scale="jac", xtol=1e-12, ftol=1e-12,
+                        gtol=1e-12, max_nfev=2000, diff_step=1e-7)
+    where = f"{imp.path}"
+    if not res.success:
+        raise MeasurementsError(
+            f"{where}: the {law} fit did not converge ({res.message}); last iterate "
+            f"{dict(zip(pl.params, res.x.tolist(), strict=True))}")
+    J = res.jac
+    n, p = J.shape
+    dof = n - p
+    scale = np.linalg.norm(J, axis=0)
+    if np.any(scale == 0):
+        cond = math.inf
+    else:
+        cond = float(np.linalg.cond(J / scale))
+    if not cond < MAX_CONDITION:
+        raise MeasurementsError(
+            f"{where}: the parameters {pl.params} are not identifiable from these impacts "
+            f"(condition number {cond:.3g} of the fit's Jacobian): give impacts over a wider "
+            "range of X = (M^2/(R U0))^(1/5), a modulus (modulus_Pa) or contact times")
+    rss = float(res.fun @ res.fun)
+    s2 = rss / dof
+    cov = s2 * np.linalg.inv(J.T @ J)
+    th = _theta(pl, res.x)
+    if law == "spectrum" and not (lb[0] < th["q"] < ub[0]):
+        raise MeasurementsError(
+            f"{where}: the fit of the law of Eq. (10) runs to q = {th['q']:.3g} at the bound "
+            f"({lb[0]}, {ub[0]}): these impacts do not follow beta = (T/t_i)^q; try law: "
+            "constant")
+    values, stderr = {}, {}
+    idx = {k: i for i, k in enumerate(pl.params)}
+
+    def put(name, val, grad: Mapping[str, float]):
+        g = np.zeros(p)
+        for k, v in grad.items():
+            if k in idx:
+                g[idx[k]] = v
+        values[name] = float(val)
+        stderr[name] = float(math.sqrt(max(g @ cov @ g, 0.0)))
+
+    if law == "constant":
+        if "ln_P" in th:
+            P = math.exp(th["ln_P"])
+            put("P_eta_over_G35", P, {"ln_P": P})
+        else:
+            G, eta = math.exp(th["ln_G"]), math.exp(th["ln_eta"])
+            put("G_i_Pa", G, {"ln_G": G})
+            put("eta_i_Pa_s", eta, {"ln_eta": eta})
+            put("P_eta_over_G35", eta / G**0.6, {"ln_eta": eta / G**0.6,
+                                                 "ln_G": -0.6 * eta / G**0.6})
+    else:
+        put("q", th["q"], {"q": 1.0})
+        if "ln_TC25" in th:
+            v = math.exp(th["ln_TC25"])
+            put("T_C25", v, {"ln_TC25": v})
+        else:
+            T, C = math.exp(th["ln_T"]), math.exp(th["ln_C"])
+            put("T_s", T, {"ln_T": T})
+            put("C_Pa", C, {"ln_C": C})
+            v = T * C**0.4
+            put("T_C25", v, {"ln_T": v, "ln_C": 0.4 * v})
+    notes = []
+    if pl.not_identifiable:
+        notes.append(f"not identifiable: {', '.join(pl.not_identifiable)}: {pl.reason}")
+    if pl.modulus is not None:
+        notes.append(f"fixed: {'C' if law == 'spectrum' else 'G_i'} = {pl.modulus:.6g} Pa "
+                     "(given modulus_Pa, shear)")
+    return RestitutionFit(pl, th, cov, values, stderr, forward(th, imp, nu, law),
+                          math.sqrt(s2), dof, n, cond, notes)
+
+
+def uses_identify(imp: Impacts, entry: Mapping) -> bool:
+    """True if a measurement entry goes through this module (rows without contact times, a
+    given modulus, or the constant-moduli law), False for the paper's inversion of
+    :mod:`.invert` (every row with its contact time)."""
+    return (not imp.all_times or entry.get("modulus_Pa") is not None
+            or entry.get("law", "spectrum") == "constant")
+
+
+def entry_modulus(entry: Mapping) -> float | None:
+    """The shear modulus (Pa) an entry gives, if any (modulus_Pa, modulus_kind)."""
+    m = entry.get("modulus_Pa")
+    if m is None:
+        return None
+    return shear_modulus(float(m), entry.get("modulus_kind", "shear"),
+                         float(entry["poisson_ratio"]))
+
+
+def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
+    """The fit of :func:`fit_restitution` for a measurement entry as an xarray Dataset
+    (results/measurements/<name>/restitution_fit.nc)."""
+    import xarray as xr
+
+    from .. import __version__
+    from ..paper import PAPER
+
+    nu = float(entry["poisson_ratio"])
+    law = entry.get("law", "spectrum")
+    fit = fit_restitution(imp, nu, law, entry_modulus(entry))
+    m = fit.model
+
+    def v(data, long_name, units):
+        return ("impact", np.asarray(data), {"long_name": long_name, "units": units})
+
+    t_ok = "ln_T" in fit.theta or "ln_G" in fit.theta
+    nan = np.full(imp.n, np.nan)
+    attrs = {
+        "title": "Impacts inverted from their restitution (contact times optional)",
+        "measurement": name if name is not None else str(entry.get("name", imp.path)),
+        "paper": PAPER,
+        "inversion": "restitution",
+        "law": law,
+        "equations": ("constant: K = K(1, s), s = eta_i/G_i^(3/5) phi(M, R, U0, nu) (Eqs. 8-9),"
+                      " t_i of Eq. (14)" if law == "constant" else
+                      "Eq. (10): beta = (T/t_i)^q, G_i = C (1 + beta)^((1-q)/q), t_i "
+                      "self-consistent by Eq. (14), K = K(beta) (Eqs. 8-9)"),
+        "solver": ("K(s), tau_i(1, s) from viscoimpact.universal (interpolant, <= 1e-11); "
+                   "Eq. (14) root by bisection in ln s; scipy least_squares (trf)"),
+        "fit": ("least squares in ln K (every impact) and ln t_i (impacts with a contact time),"
+                " equal weights; covariance s^2 (J'J)^-1, s^2 = RSS/(n - p); derived "
+                "quantities by the delta method"),
+        "parameters": ", ".join(fit.plan.params),
+        "not_identifiable": ", ".join(fit.plan.not_identifiable) or "none",
+        "notes": "; ".join(fit.notes) or "none",
+        "cov": fit.cov.ravel(),
+        "residual_sd": fit.residual_sd, "dof": fit.dof, "n_obs": fit.n_obs,
+        "n_impacts": imp.n, "n_contact_times": int(imp.has_time.sum()),
+        "jacobian_condition": fit.condition,
+        "poisson_ratio": nu,
+        "speed_source": imp.speed_source, "restitution_source": imp.restitution_source,
+        "gravity_m_s2": imp.gravity_m_s2,
+        "source_file": str(imp.path),
+        "synthetic": "all" if imp.synthetic.all() else ("some" if imp.synthetic.any()
+                                                        else "none"),
+        "package_version": __version__,
+    }
+    for k, val in fit.values.items():
+        attrs[k] = val
+        attrs[f"{k}_stderr"] = fit.stderr[k]
+    return xr.Dataset(
+        {
+            "line": v(imp.line, "line of the impact in the input file", "1"),
+            "ball_diameter": v(imp.ball_diameter_m, "ball diameter", "m"),
+            "ball_density": v(imp.ball_density_kg_m3, "ball density", "kg m-3"),
+            "speed": v(imp.speed_m_s, f"impact speed U0 (from {imp.speed_source})", "m s-1"),
+            "K": v(imp.K, "measured restitution coefficient K (energy ratio)", "1"),
+            "contact_time": v(imp.contact_time_s, "measured contact time (NaN: none)", "s"),
+            "mass_speed": v(imp.mass_speed, "X = (M^2/(R U0))^(1/5), Eq. (14)",
+                            "kg2/5 s1/5 m-2/5"),
+            "synthetic": v(imp.synthetic.astype(np.int8), "1 if generated, not measured", "1"),
+            "K_fit": v(m["K"], "K of the fitted model", "1"),
+            "s_fit": v(m["s"], "s of the fitted model", "1"),
+            "beta_fit": v(m["beta"], "beta = eta_i/(G_i t_i) of the fitted model", "1"),
+            "t_fit": v(m["t_i"] if t_ok else nan, "t_i of the fitted model, Eq. (14) (NaN: "
+                       "not identifiable)", "s"),
+        },
+        coords={"impact": ("impact", np.arange(imp.n), {"long_name": "impact index",
+                                                        "units": "1"})},
+        attrs=attrs,
+    )
