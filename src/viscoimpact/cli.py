@@ -228,10 +228,11 @@ def build_parser() -> argparse.ArgumentParser:
     exp.add_argument("--viscosity", type=_non_negative("viscosity"), metavar="ETA",
                      help="effective viscosity eta_i of the user material, Pa s")
     exp.add_argument("--poisson", type=_poisson, metavar="NU",
-                     help=("Poisson ratio of the polymer, in [0, 0.5]; required with --modulus, "
+                     help=("Poisson ratio of the polymer, dimensionless, in [0, 0.5]; "
+                           "required with --modulus or --fitted, "
                            "default 0.5 for the paper's materials"))
     exp.add_argument("--diameter", required=True, type=_positive("ball diameter"), metavar="D",
-                     help="ball diameter, m")
+                     help="ball diameter, m (R = D/2)")
     exp.add_argument("--density", required=True, type=_positive("ball density"), metavar="RHO",
                      help="ball density, kg/m^3 (a steel ball on rubber: 7800)")
     exp.add_argument("--speed-ref", required=True, type=_positive("reference speed"),
@@ -428,7 +429,7 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     # the config entry of workflow/rules/measurements.smk, schema defaults filled in
     entry = {"name": name, "file": str(args.csv), "poisson_ratio": args.poisson,
              "bootstrap_resamples": args.bootstrap, "seed": args.seed,
-             "grid_points": args.grid_points}
+             "grid_points": args.grid_points, "gravity_m_s2": args.gravity}
     print(f"read {imp.n} impacts from {imp.path} (restitution from column "
           f"{imp.restitution_source})")
     # rule measurements_compute (workflow/scripts/measurements_compute.py)

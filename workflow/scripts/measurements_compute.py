@@ -15,7 +15,7 @@ smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 with script_log(smk.log[0]) as log:
     entry = dict(smk.params.entry)
     log.info("measurement %s: %s", entry["name"], entry)
-    imp = read_impacts(smk.input.csv)
+    imp = read_impacts(smk.input.csv, float(entry["gravity_m_s2"]))
     log.info("read %d impacts from %s (restitution from column %s)", imp.n, imp.path,
              imp.restitution_source)
     ds = spectrum_dataset(imp, nu=float(entry["poisson_ratio"]),
