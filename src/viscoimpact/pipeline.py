@@ -440,10 +440,10 @@ def _checker_stamp() -> str:
     import hashlib
 
     from . import __version__, universal
-    from .measurements import read
+    from .measurements import identify, read
 
     h = hashlib.sha256(__version__.encode())
-    for mod in (read, universal):
+    for mod in (read, identify, universal):
         h.update(Path(mod.__file__).read_bytes())
     return h.hexdigest()
 
