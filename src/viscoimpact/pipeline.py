@@ -440,10 +440,10 @@ def _checker_stamp() -> str:
     import hashlib
 
     from . import __version__, universal
-    from .measurements import identify, read
+    from .measurements import entries, identify, read
 
     h = hashlib.sha256(__version__.encode())
-    for mod in (read, identify, universal):
+    for mod in (read, entries, identify, universal):
         h.update(Path(mod.__file__).read_bytes())
     return h.hexdigest()
 
@@ -491,7 +491,8 @@ def checked_measurements(cfg: Mapping, basedir: str | Path,
         return {}
     defaults = measurement_defaults(basedir)
     entries = [{**defaults, **e} for e in entries]
-    from .measurements.read import MeasurementsError, check_entries
+    from .measurements.entries import check_entries
+    from .measurements.read import MeasurementsError
 
     stamp = _checker_stamp() if cache is not None else ""
     good = _load_checked(Path(cache), stamp) if cache is not None else None

@@ -19,12 +19,12 @@ from measurement_cases import GOOD_ROWS, HEADER
 from viscoimpact import universal
 from viscoimpact.asymptotics import COEFF_3460
 from viscoimpact.measurements import read
+from viscoimpact.measurements.entries import check_entries
 from viscoimpact.measurements.read import (
     MAX_BYTES,
     MAX_ROWS,
     MeasurementsError,
     MeasurementsWarning,
-    check_entries,
     read_impacts,
 )
 

@@ -16,7 +16,7 @@ from importlib import import_module
 
 API = {
     "MeasurementsError": "read", "Impacts": "read", "read_impacts": "read",
-    "check_entries": "read", "REQUIRED_COLUMNS": "read", "BR_SYNTHETIC_CSV": "read",
+    "check_entries": "entries", "REQUIRED_COLUMNS": "read", "BR_SYNTHETIC_CSV": "read",
     "BetaFit": "invert", "fit_beta_law": "invert", "fit_constant": "invert",
     "Inversion": "invert", "invert_impacts": "invert", "modulus_from_duration": "invert",
     "paper_br_law": "invert",

@@ -5,13 +5,12 @@ from __future__ import annotations
 import csv
 import hashlib
 import io
-import json
 import math
 import os
 import re
 import stat
 import warnings
-from collections.abc import Mapping, MutableMapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -72,6 +71,11 @@ PHYSICAL_RANGE = {
     "ball_density_kg_m3": (10.0, 1e5),
     "speed_m_s": (1e-6, 1e4),
     "contact_time_s": (1e-12, 1e4),
+    # raw forms: drop heights of a lab (1 um .. 1 km; U0 = sqrt(2 g h0)), flight times of
+    # a bounce series (U = g dt/2 within the speed range above)
+    "drop_height_m": (1e-6, 1e3),
+    "rebound_height_m": (1e-9, 1e3),
+    "bounce_interval_s": (1e-7, 1e3),
 }
 
 
@@ -534,80 +538,3 @@ def duplicates_message(path: Path, dups: Sequence[tuple[int, int]], n: int) -> s
     return (f"{path}: {len(dups)} of {n} data rows repeat an earlier row exactly: lines "
             f"{shown}{more}; each counts as a separate impact and shrinks the standard errors: "
             "remove them if they were copied twice")
-
-
-#: in the cache of checked files: the entry goes through the restitution-only fit
-_RESTITUTION_MARK = "#inversion=restitution"
-
-
-def check_entries(entries: Sequence[Mapping], key: str = "measurements",
-                  known_good: MutableMapping[str, list[str]] | None = None) -> list[dict]:
-    """Check the config's measurement entries beyond the schema: each name a safe identifier
-    and unique, each file path free of braces (Snakemake would expand ``{name}`` in it), each
-    file present, regular and well-formed (:func:`read_impacts`).  Raises
-    :class:`MeasurementsError` naming the config key; returns the entries as dicts.
-
-    ``known_good`` maps the SHA-256 of files that passed before to the warnings they gave: such
-    a file is not parsed again (its warnings are repeated), and files that pass are added.
-    """
-    names: dict[str, int] = {}
-    out = []
-    for i, e in enumerate(entries):
-        where = f"{key}[{i}]"
-        name = e.get("name")
-        if not (isinstance(name, str) and re.fullmatch(NAME_PATTERN, name)):
-            raise MeasurementsError(
-                f"{where}.name: must match {NAME_PATTERN} (letters, digits, _); got "
-                f"{excerpt(str(name))}"
-            )
-        if name in names:
-            raise MeasurementsError(
-                f"{where}.name: {name!r} is already the name of {key}[{names[name]}]"
-            )
-        names[name] = i
-        file = str(e["file"])
-        if "{" in file or "}" in file:
-            raise MeasurementsError(
-                f"{where}.file: braces are not allowed in a file path (Snakemake reads "
-                f"{{...}} as a wildcard); rename the file; got {excerpt(file, 80)}"
-            )
-        path = Path(file)
-        if not path.exists() and not path.is_symlink():
-            raise MeasurementsError(
-                f"{where}.file: no such file: {path} (relative paths are relative to the "
-                f"working directory {Path.cwd()})"
-            )
-        try:
-            g = e.get("gravity_m_s2", STANDARD_GRAVITY)
-            data = read_bytes(path)
-            # what the check depends on beyond the bytes: the entry's settings of the fit
-            settings = {k: e.get(k) for k in ("gravity_m_s2", "law", "modulus_Pa",
-                                              "modulus_kind", "poisson_ratio")}
-            digest = hashlib.sha256(data).hexdigest() + "|" + json.dumps(settings,
-                                                                         sort_keys=True)
-            if known_good is not None and digest in known_good:
-                cached = known_good[digest]
-                restitution = _RESTITUTION_MARK in cached
-                for msg in cached:
-                    if msg != _RESTITUTION_MARK:
-                        warnings.warn(msg, MeasurementsWarning, stacklevel=2)
-            else:
-                with warnings.catch_warnings(record=True) as caught:
-                    warnings.simplefilter("always", MeasurementsWarning)
-                    imp = parse_impacts(path, data, g)
-                from .identify import entry_modulus, plan, uses_identify
-
-                restitution = uses_identify(imp, e)
-                if restitution:
-                    plan(imp, e.get("law", "spectrum"), entry_modulus(e))
-                msgs = [str(w.message) for w in caught if w.category is MeasurementsWarning]
-                for w in caught:
-                    warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-                if known_good is not None:
-                    known_good[digest] = msgs + ([_RESTITUTION_MARK] if restitution else [])
-        except MeasurementsError as err:
-            raise MeasurementsError(f"{where} ({name}): {err}") from None
-        # the restitution-only fit has no bootstrap (its covariance gives the errors)
-        out.append({**e, "inversion": "restitution" if restitution else "times",
-                    **({"bootstrap_resamples": 0} if restitution else {})})
-    return out

@@ -1,0 +1,99 @@
+"""The config's measurement entries checked before any job: names, paths, each file read and
+(for the restitution-only fit) its identifiability planned, with a cache of files that passed.
+
+Apart from :mod:`.read` because it needs :mod:`.identify`, which builds on :mod:`.read`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+import warnings
+from collections.abc import Mapping, MutableMapping, Sequence
+from pathlib import Path
+
+from . import read
+from .identify import entry_modulus, plan, uses_identify
+from .read import (
+    NAME_PATTERN,
+    STANDARD_GRAVITY,
+    MeasurementsError,
+    MeasurementsWarning,
+    excerpt,
+    read_bytes,
+)
+
+#: in the cache of checked files: the entry goes through the restitution-only fit
+_RESTITUTION_MARK = "#inversion=restitution"
+
+
+def check_entries(entries: Sequence[Mapping], key: str = "measurements",
+                  known_good: MutableMapping[str, list[str]] | None = None) -> list[dict]:
+    """Check the config's measurement entries beyond the schema: each name a safe identifier
+    and unique, each file path free of braces (Snakemake would expand ``{name}`` in it), each
+    file present, regular and well-formed (:func:`read_impacts`).  Raises
+    :class:`MeasurementsError` naming the config key; returns the entries as dicts.
+
+    ``known_good`` maps the SHA-256 of files that passed before to the warnings they gave: such
+    a file is not parsed again (its warnings are repeated), and files that pass are added.
+    """
+    names: dict[str, int] = {}
+    out = []
+    for i, e in enumerate(entries):
+        where = f"{key}[{i}]"
+        name = e.get("name")
+        if not (isinstance(name, str) and re.fullmatch(NAME_PATTERN, name)):
+            raise MeasurementsError(
+                f"{where}.name: must match {NAME_PATTERN} (letters, digits, _); got "
+                f"{excerpt(str(name))}"
+            )
+        if name in names:
+            raise MeasurementsError(
+                f"{where}.name: {name!r} is already the name of {key}[{names[name]}]"
+            )
+        names[name] = i
+        file = str(e["file"])
+        if "{" in file or "}" in file:
+            raise MeasurementsError(
+                f"{where}.file: braces are not allowed in a file path (Snakemake reads "
+                f"{{...}} as a wildcard); rename the file; got {excerpt(file, 80)}"
+            )
+        path = Path(file)
+        if not path.exists() and not path.is_symlink():
+            raise MeasurementsError(
+                f"{where}.file: no such file: {path} (relative paths are relative to the "
+                f"working directory {Path.cwd()})"
+            )
+        try:
+            g = e.get("gravity_m_s2", STANDARD_GRAVITY)
+            data = read_bytes(path)
+            # what the check depends on beyond the bytes: the entry's settings of the fit
+            settings = {k: e.get(k) for k in ("gravity_m_s2", "law", "modulus_Pa",
+                                              "modulus_kind", "poisson_ratio")}
+            digest = hashlib.sha256(data).hexdigest() + "|" + json.dumps(settings,
+                                                                         sort_keys=True)
+            if known_good is not None and digest in known_good:
+                cached = known_good[digest]
+                restitution = _RESTITUTION_MARK in cached
+                for msg in cached:
+                    if msg != _RESTITUTION_MARK:
+                        warnings.warn(msg, MeasurementsWarning, stacklevel=2)
+            else:
+                with warnings.catch_warnings(record=True) as caught:
+                    warnings.simplefilter("always", MeasurementsWarning)
+                    imp = read.parse_impacts(path, data, g)
+                restitution = uses_identify(imp, e)
+                if restitution:
+                    plan(imp, e.get("law", "spectrum"), entry_modulus(e))
+                msgs = [str(w.message) for w in caught if w.category is MeasurementsWarning]
+                for w in caught:
+                    warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+                if known_good is not None:
+                    known_good[digest] = msgs + ([_RESTITUTION_MARK] if restitution else [])
+        except MeasurementsError as err:
+            raise MeasurementsError(f"{where} ({name}): {err}") from None
+        # the restitution-only fit has no bootstrap (its covariance gives the errors)
+        out.append({**e, "inversion": "restitution" if restitution else "times",
+                    **({"bootstrap_resamples": 0} if restitution else {})})
+    return out
