@@ -184,7 +184,7 @@ def pipeline(tmp_path_factory):
     snakefile = copy_workflow(root / "wf")
     cfg = write_config(root / "small.yaml", SMALL)
     work = root / "work"
-    proc = run_snakemake(snakefile, work, "--cores", "2", configfile=cfg)
+    proc = run_snakemake(snakefile, work, "--cores", "2", configfile=cfg, timeout=1800)
     assert proc.returncode == 0, proc_output(proc)
     return {"snakefile": snakefile, "config": cfg, "work": work, "digests": digests(work),
             "stdout": proc.stdout, "stderr": proc.stderr}
