@@ -36,6 +36,19 @@ accuracy.  Both events are roots of a step's Taylor polynomial (``u(sigma) = 0``
 ``p(sigma) = 0``, each monotone in its stage), found by safeguarded Newton iteration on that
 polynomial, so the solver lands *on* each event rather than interpolating across it.
 
+Many points at once
+-------------------
+:func:`solve_impact` runs this method on ``NL`` points in lockstep, one per SIMD lane
+(:mod:`viscoimpact.simd` emits the row arithmetic as LLVM vector instructions): both stages are
+written as one polynomial system with per-lane coefficients, every lane keeps its own point,
+stage, state and expansion scale, and a lane whose point is done takes the next one, so no
+lane waits for another.  The step rule is the same Jorba-Zou rule (sizes refined once, its
+logarithms to ~1e-3, well inside its safety factor), the events the same polynomial roots.  A
+point's result does not depend on the batch it is solved in: every lane performs the same
+floating-point operations.  :func:`trajectory` (and :mod:`viscoimpact.kelvin_voigt`) use the
+scalar kernels (``_stage``).  Every loop is bounded: a point that finds no step size or takes
+more than ``MAX_STEPS`` steps in a stage raises RuntimeError.
+
 Limits: ``g2 = 0`` is Hertz's elastic impact (``K = 1``); ``g1 = 0`` has no elastic force: the
 particle creeps to rest and never rebounds (``K = 0``, ``tau_m = tau_i = inf``,
 ``y_m = g2^{-2/3}`` from the first integral ``u = 1 - g2 y^{3/2}``, ``beta = inf``).
@@ -43,10 +56,13 @@ particle creeps to rest and never rebounds (``K = 0``, ``tau_m = tau_i = inf``,
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit, prange
+from numba import get_num_threads, literally, njit, prange
+
+from .simd import vhorner, vstep, vtaylor
 
 #: Taylor order of the integrator (fewest operations per solve at double precision, measured).
 ORDER = 24
@@ -58,7 +74,13 @@ S_MAX = 1e30
 #: Bound on the number of Taylor steps per stage: no input can hang the solver.
 MAX_STEPS = 20000
 
-_OK, _MAXSTEPS, _BADROOT = 0, 1, 2
+_OK, _MAXSTEPS, _BADROOT, _NOSTEP = 0, 1, 2, 3
+_STATUS = {
+    _OK: "ok",
+    _MAXSTEPS: f"more than MAX_STEPS = {MAX_STEPS} steps in a stage",
+    _BADROOT: "no event root",
+    _NOSTEP: "no step size: the Taylor series overflow at every scale tried",
+}
 
 
 @njit(cache=True)
@@ -79,7 +101,7 @@ def _coeffs_stage1(p0, u0, g1, g2, H, n, P, U, T, A, B, C):
         B[k] = b
         C[k] = c
         P[k + 1] = H * U[k] / (k + 1)
-        U[k + 1] = H * (-2.0 * g1 * b - 3.0 * g2 * c) / (k + 1)
+        U[k + 1] = H * (-2.0 * (g1 * b) - 3.0 * (g2 * c)) / (k + 1)
         T[k + 1] = H * 2.0 * P[k] / (k + 1)
 
 
@@ -101,7 +123,7 @@ def _coeffs_stage2(p0, u0, g1, g2, H, n, P, U, T, A, B, D):
         B[k] = b
         D[k] = d
         P[k + 1] = H * (-U[k] - g2 * d) / (k + 1)
-        U[k + 1] = H * 2.0 * g1 * b / (k + 1)
+        U[k + 1] = H * 2.0 * (g1 * b) / (k + 1)
         T[k + 1] = H * 2.0 * P[k] / (k + 1)
 
 
@@ -256,8 +278,14 @@ def _stage(stage, p, u, g1, g2, eps, n, max_steps, work, xs, ws, rec, nrec):
             else:
                 H *= 1e-4  # overflow or NaN in the tail: H far beyond the radius
         ev = U if stage == 1 else P  # stage 1 ends at u = 0, stage 2 at p = 0
-        while not (np.isfinite(_horner(P, n, h)) and np.isfinite(_horner(U, n, h))):
-            h *= 0.5  # guard: a step past the series' reach is halved, never taken
+        if not (h > 0.0 and np.isfinite(h)):
+            return p, u, sigma, tau, steps, _NOSTEP, nrec
+        for _ in range(64):  # guard: a step past the series' reach is halved, never taken
+            if np.isfinite(_horner(P, n, h)) and np.isfinite(_horner(U, n, h)):
+                break
+            h *= 0.5
+        else:
+            return p, u, sigma, tau, steps, _NOSTEP, nrec
         if _horner(ev, n, h) <= 0.0:
             h = _root(ev, n, h)
             if rec.shape[0] > 0:
@@ -299,18 +327,245 @@ def _solve_one(g1, g2, eps, n, max_steps, xs, ws, rec):
     return tau_m, pm * pm, tau_m + dtau, ue, st1 + st2, stat, nrec + n2
 
 
+# --- many points at once: the same method in SIMD lanes ------------------------------------
+#
+# solve_impact integrates NL points in lockstep, one per lane of the vector kernels of
+# viscoimpact.simd.  Both stages are one polynomial system with per-lane coefficients,
+#
+#     P' = ph U + pf (A * P),   U' = ue (A * W),   W = wa A + wu U,   T' = t P,   A = P * P,
+#
+# stage 1: ph = H, pf = 0, ue = g1 H, wa = -2, wu = -3 g2/g1 (du/dsigma = -g1 p^2 (2 p^2 +
+# 3 (g2/g1) u)); stage 2: ph = -H, pf = -g2 H, ue = g1 H, wa = 2, wu = 0; t = 2H in both
+# (g1 is factored out of U' so that nothing overflows for g1 up to the largest double).  Each
+# lane carries its own point, stage, state and expansion scale H; a lane whose point is done
+# takes the next point of the batch, so lanes never wait for each other.  Step sizes, events
+# and roots are those of _stage: the step rule is evaluated by simd.vstep (the same
+# Jorba-Zou rule, with the size refined once), events and Newton roots per lane on the step
+# polynomial.  Every lane does the same floating-point operations whatever its neighbours,
+# so a point's result does not depend on the batch (tests/test_solver_input.py checks it).
+
+#: lanes of the SIMD kernel for large batches, and for batches smaller than _SMALL_BATCH
+NL, NL_SMALL = 16, 4
+_SMALL_BATCH = 2 * NL
+#: points per parallel chunk (at least; each chunk has its own lanes)
+_CHUNK = 256
+#: consecutive rescalings of H without a step before a point is given up (_NOSTEP)
+_MAX_RETRIES = 60
+
+
+@njit(cache=True, error_model="numpy", fastmath={"contract"})
+def _horner3(P, U, T, n, ln, h):
+    """Lane ln's P, U, T polynomials at h (three interleaved Horner chains)."""
+    p = P[n, ln]
+    u = U[n, ln]
+    t = T[n, ln]
+    for k in range(n - 1, -1, -1):
+        p = p * h + P[k, ln]
+        u = u * h + U[k, ln]
+        t = t * h + T[k, ln]
+    return p, u, t
+
+
+@njit(cache=True, error_model="numpy", fastmath={"contract"})
+def _root_lane(C, n, ln, h):
+    """Root in (0, h] of lane ln's polynomial, ``C(0) > 0 >= C(h)``: safeguarded Newton (as
+    _root)."""
+    lo = 0.0
+    hi = h
+    flo = C[0, ln]
+    fhi = C[n, ln]
+    for k in range(n - 1, -1, -1):
+        fhi = fhi * h + C[k, ln]
+    x = lo + (hi - lo) * flo / (flo - fhi)
+    for _ in range(200):
+        f = C[n, ln]
+        df = 0.0
+        for k in range(n - 1, -1, -1):
+            df = df * x + f
+            f = f * x + C[k, ln]
+        if f > 0.0:
+            lo = x
+        elif f < 0.0:
+            hi = x
+        else:
+            return x
+        xn = x - f / df if df != 0.0 else 0.5 * (lo + hi)
+        if not (lo < xn < hi):
+            xn = 0.5 * (lo + hi)
+        if abs(xn - x) <= 4e-16 * abs(x) or hi - lo <= 4e-16 * hi:
+            return xn
+        x = xn
+    return x
+
+
+@njit(cache=True, error_model="numpy")
+def _lanes(g1s, g2s, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, nl):
+    """Solve points g1s[i] > 0, g2s[i] >= 0 in ``nl`` SIMD lanes; outputs as _solve_one's."""
+    literally(nl)
+    m = g1s.size
+    P = np.zeros((n + 1, nl))
+    U = np.zeros((n + 1, nl))
+    T = np.zeros((n + 1, nl))
+    A = np.zeros((n + 1, nl))
+    W = np.zeros((n + 1, nl))
+    S = np.zeros((6, nl))  # rows simd.S_PH .. simd.S_T, then:
+    V = np.zeros((4, nl))  # h, p(h), u(h), tau(h)
+    # per lane: point, stage, state, scale, parameters, results of stage 1, counters
+    idx = np.full(nl, -1, np.int64)
+    stage = np.ones(nl, np.int64)
+    p = np.zeros(nl)
+    u = np.zeros(nl)
+    tau = np.zeros(nl)
+    H = np.ones(nl)
+    g1 = np.ones(nl)
+    g2 = np.zeros(nl)
+    wu1 = np.zeros(nl)
+    tm = np.zeros(nl)
+    pm = np.zeros(nl)
+    nstep = np.zeros(nl, np.int64)
+    nst = np.zeros(nl, np.int64)  # steps in the current stage
+    retry = np.zeros(nl, np.int64)
+    shift = math.log2(eps) / (n + 1) - 0.7 / (n - 1) / math.log(2.0)
+    nxt = 0
+    active = 0
+    for ln in range(nl):
+        if nxt < m:
+            _lane_load(ln, nxt, g1s, g2s, idx, stage, p, u, tau, H, g1, g2, wu1, nstep, nst, retry)
+            nxt += 1
+            active += 1
+    while active > 0:
+        two = False
+        for ln in range(nl):
+            h = H[ln]
+            if stage[ln] == 1:
+                S[0, ln] = h
+                S[1, ln] = 0.0
+                S[2, ln] = -2.0
+                S[3, ln] = wu1[ln]
+            else:
+                S[0, ln] = -h
+                S[1, ln] = -g2[ln] * h
+                S[2, ln] = 2.0
+                S[3, ln] = 0.0
+                two = True
+            S[4, ln] = g1[ln] * h
+            S[5, ln] = 2.0 * h
+            P[0, ln] = p[ln]
+            U[0, ln] = u[ln]
+            T[0, ln] = 0.0
+        vtaylor(P, U, T, A, W, S, n, two, nl)
+        vstep(V, 0, P, U, n, shift, nl)
+        vhorner(V, 1, P, n, V, 0, nl)
+        vhorner(V, 2, U, n, V, 0, nl)
+        vhorner(V, 3, T, n, V, 0, nl)
+        for ln in range(nl):
+            i = idx[ln]
+            if i < 0:
+                continue
+            h = V[0, ln]
+            ph = V[1, ln]
+            uh = V[2, ln]
+            if not (0.05 <= h <= 20.0 and np.isfinite(ph) and np.isfinite(uh)):
+                # H far from the step: rescale and redo the coefficients (as _stage)
+                retry[ln] += 1
+                if h > 20.0:
+                    H[ln] *= min(h, 1e4)
+                elif h < 0.05:
+                    H[ln] *= max(h, 1e-4)
+                else:
+                    H[ln] *= 0.5 * h  # the series overflow within the step
+                if retry[ln] > _MAX_RETRIES:
+                    status[i] = _NOSTEP
+                else:
+                    continue
+            else:
+                retry[ln] = 0
+                nstep[ln] += 1
+                nst[ln] += 1
+                ev = uh if stage[ln] == 1 else ph  # stage 1 ends at u = 0, stage 2 at p = 0
+                if ev > 0.0:
+                    if nst[ln] < max_steps:
+                        p[ln] = ph
+                        u[ln] = uh
+                        tau[ln] += V[3, ln]
+                        H[ln] *= h
+                        continue
+                    status[i] = _MAXSTEPS
+                elif stage[ln] == 1:
+                    h = _root_lane(U, n, ln, h)
+                    pe, _, te = _horner3(P, U, T, n, ln, h)
+                    tm[ln] = tau[ln] + te
+                    pm[ln] = pe
+                    # stage 2 from p = p_m, u = 0, at its natural sigma scale
+                    stage[ln] = 2
+                    nst[ln] = 0
+                    p[ln] = pe
+                    u[ln] = 0.0
+                    tau[ln] = 0.0
+                    hh = 1.0 / math.sqrt(g1[ln] * pe * pe * pe)
+                    if g2[ln] > 0.0:
+                        hh = min(hh, 1.0 / (g2[ln] * pe * pe))
+                    H[ln] = hh
+                    continue
+                else:
+                    h = _root_lane(P, n, ln, h)
+                    _, ue, te = _horner3(P, U, T, n, ln, h)
+                    status[i] = _OK
+                    tau_i[i] = tm[ln] + tau[ln] + te
+                    u_end[i] = ue
+            # point i is done (solved or given up): record it, take the next one
+            tau_m[i] = tm[ln] if stage[ln] == 2 else tau[ln]
+            y_m[i] = pm[ln] * pm[ln] if stage[ln] == 2 else p[ln] * p[ln]
+            if status[i] != _OK:
+                tau_i[i] = np.nan
+                u_end[i] = np.nan
+            steps[i] = nstep[ln]
+            if nxt < m:
+                _lane_load(ln, nxt, g1s, g2s, idx, stage, p, u, tau, H, g1, g2, wu1, nstep, nst,
+                           retry)
+                nxt += 1
+            else:
+                idx[ln] = -1
+                stage[ln] = 1
+                p[ln] = 0.0
+                u[ln] = 0.0
+                active -= 1
+
+
+@njit(cache=True)
+def _lane_load(ln, i, g1s, g2s, idx, stage, p, u, tau, H, g1, g2, wu1, nstep, nst, retry):
+    """Start point i in lane ln: stage 1 from p = 0, u = 1 at its natural sigma scale."""
+    a = g1s[i]
+    b = g2s[i]
+    idx[ln] = i
+    stage[ln] = 1
+    p[ln] = 0.0
+    u[ln] = 1.0
+    tau[ln] = 0.0
+    H[ln] = min(a**-0.2, b ** (-1.0 / 3.0)) if b > 0.0 else a**-0.2
+    g1[ln] = a
+    g2[ln] = b
+    wu1[ln] = -3.0 * (b / a)
+    nstep[ln] = 0
+    nst[ln] = 0
+    retry[ln] = 0
+
+
 @njit(cache=True, parallel=True)
-def _solve_batch(g1, g2, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status):
-    none = np.empty(0)
-    rec = np.empty((0, 6))
-    for i in prange(g1.size):
-        r = _solve_one(g1[i], g2[i], eps, n, max_steps, none, none, rec)
-        tau_m[i] = r[0]
-        y_m[i] = r[1]
-        tau_i[i] = r[2]
-        u_end[i] = r[3]
-        steps[i] = r[4]
-        status[i] = r[5]
+def _solve_batch(g1, g2, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, threads):
+    """All points, in chunks of at least _CHUNK points, one per thread, NL lanes each."""
+    m = g1.size
+    chunk = max(_CHUNK, -(-m // threads))
+    nchunks = -(-m // chunk)
+    for c in prange(nchunks):
+        a = c * chunk
+        b = min(m, a + chunk)
+        if b - a < _SMALL_BATCH:
+            _lanes(g1[a:b], g2[a:b], eps, n, max_steps, tau_m[a:b], y_m[a:b], tau_i[a:b],
+                   u_end[a:b], steps[a:b], status[a:b], NL_SMALL)
+        else:
+            _lanes(g1[a:b], g2[a:b], eps, n, max_steps, tau_m[a:b], y_m[a:b], tau_i[a:b],
+                   u_end[a:b], steps[a:b], status[a:b], NL)
 
 
 @dataclass(frozen=True)
@@ -391,7 +646,8 @@ def solve_impact(g1, g2, rtol: float = DEFAULT_RTOL) -> ImpactResult:
         out = [np.empty(idx.size) for _ in range(4)]
         st = np.zeros(idx.size, dtype=np.int64)
         stat = np.zeros(idx.size, dtype=np.int64)
-        _solve_batch(f1[idx], f2[idx], float(rtol), ORDER, MAX_STEPS, *out, st, stat)
+        _solve_batch(f1[idx], f2[idx], float(rtol), ORDER, MAX_STEPS, *out, st, stat,
+                     get_num_threads())
         tau_m[idx], y_m[idx], tau_i[idx], u_end[idx] = out
         steps[idx] = st
         status[idx] = stat
@@ -405,7 +661,7 @@ def solve_impact(g1, g2, rtol: float = DEFAULT_RTOL) -> ImpactResult:
         j = int(np.flatnonzero(status != _OK)[0])
         raise RuntimeError(
             f"solve_impact did not converge for g1={f1[j]!r}, g2={f2[j]!r} "
-            f"(status {int(status[j])} after {int(steps[j])} steps)"
+            f"({_STATUS[int(status[j])]} after {int(steps[j])} steps)"
         )
     K = u_end * u_end
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -439,7 +695,13 @@ def trajectory(g1: float, g2: float, nodes: int = 12, rtol: float = DEFAULT_RTOL
     r = solve_impact(g1, g2, rtol=rtol)
     x, w = np.polynomial.legendre.leggauss(nodes)
     xs, ws = 0.5 * (x + 1.0), 0.5 * w
-    rec = np.empty((int(r.steps) * nodes, 6))
+    # the samples come from the scalar integrator (_stage): count its steps, then record them
+    none = np.empty((0, 6))
+    first = _solve_one(g1, g2, float(rtol), ORDER, MAX_STEPS, xs, ws, none)
+    if first[5] != _OK:
+        raise RuntimeError(f"trajectory did not converge for g1={g1!r}, g2={g2!r} "
+                           f"({_STATUS[int(first[5])]} after {int(first[4])} steps)")
+    rec = np.empty((int(first[4]) * nodes, 6))
     out = _solve_one(g1, g2, float(rtol), ORDER, MAX_STEPS, xs, ws, rec)
     rec = rec[: out[6]]
     stage = rec[:, 5].astype(np.int8)
