@@ -12,9 +12,9 @@ both stages are polynomial and regular at both ends::
   (state, parameters and time reset).  heyoka's Taylor rule for ``pow`` divides by the base,
   so ``p^4`` is written ``(p*p)*(p*p)`` (NaN at p = 0 otherwise).
 * ``heyoka_batch`` -- ``taylor_adaptive_batch`` with ``lanes`` SIMD lanes: points sorted by s
-  and taken ``lanes`` at a time (similar points take similar steps); a terminal event in one
-  lane stops the whole batch, so each lane's state is recorded as its event fires and the lane
-  is then held at its time while the others go on.
+  and taken ``lanes`` at a time (similar points take similar steps).  A terminal event in one
+  lane would stop the whole batch, so the event's callback records the lane's state at its
+  event and lets the batch go on until the last lane's event: one propagation per stage.
 * ``lsoda``, ``dop853`` -- numbalsoda's LSODA and DOP853 (a Fortran port of Hairer's code),
   called from a numba loop with numba ``cfunc`` right-hand sides.  numbalsoda's LSODA has no
   events and its DOP853 event search stops at 1e-8 in time, so each stage ends by shooting:
@@ -103,12 +103,12 @@ def _heyoka_integrators(kind: str, tol: float, lanes: int = 1):
             st = np.zeros((3, lanes))
             st[1] = 1.0
             pars = np.ones((2, lanes))
-            ta1 = hy.taylor_adaptive_batch(sys1, st, pars=pars, tol=tol,
-                                           t_events=[hy.t_event_batch(u, direction=neg)])
+            ev1 = hy.t_event_batch(u, direction=neg, callback=_Catch(lanes))
+            ta1 = hy.taylor_adaptive_batch(sys1, st, pars=pars, tol=tol, t_events=[ev1])
             st = np.zeros((3, lanes))
             st[0] = 1.0
-            ta2 = hy.taylor_adaptive_batch(sys2, st, pars=pars, tol=tol,
-                                           t_events=[hy.t_event_batch(p, direction=neg)])
+            ev2 = hy.t_event_batch(p, direction=neg, callback=_Catch(lanes))
+            ta2 = hy.taylor_adaptive_batch(sys2, st, pars=pars, tol=tol, t_events=[ev2])
         COMPILE_SECONDS[key] = time.perf_counter() - t0
         _HEYOKA[key] = (ta1, ta2)
     return _HEYOKA[key]
@@ -144,24 +144,32 @@ def solve_heyoka(g1, g2, rtol: float = TIGHTEST["heyoka"]) -> dict:
     return _result(K, tau_i, status, shape)
 
 
+class _Catch:
+    """Terminal-event callback of a batch stage: records each lane's state at its event and
+    lets the batch go on (True) until the last lane's event, then stops it (False)."""
+
+    def __init__(self, lanes: int):
+        self.out = np.zeros((3, lanes))
+        self.done = np.zeros(lanes, dtype=bool)
+
+    def __call__(self, ta, d_sgn, j: int) -> bool:
+        if not self.done[j]:
+            self.out[:, j] = ta.state[:, j]
+            self.done[j] = True
+        return not self.done.all()
+
+
 def _heyoka_stage(ta, lanes: int, state0: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """Run one batch stage from ``state0`` (3 x lanes) until every lane's event fired; the
-    state of each lane at its event goes into ``out``; returns per-lane success."""
+    """Run one batch stage from ``state0`` (3 x lanes) until every lane's event fired (one
+    propagation: lanes past their event run on until the last one's); each lane's state at
+    its event goes into ``out``; returns per-lane success."""
+    catch = ta.t_events[0].callback  # the integrator's own copy
+    catch.done[:] = False
     ta.set_time(np.zeros(lanes))
     ta.state[:] = state0
-    tmax = np.full(lanes, _T_END)
-    done = np.zeros(lanes, dtype=bool)
-    for _ in range(lanes):  # each propagation ends at (at least) one lane's event
-        ta.propagate_until(tmax)
-        new = False
-        for j, res in enumerate(ta.propagate_res):
-            if not done[j] and int(res[0].value) == -1:
-                out[:, j] = ta.state[:, j]
-                done[j] = new = True
-                tmax[j] = ta.time[j]  # hold this lane while the others go on
-        if done.all() or not new:  # not new: the lanes left failed
-            break
-    return done
+    ta.propagate_until(np.full(lanes, _T_END))
+    out[:] = catch.out
+    return catch.done.copy()
 
 
 def solve_heyoka_batch(g1, g2, rtol: float = TIGHTEST["heyoka_batch"], lanes: int = 8) -> dict:

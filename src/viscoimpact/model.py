@@ -342,7 +342,7 @@ def _solve_one(g1, g2, eps, n, max_steps, xs, ws, rec):
 # and roots are those of _stage: the step rule is evaluated by simd.vstep (the same
 # Jorba-Zou rule, with the size refined once), events and Newton roots per lane on the step
 # polynomial.  Every lane does the same floating-point operations whatever its neighbours,
-# so a point's result does not depend on the batch (tests/test_solver_input.py checks it).
+# so a point's result does not depend on the batch (tests/test_solver_lanes.py checks it).
 
 #: lanes of the SIMD kernel for large batches, and for batches smaller than _SMALL_BATCH
 NL, NL_SMALL = 16, 4
