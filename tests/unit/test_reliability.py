@@ -87,18 +87,26 @@ def test_k_next_to_one_refused_at_parse_time(tmp_path):
 # --- row 6: solve_impact(1e308, 1) hangs in the compiled kernel -----------------------------
 
 @pytest.mark.slow
-@pytest.mark.xfail(reason="fixed in the speed branch", strict=False)
 @pytest.mark.parametrize("args", ["1e308, 1.0", "[1.0, 1e308], [1.0, 1.0]"])
-def test_huge_g1_raises_instead_of_hanging(args):
-    code = (f"from viscoimpact import solve_impact\ntry:\n    solve_impact({args})\n"
-            "except ValueError as e:\n    print('ValueError', e)\n")
+def test_huge_g1_is_solved_instead_of_hanging(args):
+    """Within a second (after the compile, timed apart), and right: g1 = 1e308 is all but
+    elastic, tau_i g1^(2/5) = tau_i(1, 0) of Hertz (closed form) and K = 1."""
+    code = ("import time, numpy as np\nfrom viscoimpact import solve_impact\n"
+            "from viscoimpact.scales import HERTZ_TAU_I\nsolve_impact(1.0, 1.0)\n"
+            f"t = time.perf_counter()\nr = solve_impact({args})\n"
+            "dt = time.perf_counter() - t\ng1 = np.atleast_1d(r.g1)\n"
+            "i = int(np.argmax(g1))\n"
+            "print(dt, float(np.atleast_1d(r.K)[i]), "
+            "float(np.atleast_1d(r.tau_i)[i] * g1[i] ** 0.4 / HERTZ_TAU_I))\n")
     env = {**os.environ, "PYTHONPATH": str(SRC)}
     try:
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                             timeout=10, env=env)
+                             timeout=600, env=env)
     except subprocess.TimeoutExpired:
-        pytest.fail("solve_impact did not return within 10 s")
-    assert out.stdout.startswith("ValueError g1"), out.stdout + out.stderr
+        pytest.fail("solve_impact did not return")
+    dt, K, ratio = map(float, out.stdout.split())
+    assert dt < 1.0, out.stdout
+    assert K == pytest.approx(1.0, abs=1e-12) and ratio == pytest.approx(1.0, rel=1e-12)
 
 
 # --- rows 9, 10: every column's physical range at parse time ---------------------------------
