@@ -8,12 +8,22 @@ from snakemake.utils import min_version, validate
 min_version("9.0")
 
 
+# this Snakefile's folder: workflow.current_basedir is the folder of the file being parsed, so
+# it is this one also when the workflow is a `module` of another (whose folder workflow.basedir
+# then is); common.smk finds schemas, package sources and shipped data from it (docs/paths.md)
+VISCOIMPACT_DIR = str(workflow.current_basedir)
+
+
 # the workflow's own config, found beside this Snakefile whatever the working directory
-# (--directory); --configfile and --config override its values
-configfile: os.path.join(workflow.basedir, "config", "config.yaml")
+# (--directory); --configfile and --config override its values.  As a module given `config:`,
+# Snakemake skips this line: the keys that config leaves out are filled in from this file.
+configfile: os.path.join(VISCOIMPACT_DIR, "config", "config.yaml")
 
 
 include: "workflow/rules/common.smk"
+
+
+fill_config_defaults(config)
 
 
 # stop on a bad config before any job, with a message naming the key

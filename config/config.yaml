@@ -23,9 +23,10 @@ fig2:
   served_tolerance: 1.0e-3
 
 materials:
-  # data files, relative to the workflow directory (beside the Snakefile) unless absolute
-  data_file: data/materials.yaml          # every quantity the paper quotes, with its sentence
-  ed_table: data/okuda_choi_1979_Ed.csv   # E_d(U0) of PMMA and PS (Fig. 3; reconstructed)
+  # data files: viscoimpact:NAME is shipped in src/viscoimpact/data/; any other relative path
+  # is relative to the working directory (docs/paths.md)
+  data_file: viscoimpact:materials.yaml          # every quantity the paper quotes, with its sentence
+  ed_table: viscoimpact:okuda_choi_1979_Ed.csv   # E_d(U0) of PMMA and PS (Fig. 3; reconstructed)
   # quantities the paper does not give; the reasons are in workflow/schemas/materials.schema.yaml
   poisson_ratio_glassy: 0.5   # PMMA, PS in Eq. (13); 0.5 reproduces the paper's PMMA eta_i
   poisson_ratio_rubber: 0.5   # NR, BR: incompressible; minute shear modulus G_e = E/(2(1+nu))
@@ -52,13 +53,13 @@ fig4:
 
 replication:
   # each number printed in the paper that the pipeline recomputes, with its sentence
-  paper_numbers: data/paper_numbers.yaml
+  paper_numbers: viscoimpact:paper_numbers.yaml
 
 # Bring your own impact data (README "Bring your own impact data"): a list of CSV files of
 # ball-drop measurements to invert, e.g.
 #   measurements:
 #     - name: br_synthetic                      # results/measurements/br_synthetic/
-#       file: data/examples/br_synthetic.csv    # relative to the working directory
+#       file: viscoimpact:examples/br_synthetic.csv  # yours: relative to the working directory
 #       poisson_ratio: 0.5
 measurements: []
 
@@ -75,8 +76,8 @@ models:
 
 hereditary:
   # Beyond the paper: full hereditary impact, Eqs. (1)-(6), against approximation (7); balls,
-  # speed range and BR constants come from data/materials.yaml
-  # ball diameters (m), or fig4b: the six of Fig. 4b (data/materials.yaml)
+  # speed range and BR constants come from src/viscoimpact/data/materials.yaml
+  # ball diameters (m), or fig4b: the six of Fig. 4b (src/viscoimpact/data/materials.yaml)
   diameters: fig4b
   n_speeds: 6
   # Prony series of the BR spectrum: relaxation times (s), modes per decade

@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, settings
 
 REPO = Path(__file__).resolve().parents[1]
 #: what a workflow needs beside its Snakefile; src/ only so that its modules' mtimes count
-WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "src", "profiles", "data")
+WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "src", "profiles")
 
 #: small test configs (files, merged over config/config.yaml)
 CONFIGS = Path(__file__).resolve().parent / "configs"
@@ -33,7 +33,7 @@ settings.load_profile("ci" if os.environ.get("CI", "").lower() in ("1", "true", 
 
 
 def copy_workflow(dest: Path) -> Path:
-    """Copy the workflow (Snakefile, config/, workflow/, src/, profiles/, data/) to ``dest``; return
+    """Copy the workflow (Snakefile, config/, workflow/, src/ with its data/, profiles/) to ``dest``; return
     its Snakefile.
 
     The scripts still import the installed viscoimpact; the copy of src/ only stands in for

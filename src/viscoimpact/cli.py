@@ -165,7 +165,8 @@ def build_parser() -> argparse.ArgumentParser:
             "measurements rules do, and write into DIR the files of results/measurements/"
             "<name>/: spectrum.nc, bootstrap.nc (unless --bootstrap 0), spectrum.png, "
             "spectrum.pdf and spectrum_numbers.rst."),
-        epilog="example: viscoimpact invert data/examples/br_synthetic.csv --poisson 0.5 --out out",
+        epilog="example: viscoimpact invert viscoimpact:examples/br_synthetic.csv --poisson 0.5 "
+               "--out out (viscoimpact:NAME: a data file shipped in the package)",
     )
     inv.add_argument("csv", metavar="CSV", type=Path,
                      help="impact file (SI units: m, kg/m^3, m/s, s; K or e dimensionless)")
@@ -337,6 +338,11 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
 
     from .measurements.read import MeasurementsError, read_impacts
 
+    given = str(args.csv)  # as the config entry's file records it
+    if given.startswith("viscoimpact:"):  # a shipped file, as in the workflow's config
+        from .materials import shipped_data
+
+        args.csv = shipped_data(str(args.csv).removeprefix("viscoimpact:"))
     try:
         imp = read_impacts(args.csv)
     except MeasurementsError as err:
@@ -356,7 +362,7 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
 
     name = args.name if args.name is not None else args.csv.stem
     # the config entry of workflow/rules/measurements.smk, schema defaults filled in
-    entry = {"name": name, "file": str(args.csv), "poisson_ratio": args.poisson,
+    entry = {"name": name, "file": given, "poisson_ratio": args.poisson,
              "bootstrap_resamples": args.bootstrap, "seed": args.seed,
              "grid_points": args.grid_points}
     print(f"read {imp.n} impacts from {imp.path} (restitution from column "

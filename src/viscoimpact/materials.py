@@ -4,7 +4,8 @@
 in SI units.  ``read_ed_csv`` reads a table of specific dissipated energies E_d(U0) (Okuda & Choi
 [10], Fig. 3) and rejects malformed files naming file, line and column.
 ``okuda_choi_reconstruction`` samples the published power-law fits (the raw measurements of [10]
-are not available); it is what generated ``data/okuda_choi_1979_Ed.csv``.
+are not available); it is what generated the shipped ``data/okuda_choi_1979_Ed.csv``.
+The data files are package data (``viscoimpact/data/``, :func:`shipped_data`).
 """
 
 from __future__ import annotations
@@ -12,15 +13,25 @@ from __future__ import annotations
 import csv
 import math
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
 
-DATA_DIR = Path(__file__).resolve().parents[2] / "data"
-MATERIALS_YAML = DATA_DIR / "materials.yaml"
-OKUDA_CHOI_CSV = DATA_DIR / "okuda_choi_1979_Ed.csv"
+
+def shipped_data(name: str = "") -> Path:
+    """Path of the data file ``name`` shipped inside the package (``viscoimpact/data/``, package
+    data read through :mod:`importlib.resources`, so an installed wheel has it too)."""
+    root = resources.files("viscoimpact").joinpath("data")
+    return Path(str(root.joinpath(*name.split("/")) if name else root))
+
+
+#: the package's data folder (materials.yaml, the E_d table, paper_numbers.yaml, examples/)
+DATA_DIR = shipped_data()
+MATERIALS_YAML = shipped_data("materials.yaml")
+OKUDA_CHOI_CSV = shipped_data("okuda_choi_1979_Ed.csv")
 
 #: factor to SI for every unit used in materials.yaml
 UNIT_TO_SI: dict[str, float] = {
@@ -106,7 +117,7 @@ def validate_materials(data: Any, path: str | Path = "<materials>") -> dict:
 
 
 def load_materials(path: str | Path | None = None) -> dict:
-    """Read and validate materials.yaml (default: the repository's data/materials.yaml)."""
+    """Read and validate materials.yaml (default: the shipped one, :data:`MATERIALS_YAML`)."""
     p = Path(path) if path is not None else MATERIALS_YAML
     with open(p, encoding="utf-8") as fh:
         data = yaml.safe_load(fh)

@@ -1,6 +1,6 @@
 """What the Snakemake workflow needs, in Python: unit-testable, no Snakemake import.
 
-``workflow/rules/common.smk`` binds ``workflow.basedir`` and ``config`` to these functions and
+``workflow/rules/common.smk`` binds the workflow's folder and ``config`` to these functions and
 turns :class:`ConfigError` into Snakemake's WorkflowError; nothing else of the workflow layer
 holds logic.
 
@@ -140,6 +140,24 @@ def config_message(err: BaseException) -> str | None:
     return msg
 
 
+def fill_config_defaults(cfg: dict, basedir: str | Path) -> dict:
+    """Fill in, in place, the keys ``cfg`` leaves out from the shipped ``config/config.yaml``
+    (nested mappings key by key; a given value, list or not, is kept).  A no-op when Snakemake
+    has read that file (``configfile:``); what lets the workflow, as a ``module`` given
+    ``config: config``, take only the keys the outer workflow sets."""
+    shipped = yaml.safe_load((Path(basedir) / "config" / "config.yaml").read_text())
+
+    def fill(dest: dict, src: Mapping) -> None:
+        for k, v in src.items():
+            if k not in dest:
+                dest[k] = v
+            elif isinstance(dest[k], dict) and isinstance(v, Mapping):
+                fill(dest[k], v)
+
+    fill(cfg, shipped)
+    return cfg
+
+
 def config_subset(cfg: Mapping, section: str, keys: Sequence[str]) -> dict:
     """The entries ``keys`` of ``cfg[section]`` (dotted for nested ones, ``"limits.max_nfev"``),
     as a nested dict of the same shape: a rule's params, so that the rule reruns when one of
@@ -193,7 +211,7 @@ def _load_schema(schemas: Path, name: str) -> dict:
 def data_file_keys(schemas: Path, schema: dict | None = None, key: tuple = (),
                    root: dict | None = None) -> Iterator[tuple]:
     """Keys (tuples) that a schema marks ``x-data-file: true``: a path to a file that must
-    exist, relative to the workflow directory (beside the Snakefile) unless absolute."""
+    exist, resolved as :func:`data_file`."""
     if schema is None:
         schema = _load_schema(schemas, "config.schema.yaml")
     ref = schema.get("$ref")
@@ -210,10 +228,51 @@ def data_file_keys(schemas: Path, schema: dict | None = None, key: tuple = (),
                                   root if root is not None else schema)
 
 
+#: prefix of a data-file setting that names a file shipped with the package, in
+#: ``viscoimpact/data/`` beside the Snakefile (``viscoimpact:materials.yaml``)
+SHIPPED = "viscoimpact:"
+
+
+def shipped_data_dir(basedir: str | Path) -> Path:
+    """The data files shipped with the workflow's package sources (``<basedir>/src/viscoimpact/
+    data``): what a ``viscoimpact:NAME`` setting names."""
+    return package_dir(basedir) / "data"
+
+
 def data_file(basedir: str | Path, path: str | Path) -> str:
-    """A data-file setting resolved against the workflow directory if relative."""
-    p = Path(path)
-    return str(p if p.is_absolute() else Path(basedir).resolve() / p)
+    """A path setting resolved by the one rule of docs/paths.md: ``viscoimpact:NAME`` is the
+    shipped data file NAME (:func:`shipped_data_dir`), an absolute path is itself, and a
+    relative path is relative to the working directory (``--directory``, where ``results/``
+    goes), returned unchanged since Snakemake reads it there too."""
+    s = str(path)
+    if s.startswith(SHIPPED):
+        return str(shipped_data_dir(basedir) / s.removeprefix(SHIPPED))
+    return s
+
+
+def missing_data_file(basedir: str | Path, key: str, path: str | Path) -> str | None:
+    """None if the path setting ``key`` names an existing file, else a message naming the key,
+    the value, the base it was looked up in (and a likely fix)."""
+    full = Path(data_file(basedir, path))
+    if full.is_file():
+        return None
+    s = str(path)
+    if s.startswith(SHIPPED):
+        names = sorted(str(p.relative_to(shipped_data_dir(basedir)))
+                       for p in shipped_data_dir(basedir).rglob("*") if p.is_file())
+        return (f"{key}: data file {s!r} not found: no {s.removeprefix(SHIPPED)!r} among the "
+                f"shipped data files in {shipped_data_dir(basedir)} ({', '.join(names)})")
+    if full.is_absolute():
+        return f"{key}: data file {s!r} not found"
+    msg = (f"{key}: data file {s!r} not found: relative paths are relative to the working "
+           f"directory {Path.cwd()} (docs/paths.md); looked for {full.resolve()}")
+    shipped = shipped_data_dir(basedir) / Path(s).name
+    if shipped.is_file():
+        msg += f"; the shipped file of that name is {SHIPPED}{Path(s).name}"
+    elif (Path(basedir) / s).is_file():
+        msg += (f"; {Path(basedir).resolve() / s} exists beside the Snakefile: give it as an "
+                "absolute path")
+    return msg
 
 
 def data_path(cfg: Mapping, basedir: str | Path, section: str, key: str) -> str:
@@ -229,11 +288,9 @@ def check_data_files(cfg: Mapping, basedir: str | Path) -> None:
             node = node.get(k) if isinstance(node, dict) else None
         if node is None:
             continue  # an optional setting left out
-        if not Path(data_file(basedir, node)).is_file():
-            raise ConfigError(
-                f"invalid config: {'.'.join(key)}: data file {node!r} not found "
-                f"(looked for {data_file(basedir, node)})"
-            )
+        msg = missing_data_file(basedir, ".".join(key), node)
+        if msg is not None:
+            raise ConfigError(f"invalid config: {msg}")
 
 
 def check_grid(cfg: Mapping, section: str, lo: str, hi: str, n: str) -> None:
@@ -343,7 +400,7 @@ def checked_measurements(cfg: Mapping, basedir: str | Path) -> dict[str, dict]:
     from .measurements.read import MeasurementsError, check_entries
 
     try:
-        checked = check_entries(entries)
+        checked = check_entries(entries, resolve=lambda f: Path(data_file(basedir, f)))
     except MeasurementsError as err:
         raise ConfigError(f"invalid config: {err}") from None
     return {e["name"]: e for e in checked}

@@ -210,15 +210,16 @@ def test_missing_key_stops_before_any_job(bad_runs, case):
 
 
 def test_data_file_check(tmp_path):
-    """The x-data-file machinery, on a copy of the workflow whose fig2 section gains one: an
-    existing file passes, a missing one stops the run naming the key and the file."""
+    """The x-data-file machinery, on a copy of the workflow whose fig2 section gains one: a
+    relative path is read from the working directory (docs/paths.md), so a file there passes;
+    a missing one stops the run naming the key, the file and the working directory."""
     wf = copy_workflow(tmp_path / "wf").parent
     schema_file = wf / "workflow" / "schemas" / "fig2.schema.yaml"
     schema = yaml.safe_load(schema_file.read_text())
     schema["properties"]["table"] = {"type": "string", "x-data-file": True}
     schema_file.write_text(yaml.safe_dump(schema))
-    (wf / "data").mkdir(exist_ok=True)
-    (wf / "data" / "table.csv").write_text("a\n1\n")
+    (tmp_path / "w1" / "data").mkdir(parents=True)
+    (tmp_path / "w1" / "data" / "table.csv").write_text("a\n1\n")
     good = write_config(tmp_path / "good.yaml", {"fig2": {"table": "data/table.csv"}})
     bad = write_config(tmp_path / "bad.yaml", {"fig2": {"table": "data/nope.csv"}})
     ok, missing = run_snakemake_many([
@@ -229,7 +230,8 @@ def test_data_file_check(tmp_path):
     ])
     assert ok.returncode == 0, proc_output(ok)
     assert missing.returncode != 0
-    assert "invalid config: fig2.table: data file 'data/nope.csv' not found" in missing.stderr
+    assert ("invalid config: fig2.table: data file 'data/nope.csv' not found: relative paths "
+            f"are relative to the working directory {tmp_path / 'w2'}") in missing.stderr
     assert not (tmp_path / "w2" / "results").exists()
 
 
@@ -266,7 +268,7 @@ def test_shipped_rtol_is_the_solver_default():
 
 def _bad_yaml(tmp_path):
     p = tmp_path / "materials.yaml"
-    text = (REPO / "data" / "materials.yaml").read_text(encoding="utf-8")
+    text = (REPO / "src" / "viscoimpact" / "data" / "materials.yaml").read_text(encoding="utf-8")
     p.write_text(text.replace("value: 1.39e+9", "value: 1.39e9"), encoding="utf-8")
     return p
 

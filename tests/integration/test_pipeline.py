@@ -171,7 +171,7 @@ def _dry_run_with_edit(pipeline, path: Path, comment: str) -> str:
 
 
 def test_data_file_change_reruns(pipeline):
-    path = pipeline["snakefile"].parent / "data" / "okuda_choi_1979_Ed.csv"
+    path = pipeline["snakefile"].parent / "src" / "viscoimpact" / "data" / "okuda_choi_1979_Ed.csv"
     out = _dry_run_with_edit(pipeline, path, "# edited\n")
     assert "rule fig3_compute:" in out and "rule replication:" in out
     assert "rule fig4_compute:" not in out

@@ -78,7 +78,7 @@ def _range(text: str, prefix: str) -> tuple[float, float]:
 
 def _materials() -> dict:
     """data/materials.yaml read here with yaml, not with viscoimpact.materials."""
-    return yaml.safe_load((REPO / "data/materials.yaml").read_text())
+    return yaml.safe_load((REPO / "src/viscoimpact/data/materials.yaml").read_text())
 
 
 def _table(caption_html: str) -> list[list[str]]:
@@ -167,7 +167,7 @@ def test_fig3_caption_numbers_come_from_the_results(pipeline, report):
     coeff = 1.5 * (4 / 5) ** 0.4 * beta_fn(1.5, 0.6) * (2 / np.pi) ** 0.4
     assert _after(text, "Eq. (13), E_d =") == pytest.approx(coeff, rel=5e-4)
     # the speeds of the data, from the E_d table
-    table = pd.read_csv(REPO / "data/okuda_choi_1979_Ed.csv", comment="#")
+    table = pd.read_csv(REPO / "src/viscoimpact/data/okuda_choi_1979_Ed.csv", comment="#")
     assert _range(text, "(shaded,") == (table["speed_m_s"].min(), table["speed_m_s"].max())
     # panel (c): Ed(13)/Ed(full) - 1, sampled densely over the speeds of the data and searched
     # for the first speed where it leaves the tolerance

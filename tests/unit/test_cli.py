@@ -18,7 +18,7 @@ from viscoimpact import scales as sc
 from viscoimpact.cli import build_parser, main
 
 REPO = Path(__file__).resolve().parents[2]
-BR_CSV = REPO / "data" / "examples" / "br_synthetic.csv"
+BR_CSV = REPO / "src" / "viscoimpact" / "data" / "examples" / "br_synthetic.csv"
 BALL = ["--diameter", "0.01", "--density", "7800", "--modulus", "1e6", "--poisson", "0.5"]
 
 

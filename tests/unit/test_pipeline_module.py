@@ -71,11 +71,79 @@ def test_bad_settings_are_named(edit, named):
         pl.check_config(cfg, REPO)
 
 
-def test_data_paths_resolve_against_the_workflow_directory(tmp_path):
-    cfg = {"materials": {"data_file": "data/materials.yaml", "abs": str(tmp_path / "x")}}
-    assert pl.data_path(cfg, REPO, "materials", "data_file") == str(
-        REPO.resolve() / "data" / "materials.yaml")
-    assert pl.data_path(cfg, REPO, "materials", "abs") == str(tmp_path / "x")
+# --- the one rule for paths (docs/paths.md) -------------------------------------------------
+
+def test_shipped_prefix_names_the_package_data(tmp_path, monkeypatch):
+    """viscoimpact:NAME is the file shipped beside the Snakefile's package sources, whatever the
+    working directory; the same file importlib.resources finds for the imported package."""
+    from importlib import resources
+
+    monkeypatch.chdir(tmp_path)
+    cfg = {"materials": {"data_file": "viscoimpact:materials.yaml"}}
+    got = Path(pl.data_path(cfg, REPO, "materials", "data_file"))
+    assert got == REPO.resolve() / "src" / "viscoimpact" / "data" / "materials.yaml"
+    assert got.read_bytes() == resources.files("viscoimpact").joinpath(
+        "data", "materials.yaml").read_bytes()
+
+
+def test_relative_paths_are_relative_to_the_working_directory(tmp_path, monkeypatch):
+    """A relative data file is read from the working directory, not beside the Snakefile: a
+    file only in the working directory passes, one only beside the Snakefile does not."""
+    (tmp_path / "mine.yaml").write_text((REPO / "src/viscoimpact/data/materials.yaml").read_text())
+    monkeypatch.chdir(tmp_path)
+    cfg = _config()
+    cfg["materials"]["data_file"] = "mine.yaml"
+    pl.check_data_files(cfg, REPO)
+    assert pl.data_path(cfg, REPO, "materials", "data_file") == "mine.yaml"
+    cfg["materials"]["data_file"] = "config/config.yaml"  # exists beside the Snakefile only
+    with pytest.raises(pl.ConfigError) as err:
+        pl.check_data_files(cfg, REPO)
+    msg = str(err.value)
+    assert msg.startswith("invalid config: materials.data_file: data file 'config/config.yaml'")
+    assert f"relative to the working directory {tmp_path}" in msg
+    assert str(tmp_path / "config" / "config.yaml") in msg
+    assert "give it as an absolute path" in msg
+
+
+def test_old_data_paths_get_the_shipped_name(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    cfg = _config()
+    cfg["replication"]["paper_numbers"] = "data/paper_numbers.yaml"
+    with pytest.raises(pl.ConfigError, match="the shipped file of that name is "
+                                             "viscoimpact:paper_numbers.yaml"):
+        pl.check_data_files(cfg, REPO)
+    cfg["replication"]["paper_numbers"] = "viscoimpact:nope.yaml"
+    with pytest.raises(pl.ConfigError, match=r"replication.paper_numbers: .*no 'nope.yaml' among "
+                                             r"the shipped data files in .*materials.yaml"):
+        pl.check_data_files(cfg, REPO)
+
+
+def test_measurement_files_follow_the_same_rule(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    shipped = {"name": "ex", "file": "viscoimpact:examples/br_synthetic.csv",
+               "poisson_ratio": 0.5}
+    out = pl.checked_measurements({"measurements": [shipped]}, REPO)
+    assert out["ex"]["file"] == shipped["file"]  # recorded as given: results do not move
+    (tmp_path / "d").mkdir()
+    (tmp_path / "d" / "mine.csv").write_bytes(
+        (REPO / "src/viscoimpact/data/examples/br_synthetic.csv").read_bytes())
+    pl.checked_measurements({"measurements": [{**shipped, "file": "d/mine.csv"}]}, REPO)
+    with pytest.raises(pl.ConfigError, match=r"measurements\[0\]\.file: no such file: nope.csv "
+                       rf"\(looked for {tmp_path}/nope.csv; relative paths are relative to the "
+                       rf"working directory {tmp_path}\)"):
+        pl.checked_measurements({"measurements": [{**shipped, "file": "nope.csv"}]}, REPO)
+
+
+def test_fill_config_defaults_keeps_given_values():
+    """A module's partial config gains the shipped values of the keys it leaves out."""
+    shipped = _config()
+    cfg = {"fig2": {"n_beta": 9}, "measurements": [{"name": "x"}], "extra": 1}
+    pl.fill_config_defaults(cfg, REPO)
+    assert cfg["fig2"] == {**shipped["fig2"], "n_beta": 9}
+    assert cfg["measurements"] == [{"name": "x"}] and cfg["extra"] == 1
+    assert cfg["bench"] == shipped["bench"]
+    full = _config()
+    assert pl.fill_config_defaults(full, REPO) == shipped  # a full config: a no-op
 
 
 def test_data_file_keys_follow_the_schema_refs():

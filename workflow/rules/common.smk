@@ -1,7 +1,8 @@
 # Bindings of the workflow to viscoimpact.pipeline (all logic lives there, unit-tested):
-# workflow.basedir and config are passed in, ConfigError becomes Snakemake's WorkflowError.
+# the workflow's folder and config are passed in, ConfigError becomes Snakemake's WorkflowError.
 import functools
 import os
+from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 
@@ -12,9 +13,11 @@ ALL = []
 #: outputs marked with report(...) of targets outside `rule all` (bench): the report of
 #: `rule report_targets` (make report) shows those that exist; each such rule file extends it
 REPORT_IF_PRESENT = []
+#: this workflow's folder (the Snakefile's), also when it is a module of another workflow:
+#: this file's folder's parent's parent (workflow.current_basedir: the file being parsed)
+BASEDIR = str(Path(str(workflow.current_basedir)).resolve().parents[1])
 #: the package sources beside the Snakefile, declared as inputs of the rules that use them
-PKG_DIR = _pl.package_dir(workflow.basedir)
-BASEDIR = workflow.basedir
+PKG_DIR = _pl.package_dir(BASEDIR)
 
 
 def _workflow_error(fn):
@@ -36,11 +39,17 @@ check_config = _workflow_error(functools.partial(_pl.check_config, basedir=BASED
 checked_measurements = _workflow_error(functools.partial(_pl.checked_measurements, basedir=BASEDIR))
 approx7_sizes = _workflow_error(functools.partial(_pl.approx7_sizes, basedir=BASEDIR))
 clear_stale_locks = _pl.clear_stale_locks
+fill_config_defaults = functools.partial(_pl.fill_config_defaults, basedir=BASEDIR)
 
 
 def data_path(cfg, section, key):
-    """The data file cfg[section][key], relative to the workflow directory unless absolute."""
+    """The data file cfg[section][key]: viscoimpact:NAME shipped, else as given (docs/paths.md)."""
     return _pl.data_path(cfg, BASEDIR, section, key)
+
+
+def measurement_file(entry):
+    """The CSV of a measurements entry, resolved as data_path."""
+    return _pl.data_file(BASEDIR, entry["file"])
 
 
 def config_error(err):

@@ -1,8 +1,6 @@
 # Bring your own impact data: invert each configured CSV of ball-drop measurements for
 # beta(t_i), G_i, eta_i and H (Eq. 10), beside the paper's BR result (README section
 # "Bring your own impact data"; science in viscoimpact.measurements).
-from viscoimpact.materials import MATERIALS_YAML
-
 MEASUREMENTS = checked_measurements(config)
 MEASUREMENT_NAME = "[A-Za-z][A-Za-z0-9_]*"
 
@@ -29,8 +27,8 @@ rule measurements_compute:
     """Read the CSV, invert K for beta through the universal curve, fit beta = (T/t_i)^q,
     G_i from Eq. (14), C and H from Eq. (10)."""
     input:
-        csv=lambda wildcards: measurement(wildcards)["file"],
-        materials=str(MATERIALS_YAML),
+        csv=lambda wildcards: measurement_file(measurement(wildcards)),
+        materials=data_path(config, "materials", "data_file"),
         src=pkg_deps("measurements.read", "measurements.invert", "measurements.dataset",
                      "materials", "io"),
     output:

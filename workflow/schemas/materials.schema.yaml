@@ -1,8 +1,9 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   Material data files and the quantities the paper does not give (Figs. 3, 4 and the
-  replication table).  Relative paths are resolved against the workflow directory; a missing
-  file stops the run before any job, naming the key and the path.
+  replication table).  A path is viscoimpact:NAME (shipped in src/viscoimpact/data/),
+  absolute, or relative to the working directory (docs/paths.md); a missing file stops the
+  run before any job, naming the key, the path and the folder it was looked for in.
 type: object
 additionalProperties: false
 required: [data_file, ed_table, poisson_ratio_glassy, poisson_ratio_rubber, density_steel,

@@ -19,7 +19,9 @@ items:
       pattern: "^[A-Za-z][A-Za-z0-9_]*$"
       maxLength: 64
     file:
-      description: Path of the CSV, relative to the working directory (or absolute).
+      description: >
+        Path of the CSV: relative to the working directory, absolute, or viscoimpact:NAME for
+        a shipped example (viscoimpact:examples/br_synthetic.csv; docs/paths.md).
       type: string
       minLength: 1
     poisson_ratio:

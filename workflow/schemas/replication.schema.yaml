@@ -9,7 +9,8 @@ properties:
   paper_numbers:
     description: >
       YAML file listing each printed number with its sentence and the rule that judges it
-      (viscoimpact.replication.load_paper_numbers); relative to the workflow directory.  A
+      (viscoimpact.replication.load_paper_numbers); viscoimpact:NAME (shipped), absolute, or
+      relative to the working directory (docs/paths.md).  A
       missing file stops the run before any job.
     type: string
     minLength: 1

@@ -6,7 +6,7 @@ import csv
 import io
 import math
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -252,10 +252,13 @@ def read_impacts(path: str | Path) -> Impacts:
     )
 
 
-def check_entries(entries: Sequence[Mapping], key: str = "measurements") -> list[dict]:
+def check_entries(entries: Sequence[Mapping], key: str = "measurements",
+                  resolve: Callable[[str], Path] = Path) -> list[dict]:
     """Check the config's measurement entries beyond the schema: each name a safe identifier
-    and unique, each file present and well-formed (:func:`read_impacts`).  Raises
-    :class:`MeasurementsError` naming the config key; returns the entries as dicts."""
+    and unique, each file present and well-formed (:func:`read_impacts`).  ``resolve`` maps a
+    ``file`` setting to the path read (the workflow's: ``viscoimpact:NAME`` is a shipped file,
+    docs/paths.md).  Raises :class:`MeasurementsError` naming the config key; returns the
+    entries as dicts, unchanged."""
     names: dict[str, int] = {}
     out = []
     for i, e in enumerate(entries):
@@ -270,11 +273,12 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements") -> list
                 f"{where}.name: {name!r} is already the name of {key}[{names[name]}]"
             )
         names[name] = i
-        path = Path(e["file"])
+        path = resolve(e["file"])
         if not path.is_file():
+            base = ("" if path.is_absolute() else
+                    f"; relative paths are relative to the working directory {Path.cwd()}")
             raise MeasurementsError(
-                f"{where}.file: no such file: {path} (relative paths are relative to the "
-                f"working directory {Path.cwd()})"
+                f"{where}.file: no such file: {e['file']} (looked for {path.resolve()}{base})"
             )
         try:
             read_impacts(path)

@@ -1,8 +1,9 @@
 """The replication table: each number the paper prints that the pipeline recomputes.
 
 The paper's numbers, each with its sentence and the rule that judges it, are listed in
-``data/paper_numbers.yaml`` (values of material quantities are taken from
-``data/materials.yaml``).  The recomputed numbers are read from the pipeline's results files
+the shipped ``data/paper_numbers.yaml`` (package data, :data:`PAPER_NUMBERS_YAML`; values of
+material quantities are taken from ``data/materials.yaml``).  The recomputed numbers are read
+from the pipeline's results files
 (Fig. 2 validity CSV, Fig. 3 and Fig. 4 NetCDF files) by :func:`reproduce`; nothing is typed in.
 
 Verdict rules (``verdict``), each a definition stated in results/replication.md:
@@ -36,11 +37,14 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
-from ..materials import MaterialsError
+from ..materials import MaterialsError, shipped_data
 
 if TYPE_CHECKING:  # pandas, xarray, scipy load lazily: the Snakefile checks the data with this
     import pandas as pd
     import xarray as xr
+
+#: the shipped list of printed numbers (package data)
+PAPER_NUMBERS_YAML = shipped_data("paper_numbers.yaml")
 
 RULES = ("digits", "order", "upper_bound", "formula", "misprint")
 VERDICTS = ("agrees", "differs", "corrected")

@@ -7,7 +7,7 @@
 #   rule      how the verdict is judged: digits | order | upper_bound | formula | misprint
 #   printed   the number (or formula) exactly as printed, a substring of `source`; its
 #             significant digits set the precision of the comparison (decimal comma allowed)
-#   from      a data/materials.yaml key whose value is the number (its `source` is used), with
+#   from      a viscoimpact/data/materials.yaml key whose value is the number (its `source` is used), with
 #             `index` for a list entry or a fit coefficient; otherwise `source` is given here
 #   formula   (rule formula) the printed closed form in Python syntax (B = Euler beta, pi, tan)
 #   printed_formula, corrected_formula, symbols
