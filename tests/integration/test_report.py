@@ -12,6 +12,7 @@ from __future__ import annotations
 import base64
 import html
 import json
+import math
 import re
 import shutil
 from pathlib import Path
@@ -20,7 +21,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from conftest import REPO, SMALL, copy_workflow, proc_output, run_snakemake
+from conftest import CONFIGS, REPO, SMALL, copy_workflow, proc_output, run_snakemake, write_config
 from scipy.special import beta as beta_fn
 
 from viscoimpact.io import read_netcdf
@@ -98,6 +99,43 @@ def test_every_figure_is_embedded_with_a_caption(pipeline, report):
         data = base64.b64decode(entry["data_uri"].split("base64,", 1)[1])
         assert data == (work / path).read_bytes(), path
         assert len(_text(entry["caption"])) > 200, path
+
+
+def test_every_figure_is_listed_as_png_and_pdf(pipeline, report):
+    """Each figure the same way: its PNG shown and its PDF beside it, same category."""
+    results, categories, _ = report
+    pngs = [k for k, v in results.items() if v["mime_type"] == "image/png"]
+    for png in pngs:
+        pdf = png.removesuffix(".png") + ".pdf"
+        assert pdf in results, f"{png} is in the report without its PDF"
+        assert (pipeline["work"] / pdf).is_file()
+        cats = {c for c, subs in categories.items() for files in subs.values()
+                for f in files if f in (png, pdf)}
+        assert len(cats) == 1, (png, cats)
+    pdfs = [k for k, v in results.items() if v["mime_type"] == "application/pdf"]
+    assert len(pdfs) == len(pngs)
+
+
+def _cells_match(shown: list[str], raw: list[str], path: str) -> None:
+    """A row shown in the report against the CSV's: numbers to <= 4 significant digits (and
+    within 5e-4 of the CSV's), yes/no for booleans, text unchanged."""
+    assert len(shown) == len(raw), path
+    for a, b in zip(shown, raw, strict=True):
+        try:
+            x = float(b)
+        except ValueError:
+            x = None
+        if b in ("True", "False"):
+            assert a == ("yes" if b == "True" else "no"), (path, a, b)
+        elif x is not None and b.strip():
+            if math.isnan(x):
+                assert a in ("", "nan"), (path, a, b)
+                continue
+            digits = re.sub(r"e.*$", "", a).replace("-", "").replace(".", "").lstrip("0")
+            assert len(digits) <= 4, (path, a)
+            assert float(a) == pytest.approx(x, rel=5e-4, abs=1e-300), (path, a, b)
+        else:
+            assert a == b, (path, a, b)
 
 
 def test_captions_are_fully_rendered(report):
@@ -328,15 +366,20 @@ def test_fig1_caption_table_matches_the_dataset(pipeline, report):
         assert _after(text, "the solver gives tau_i =") == pytest.approx(hertz, rel=1e-8)
 
 
-def test_validity_table_is_shown_with_the_csv_values(pipeline, report):
+@pytest.mark.parametrize(("path", "category"), [
+    ("results/fig2/asymptote_validity.csv", "Fig. 2"), ("results/replication.csv", "Replication")])
+def test_tables_are_shown_with_the_csv_values(pipeline, report, path, category):
+    """The validity and replication tables are tables in the report (not a download link),
+    every cell the CSV's, numbers to 4 significant digits."""
     results, categories, _ = report
-    path = "results/fig2/asymptote_validity.csv"
     assert path in results and results[path]["mime_type"] == "text/csv"
-    assert path in categories["Fig. 2"]["Other"]
+    assert path in categories[category]["Other"]
     header, *rows = _table(results[path]["caption"])
-    with open(pipeline["work"] / path, newline="") as fh:
-        lines = [line.rstrip("\n").split(",") for line in fh]
-    assert [header, *rows] == lines
+    raw = pd.read_csv(pipeline["work"] / path, dtype=str, keep_default_na=False)
+    assert header == list(raw.columns)
+    assert len(rows) == len(raw) > 0
+    for shown, line in zip(rows, raw.itertuples(index=False, name=None), strict=True):
+        _cells_match(shown, list(line), path)
 
 
 def test_front_page_names_the_paper_and_links_every_category(report):
@@ -380,3 +423,33 @@ def test_targets_outside_all_are_reported_once_they_exist(pipeline, tmp_path):
     assert set(before) <= set(after)
     default, _, _ = build_report(pipeline, tmp_path / "default.html", **kw)
     assert demo not in default
+
+
+BENCH_CHARTS = ("results/bench/work_precision.png", "results/bench/work_precision.pdf",
+                "results/bench/stability.png", "results/bench/stability.pdf")
+
+
+def test_report_after_bench_shows_the_bench_charts(pipeline, tmp_path):
+    """`make report` after `make bench` (here a small bench, tests/configs/bench_small.yaml):
+    the charts are in the report of report_targets, under Benchmark, with their captions."""
+    work = tmp_path / "work"
+    shutil.copytree(pipeline["work"], work, symlinks=True)
+    bench = yaml.safe_load((CONFIGS / "bench_small.yaml").read_text())
+    cfg = write_config(tmp_path / "cfg.yaml", {**SMALL, **bench})
+    proc = run_snakemake(pipeline["snakefile"], work, "--cores", "2", "bench", configfile=cfg,
+                         timeout=900)
+    assert proc.returncode == 0, proc_output(proc)
+    # `make report`: bring report_targets up to date (nothing to do), then the report
+    proc = run_snakemake(pipeline["snakefile"], work, "--cores", "1", "report_targets",
+                         configfile=cfg)
+    assert proc.returncode == 0, proc_output(proc)
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+    results, categories, _ = build_report({"config": cfg}, tmp_path / "report.html",
+                                          "report_targets", snakefile=pipeline["snakefile"],
+                                          work=work)
+    for path in BENCH_CHARTS:
+        assert path in results, path
+        assert path in {f for subs in categories["Benchmark"].values() for f in subs}
+        assert len(_text(results[path]["caption"])) > 200, path
+    data = base64.b64decode(results[BENCH_CHARTS[0]]["data_uri"].split("base64,", 1)[1])
+    assert data == (work / BENCH_CHARTS[0]).read_bytes()

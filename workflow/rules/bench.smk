@@ -92,7 +92,8 @@ rule bench_plot_work_precision:
     output:
         png=report("results/bench/work_precision.png", caption="../report/bench.rst",
                    category="Benchmark"),
-        pdf="results/bench/work_precision.pdf",
+        pdf=report("results/bench/work_precision.pdf", caption="../report/bench.rst",
+                   category="Benchmark"),
     params:
         kind="work_precision",
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
@@ -110,7 +111,8 @@ rule bench_plot_stability:
     output:
         png=report("results/bench/stability.png", caption="../report/bench_stability.rst",
                    category="Benchmark"),
-        pdf="results/bench/stability.pdf",
+        pdf=report("results/bench/stability.pdf", caption="../report/bench_stability.rst",
+                   category="Benchmark"),
     params:
         kind="stability",
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
@@ -146,3 +148,8 @@ rule bench:
         rules.bench_plot_work_precision.output,
         rules.bench_plot_stability.output,
         rules.bench_summary.output,
+
+
+# `make report` (rule report_targets) shows the charts once `make bench` has made them
+REPORT_IF_PRESENT.extend([*rules.bench_plot_work_precision.output,
+                          *rules.bench_plot_stability.output])

@@ -23,7 +23,8 @@ rule fig1_plot:
     output:
         png=report("results/fig1/fig1_contact_radius.png", caption="../report/fig1.rst",
                    category="Fig. 1"),
-        pdf="results/fig1/fig1_contact_radius.pdf",
+        pdf=report("results/fig1/fig1_contact_radius.pdf", caption="../report/fig1.rst",
+                   category="Fig. 1"),
         numbers="results/fig1/fig1_numbers.rst",
     params:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),

@@ -31,7 +31,8 @@ rule fig3_plot:
     output:
         png=report("results/fig3/fig3_energy.png", caption="../report/fig3.rst",
                    category="Fig. 3"),
-        pdf="results/fig3/fig3_energy.pdf",
+        pdf=report("results/fig3/fig3_energy.pdf", caption="../report/fig3.rst",
+                   category="Fig. 3"),
         numbers="results/fig3/fig3_numbers.rst",
     params:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),

@@ -31,10 +31,12 @@ rule fig4_plot:
     output:
         png=report("results/fig4/fig4_impact.png", caption="../report/fig4.rst",
                    category="Fig. 4"),
-        pdf="results/fig4/fig4_impact.pdf",
+        pdf=report("results/fig4/fig4_impact.pdf", caption="../report/fig4.rst",
+                   category="Fig. 4"),
         spectrum_png=report("results/fig4/br_spectrum.png", caption="../report/fig4.rst",
                             category="Fig. 4"),
-        spectrum_pdf="results/fig4/br_spectrum.pdf",
+        spectrum_pdf=report("results/fig4/br_spectrum.pdf", caption="../report/fig4.rst",
+                            category="Fig. 4"),
         numbers="results/fig4/fig4_numbers.rst",
     params:
         fig4_stem=lambda wildcards, output: output.png.removesuffix(".png"),

@@ -11,11 +11,12 @@ rule replication:
         approx7=rules.approx7_compute.output.rows,
         paper_numbers=data_path(config, "replication", "paper_numbers"),
         data=data_path(config, "materials", "data_file"),
-        src=pkg_deps("replication.table", "materials", "io"),
+        src=pkg_deps("replication.table", "replication.captions", "materials", "io"),
     output:
-        csv="results/replication.csv",
-        md=report("results/replication.md", caption="../report/replication.rst",
-                  category="Replication"),
+        csv=report("results/replication.csv", caption="../report/replication.rst",
+                   category="Replication"),
+        md="results/replication.md",
+        table="results/replication_table.rst",
     log:
         "logs/replication.log",
     script:

@@ -5,6 +5,7 @@ import pandas as pd
 
 from viscoimpact.io import atomic_path, read_netcdf, script_log, write_csv
 from viscoimpact.materials import load_materials
+from viscoimpact.replication.captions import data_table, write_fragment
 from viscoimpact.replication.table import (
     load_paper_numbers,
     replication_table,
@@ -24,4 +25,6 @@ with script_log(smk.log[0]) as log:
     write_csv(df, smk.output.csv)
     with atomic_path(smk.output.md, suffix=".md") as tmp:
         tmp.write_text(to_markdown(df, paper), encoding="utf-8")
-    log.info("wrote %s and %s", smk.output.csv, smk.output.md)
+    # the table as the report shows it (its caption includes it), 4 significant digits
+    write_fragment([data_table(df)], smk.output.table)
+    log.info("wrote %s, %s and %s", smk.output.csv, smk.output.md, smk.output.table)

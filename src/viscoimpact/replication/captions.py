@@ -78,6 +78,22 @@ def list_table(header: Sequence[str], rows: Sequence[Sequence[object]], title: s
     return "\n".join(out) + "\n"
 
 
+def _cell(x: object, digits: int) -> str:
+    if isinstance(x, bool | np.bool_):
+        return "yes" if x else "no"
+    if isinstance(x, float | np.floating):
+        return "" if math.isnan(x) else number(float(x), digits)
+    return "" if x is None else str(x)
+
+
+def data_table(df: pd.DataFrame, title: str = "", digits: int = 4) -> str:
+    """A results table (one CSV) as a ``list-table`` for the report: floats to ``digits``
+    significant digits (:func:`number`), booleans yes/no, missing cells empty; the CSV keeps
+    every digit."""
+    rows = [[_cell(x, digits) for x in row] for row in df.itertuples(index=False, name=None)]
+    return list_table([str(c) for c in df.columns], rows, title)
+
+
 def write_fragment(parts: Sequence[str], path: str | os.PathLike) -> Path:
     """Write the fragment made of ``parts`` (substitutions, tables) at ``path`` atomically."""
     return write_text("\n".join(p.rstrip("\n") + "\n" for p in parts), path)
