@@ -33,8 +33,8 @@ settings.load_profile("ci" if os.environ.get("CI", "").lower() in ("1", "true", 
 
 
 def copy_workflow(dest: Path) -> Path:
-    """Copy the workflow (Snakefile, config/, workflow/, src/ with its data/, profiles/) to ``dest``; return
-    its Snakefile.
+    """Copy the workflow (Snakefile, config/, workflow/, src/ with its data/, profiles/) to
+    ``dest``; return its Snakefile.
 
     The scripts still import the installed viscoimpact; the copy of src/ only stands in for
     the rules' declared source inputs, so a test may touch them without touching the repo.

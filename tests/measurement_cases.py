@@ -36,6 +36,16 @@ MALFORMED = {
                       "> 0"),
     "negative density": (HEADER + "\n" + BODY.replace("0.02,7800", "0.02,-7800"), 3,
                          "ball_density_kg_m3", "> 0"),
+    # a European spreadsheet export: ';' between fields, decimal commas
+    "semicolon separated": (HEADER.replace(",", ";") + "\n" + BODY.replace(",", ";").replace(
+        ".", ","), 1, None, "separated by ';'"),
+    "decimal comma": (HEADER + "\n" + BODY.replace("0.0063", "0,0063"), 3, None,
+                      "decimal commas?"),
+    "quoted decimal comma": (HEADER + "\n" + BODY.replace("0.0063", '"0,0063"'), 3,
+                             "contact_time_s", "a decimal comma: write 0.0063"),
+    "every K below 0.01": (HEADER + "\n" + "\n".join(
+        r.rsplit(",", 1)[0] + f",{float(r.rsplit(',', 1)[1]) / 100:g}" for r in GOOD_ROWS),
+        2, "K", "percentages are one cause"),
     "NaN": (HEADER + "\n" + BODY.replace("0.016", "nan"), 2, "K", "finite"),
     "infinity": (HEADER + "\n" + BODY.replace("0.0138", "inf"), 4, "contact_time_s", "finite"),
     "too few contact times": (HEADER + "\n" + "\n".join(GOOD_ROWS[:2] + [GOOD_ROWS[1]]), 2,

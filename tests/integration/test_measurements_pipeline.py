@@ -139,7 +139,8 @@ def test_caption_numbers_come_from_the_results(pipeline, tmp_path):
     np.testing.assert_allclose([float(x) for x in boot.groups()],
                                [1e3 * b["T_s_boot_stderr"], b["q_boot_stderr"],
                                 b["C_Pa_boot_stderr"]], rtol=6e-2)
-    br = yaml.safe_load((REPO / "src/viscoimpact/data/materials.yaml").read_text())["materials"]["BR"]
+    br = yaml.safe_load(
+        (REPO / "src/viscoimpact/data/materials.yaml").read_text())["materials"]["BR"]
     paper = text[text.index("the paper's BR law"):]
     E, ratio = br["tensile_modulus_minute"]["value"], br["C_over_Ge"]["value"]
     assert _after(paper, "T =") == pytest.approx(1e3 * br["beta_T"]["value"])

@@ -219,8 +219,9 @@ def test_dataset_variables_and_attributes(truth):
 
 def test_fit_outside_the_law_is_refused(truth):
     # beta growing with t_i (q < 0) has no spectrum in Eq. (10)
-    with pytest.raises(m.MeasurementsError, match="0 < q < 1"):
+    with pytest.raises(m.MeasurementsError, match="0 < q < 1") as err:
         m.invert_impacts(_impacts(truth, truth["t"][::-1].copy(), truth["K"]), NU)
+    assert "percentages are one cause" in str(err.value)
 
 
 # --- malformed files ----------------------------------------------------------------------------

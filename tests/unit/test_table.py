@@ -12,7 +12,7 @@ from viscoimpact import materials as mt
 from viscoimpact.replication import table as rp
 
 PAPER = Path(os.environ.get("VISCOIMPACT_PAPER", "/work/shared/paper/000_d9ec2488d058f905.txt"))
-NUMBERS = Path(__file__).resolve().parents[2] / "src" / "viscoimpact" / "data" / "paper_numbers.yaml"
+NUMBERS = Path(__file__).resolve().parents[2] / "src/viscoimpact/data/paper_numbers.yaml"
 
 
 def _norm(text: str) -> str:

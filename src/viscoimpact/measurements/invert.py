@@ -13,7 +13,7 @@ from ..materials import load_materials, quantity
 from ..scales import HERTZ_TAU_I
 from ..spectrum import beta_power_law
 from ..universal import s_of_k_brent
-from .read import MIN_DISTINCT_TIMES, Impacts, MeasurementsError
+from .read import MIN_DISTINCT_TIMES, PERCENT_HINT, Impacts, MeasurementsError
 
 
 def modulus_from_duration(tau_i_1s, t_i, X, nu) -> np.ndarray:
@@ -82,7 +82,8 @@ def _check_q(q: float, q_se: float) -> None:
     if not 0 < q < 1:
         raise MeasurementsError(
             f"the fit gives q = {q:.4g} +- {q_se:.2g}: Eq. (10) needs 0 < q < 1 (beta falling "
-            "with t_i, a positive spectrum H); these impacts do not follow the BR-type law"
+            "with t_i, a positive spectrum H); these impacts do not follow the BR-type law, "
+            f"or K is mis-scaled: {PERCENT_HINT}"
         )
 
 

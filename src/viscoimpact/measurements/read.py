@@ -44,6 +44,20 @@ EXAMPLES_DIR = DATA_DIR / "examples"
 BR_SYNTHETIC_CSV = EXAMPLES_DIR / "br_synthetic.csv"
 
 
+#: the hint of every message about a European spreadsheet export
+EXPORT_HINT = ("export the sheet as CSV with ',' between fields and '.' as the decimal mark "
+               "(or replace ';' by ',' and decimal commas 0,35 by 0.35)")
+
+#: below this in every row, K is more likely mis-scaled than measured
+K_ALL_BELOW = 0.01
+
+#: the hint of every message where percentages are a likely cause
+PERCENT_HINT = ("percentages are one cause: K and e are fractions in (0, 1] (0.35, not 35 %, "
+                "nor 35 % divided by 100 twice)")
+
+_DECIMAL_COMMA = re.compile(r"^[-+]?[0-9]+,[0-9]+$")
+
+
 class MeasurementsError(ValueError):
     """A malformed impact file or measurements config entry."""
 
@@ -102,7 +116,10 @@ def _number(path: Path, line: int, col: str, text: str) -> float:
     try:
         x = float(text)
     except ValueError:
-        raise MeasurementsError(f"{_where(path, line, col)}: not a number: {text!r}") from None
+        hint = (f" (a decimal comma: write {text.replace(',', '.')}; {EXPORT_HINT})"
+                if _DECIMAL_COMMA.match(text) else "")
+        raise MeasurementsError(
+            f"{_where(path, line, col)}: not a number: {text!r}{hint}") from None
     if not math.isfinite(x):
         raise MeasurementsError(f"{_where(path, line, col)}: must be finite; got {text!r}")
     return x
@@ -149,6 +166,11 @@ def _rows(path: Path) -> list[tuple[int, list[str]]]:
 
 
 def _header(path: Path, line: int, header: list[str]) -> dict[str, int]:
+    if any(";" in h for h in header):
+        raise MeasurementsError(
+            f"{path}:{line}: the header is separated by ';', not ',' (a spreadsheet export in a "
+            f"locale with decimal commas?): {EXPORT_HINT}"
+        )
     seen: dict[str, int] = {}
     for j, h in enumerate(header):
         if not h:
@@ -217,9 +239,12 @@ def read_impacts(path: str | Path) -> Impacts:
     cols: dict[str, list] = {c: [] for c in (*REQUIRED_COLUMNS, "K", "synthetic", "line")}
     for line, row in rows[1:]:
         if len(row) != len(header):
+            commas = len(row) > len(header) and any(
+                a.isdigit() and b.isdigit() for a, b in zip(row, row[1:], strict=False))
+            hint = f" (decimal commas? {EXPORT_HINT})" if commas else ""
             raise MeasurementsError(
                 f"{p}:{line}: expected {len(header)} fields as in the header (line {hline}), "
-                f"got {len(row)}"
+                f"got {len(row)}{hint}"
             )
         f = {c: row[j] for c, j in idx.items()}
         for c in REQUIRED_COLUMNS:
@@ -235,6 +260,12 @@ def read_impacts(path: str | Path) -> Impacts:
     if not cols["line"]:
         raise MeasurementsError(f"{p}:{hline}: header only, no data rows")
     K = np.asarray(cols["K"], float)
+    if np.all(K < K_ALL_BELOW):
+        lines = cols["line"]
+        raise MeasurementsError(
+            f"{p}:{lines[0]}-{lines[-1]}: column '{'K' if 'K' in idx else 'e'}': every K is "
+            f"below {K_ALL_BELOW} (largest {K.max():.3g}); {PERCENT_HINT}"
+        )
     t = np.asarray(cols["contact_time_s"], float)
     distinct = np.unique(t[K < 1.0])
     if distinct.size < MIN_DISTINCT_TIMES:
