@@ -132,7 +132,7 @@ def _cells_match(shown: list[str], raw: list[str], path: str) -> None:
                 assert a in ("", "nan"), (path, a, b)
                 continue
             digits = re.sub(r"e.*$", "", a).replace("-", "").replace(".", "").lstrip("0")
-            assert len(digits) <= 4, (path, a)
+            assert len(digits.rstrip("0")) <= 4, (path, a)  # significant digits
             assert float(a) == pytest.approx(x, rel=5e-4, abs=1e-300), (path, a, b)
         else:
             assert a == b, (path, a, b)
