@@ -10,10 +10,15 @@ from viscoimpact import pipeline as _pipeline
 
 min_version("9.0")
 
+# this Snakefile's folder: workflow.current_basedir is the folder of the file being parsed, so
+# it is this one also when the workflow is a `module` of another (whose folder workflow.basedir
+# then is); common.smk finds schemas, package sources and shipped data from it (docs/paths.md)
+VISCOIMPACT_DIR = str(workflow.current_basedir)
+
 # config files: plain, bounded YAML (docs/reliability.md).  The workflow's own file is checked
 # before Snakemake loads it; a --configfile has been loaded (and a YTE template in it run) by
 # Snakemake before this Snakefile starts, so its check can only stop the run, not undo that.
-_CONFIGFILE = os.path.join(workflow.basedir, "config", "config.yaml")
+_CONFIGFILE = os.path.join(VISCOIMPACT_DIR, "config", "config.yaml")
 try:
     for _f in [_CONFIGFILE, *workflow.overwrite_configfiles]:
         _pipeline.check_config_file(_f)
@@ -22,11 +27,15 @@ except _pipeline.ConfigError as err:
 
 
 # the workflow's own config, found beside this Snakefile whatever the working directory
-# (--directory); --configfile and --config override its values
+# (--directory); --configfile and --config override its values.  As a module given `config:`,
+# Snakemake skips this line: the keys that config leaves out are filled in from this file.
 configfile: _CONFIGFILE
 
 
 include: "workflow/rules/common.smk"
+
+
+fill_config_defaults(config)
 
 
 # stop on a bad config before any job, with a message naming the key

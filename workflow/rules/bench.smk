@@ -93,7 +93,8 @@ rule bench_plot_work_precision:
     output:
         png=report("results/bench/work_precision.png", caption="../report/bench.rst",
                    category="Benchmark"),
-        pdf="results/bench/work_precision.pdf",
+        pdf=report("results/bench/work_precision.pdf", caption="../report/bench.rst",
+                   category="Benchmark"),
     params:
         kind="work_precision",
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
@@ -111,7 +112,8 @@ rule bench_plot_stability:
     output:
         png=report("results/bench/stability.png", caption="../report/bench_stability.rst",
                    category="Benchmark"),
-        pdf="results/bench/stability.pdf",
+        pdf=report("results/bench/stability.pdf", caption="../report/bench_stability.rst",
+                   category="Benchmark"),
     params:
         kind="stability",
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
@@ -147,7 +149,8 @@ rule bench_plot_hereditary:
     output:
         png=report("results/bench/hereditary.png", caption="../report/bench_hereditary.rst",
                    category="Benchmark"),
-        pdf="results/bench/hereditary.pdf",
+        pdf=report("results/bench/hereditary.pdf", caption="../report/bench_hereditary.rst",
+                   category="Benchmark"),
     params:
         kind="hereditary",
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
@@ -155,9 +158,6 @@ rule bench_plot_hereditary:
         "logs/bench_plot_hereditary.log",
     script:
         "../scripts/bench_plot.py"
-
-
-REPORT_IF_PRESENT.append("results/bench/hereditary.png")
 
 
 rule bench_summary:
@@ -189,3 +189,9 @@ rule bench:
         rules.bench_summary.output,
         rules.bench_hereditary.output,
         rules.bench_plot_hereditary.output,
+
+
+# `make report` (rule report_targets) shows the charts once `make bench` has made them
+REPORT_IF_PRESENT.extend([*rules.bench_plot_work_precision.output,
+                          *rules.bench_plot_stability.output,
+                          *rules.bench_plot_hereditary.output])

@@ -10,7 +10,7 @@ import hashlib
 import json
 import re
 import warnings
-from collections.abc import Mapping, MutableMapping, Sequence
+from collections.abc import Callable, Mapping, MutableMapping, Sequence
 from pathlib import Path
 
 from . import read
@@ -29,12 +29,15 @@ _RESTITUTION_MARK = "#inversion=restitution"
 
 
 def check_entries(entries: Sequence[Mapping], key: str = "measurements",
-                  known_good: MutableMapping[str, list[str]] | None = None) -> list[dict]:
+                  known_good: MutableMapping[str, list[str]] | None = None,
+                  resolve: Callable[[str], Path] = Path) -> list[dict]:
     """Check the config's measurement entries beyond the schema: each name a safe identifier
     and unique, each file path free of braces (Snakemake would expand ``{name}`` in it), each
     file present, regular and well-formed (:func:`read_impacts`).  Raises
     :class:`MeasurementsError` naming the config key; returns the entries as dicts.
 
+    ``resolve`` maps a ``file`` setting to the path read (the workflow's: ``viscoimpact:NAME``
+    is a shipped file, docs/paths.md).
     ``known_good`` maps the SHA-256 of files that passed before to the warnings they gave: such
     a file is not parsed again (its warnings are repeated), and files that pass are added.
     """
@@ -59,11 +62,13 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements",
                 f"{where}.file: braces are not allowed in a file path (Snakemake reads "
                 f"{{...}} as a wildcard); rename the file; got {excerpt(file, 80)}"
             )
-        path = Path(file)
+        path = resolve(file)
         if not path.exists() and not path.is_symlink():
+            base = ("" if path.is_absolute() else
+                    f"; relative paths are relative to the working directory {Path.cwd()}")
             raise MeasurementsError(
-                f"{where}.file: no such file: {path} (relative paths are relative to the "
-                f"working directory {Path.cwd()})"
+                f"{where}.file: no such file: {excerpt(file, 80)} (looked for "
+                f"{path.resolve()}{base})"
             )
         try:
             g = e.get("gravity_m_s2", STANDARD_GRAVITY)

@@ -96,6 +96,20 @@ _NON_FINITE = {"nan", "+nan", "-nan", "inf", "+inf", "-inf", "infinity", "+infin
                "-infinity"}
 
 
+#: the hint of every message about a European spreadsheet export
+EXPORT_HINT = ("export the sheet as CSV with ',' between fields and '.' as the decimal mark "
+               "(or replace ';' by ',' and decimal commas 0,35 by 0.35)")
+
+#: below this in every row, K is more likely mis-scaled than measured
+K_ALL_BELOW = 0.01
+
+#: the hint of every message where percentages are a likely cause
+PERCENT_HINT = ("percentages are one cause: K and e are fractions in (0, 1] (0.35, not 35 %, "
+                "nor 35 % divided by 100 twice)")
+
+_DECIMAL_COMMA = re.compile(r"^[-+]?[0-9]+,[0-9]+$")
+
+
 class MeasurementsError(ValueError):
     """A malformed impact file or measurements config entry."""
 
@@ -183,10 +197,12 @@ def _number(path: Path, line: int, col: str, text: str) -> float:
     if text.lower() in _NON_FINITE:
         raise MeasurementsError(f"{_where(path, line, col)}: must be finite; got {excerpt(text)}")
     if not _NUMBER.fullmatch(text):
+        hint = (f" (a decimal comma: write {text.replace(',', '.')}; {EXPORT_HINT})"
+                if _DECIMAL_COMMA.match(text) else
+                " (write ASCII digits with an optional sign, decimal point and exponent, as "
+                "0.016 or 1.6e-2)")
         raise MeasurementsError(
-            f"{_where(path, line, col)}: not a number: {excerpt(text)} (write ASCII digits with "
-            "an optional sign, decimal point and exponent, as 0.016 or 1.6e-2)"
-        )
+            f"{_where(path, line, col)}: not a number: {excerpt(text)}{hint}")
     x = float(text)
     if not math.isfinite(x):
         raise MeasurementsError(f"{_where(path, line, col)}: must be finite; got {excerpt(text)}")
@@ -284,6 +300,11 @@ def _rows(path: Path, data: bytes) -> list[tuple[int, list[str]]]:
 
 
 def _header(path: Path, line: int, header: list[str]) -> dict[str, int]:
+    if any(";" in h for h in header):
+        raise MeasurementsError(
+            f"{path}:{line}: the header is separated by ';', not ',' (a spreadsheet export in a "
+            f"locale with decimal commas?): {EXPORT_HINT}"
+        )
     seen: dict[str, int] = {}
     for j, h in enumerate(header):
         if not h:
@@ -452,9 +473,12 @@ def parse_impacts(path: str | Path, data: bytes,
     dups: list[tuple[int, int]] = []
     for line, row in rows[1:]:
         if len(row) != len(header):
+            commas = len(row) > len(header) and any(
+                a.isdigit() and b.isdigit() for a, b in zip(row, row[1:], strict=False))
+            hint = f" (decimal commas? {EXPORT_HINT})" if commas else ""
             raise MeasurementsError(
                 f"{p}:{line}: expected {len(header)} fields as in the header (line {hline}), "
-                f"got {len(row)}"
+                f"got {len(row)}{hint}"
             )
         f = {c: row[j] for c, j in idx.items()}
         key = tuple(row)
@@ -503,6 +527,12 @@ def parse_impacts(path: str | Path, data: bytes,
         cols["synthetic"] = list(syn[:-1] | syn[1:])
         assert len(cols["K"]) == n
     K = np.asarray(cols["K"], float)
+    if np.all(K < K_ALL_BELOW):
+        lines = cols["line"]
+        raise MeasurementsError(
+            f"{p}:{lines[0]}-{lines[-1]}: column '{'K' if 'K' in idx else 'e'}': every K is "
+            f"below {K_ALL_BELOW} (largest {K.max():.3g}); {PERCENT_HINT}"
+        )
     t = np.asarray(cols["contact_time_s"], float)
     if np.all(np.isfinite(t)):
         distinct = np.unique(t[K < 1.0])
