@@ -67,7 +67,7 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements",
             base = ("" if path.is_absolute() else
                     f"; relative paths are relative to the working directory {Path.cwd()}")
             raise MeasurementsError(
-                f"{where}.file: no such file: {excerpt(file, 80)} (looked for "
+                f"{where}.file: no such file: {file} (looked for "
                 f"{path.resolve()}{base})"
             )
         try:
