@@ -8,13 +8,11 @@ from snakemake.exceptions import WorkflowError
 
 from viscoimpact import pipeline as _pl
 
-#: final outputs of `rule all`: each figure's rule file extends it (bench targets do not)
-ALL = []
-#: outputs marked with report(...) of targets outside `rule all` (bench): the report of
-#: `rule report_targets` (make report) shows those that exist; each such rule file extends it
-REPORT_IF_PRESENT = []
-#: this workflow's folder (the Snakefile's), also when it is a module of another workflow:
-#: this file's folder's parent's parent (workflow.current_basedir: the file being parsed)
+#: final outputs of `rule all` (each figure's rule file extends it; bench targets do not), and
+#: report(...) outputs of other targets (bench) that `make report` shows once they exist
+ALL, REPORT_IF_PRESENT = [], []
+#: this workflow's folder, also as a module of another workflow (workflow.current_basedir is
+#: the folder of the file being parsed: this one's parent's parent)
 BASEDIR = str(Path(str(workflow.current_basedir)).resolve().parents[1])
 #: the package sources beside the Snakefile, declared as inputs of the rules that use them
 PKG_DIR = _pl.package_dir(BASEDIR)
@@ -42,24 +40,20 @@ clear_stale_locks = _pl.clear_stale_locks
 fill_config_defaults = functools.partial(_pl.fill_config_defaults, basedir=BASEDIR)
 
 
-def data_path(cfg, section, key):
-    """The data file cfg[section][key]: viscoimpact:NAME shipped, else as given (docs/paths.md)."""
+def data_path(cfg, section, key):  # viscoimpact:NAME is shipped, else as given (docs/paths.md)
     return _pl.data_path(cfg, BASEDIR, section, key)
 
 
 def measurement_file(entry):
-    """The CSV of a measurements entry, resolved as data_path."""
-    return _pl.data_file(BASEDIR, entry["file"])
+    return _pl.data_file(BASEDIR, entry["file"])  # the CSV of an entry, as data_path
 
 
-def config_error(err):
-    """A short WorkflowError naming the config key, from snakemake.utils.validate's error."""
+def config_error(err):  # a short WorkflowError naming the key, from validate's error
     msg = _pl.config_message(err)
     return err if msg is None else WorkflowError(msg)
 
 
-def all_cores():
-    """Every core of a local run (--cores); 1 where a cluster executor leaves it undefined."""
+def all_cores():  # every core of a local run; 1 where a cluster executor leaves it undefined
     try:
         return workflow.cores
     except WorkflowError:
