@@ -28,6 +28,8 @@ report: $(STAMP)
 # speed against accuracy: work-precision chart, speed ratios, stability map (results/bench/);
 # not part of `make results`; takes the whole machine for the timing job (~10 min)
 bench: $(STAMP)
+	$(BIN)/python -m pip install --quiet heyoka==7.13.2 || echo "heyoka not installed: its rows are skipped"
+	$(BIN)/python -m pip install --quiet numbalsoda==0.3.4 || echo "numbalsoda not installed (it needs gfortran): its rows are skipped"
 	$(BIN)/snakemake --cores $(CORES) bench
 
 # everything CI runs: ruff, the unit tests and the pipeline runs (tests/integration)

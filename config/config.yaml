@@ -178,3 +178,12 @@ bench:
     rtols: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10]
     repeats: 5
     radau_repeats: 1
+  peers:
+    # ours against heyoka (scalar, batch) and numbalsoda (LSODA, DOP853), one thread each, on
+    # the same points, interleaved rotated rounds, errors against the 30-digit reference on
+    # n_ref of them (results/bench/peers.nc, peers.txt)
+    n: 2000
+    s_min: 1.0e-6
+    s_max: 1.0e+6
+    rounds: 11
+    n_ref: 64

@@ -424,7 +424,7 @@ def check_fig3_speeds(cfg: Mapping, data: dict, table) -> None:
 def check_bench_config(cfg: Mapping) -> None:
     """Checks of config['bench'] the schema cannot express, naming the key."""
     b = cfg["bench"]
-    for part in ("work_precision", "speed", "stability"):
+    for part in ("work_precision", "speed", "stability", "peers"):
         lo, hi = b[part]["s_min"], b[part]["s_max"]
         if not lo < hi:
             raise ConfigError(
@@ -442,6 +442,7 @@ def check_bench_config(cfg: Mapping) -> None:
     ints += [("work_precision", k) for k in ("n_s", "repeats", "vector_n")]
     ints += [("speed", k) for k in ("batch_n", "repeats", "dop853_n", "fresh_n", "fresh_runs")]
     ints += [("stability", "n_s")]
+    ints += [("peers", k) for k in ("n", "rounds", "n_ref")]
     for path in ints:
         v = b
         for k in path:

@@ -17,3 +17,5 @@ bench:
     methods: [taylor]
     settings: {rk2: [0.03], rk45: [1.0e-6], dop853: [1.0e-6], radau: [1.0e-6], lsoda: [1.0e-6],
                taylor: [1.0e-8]}
+  hereditary: {per_decade: [1], rtols: [1.0e-4], repeats: 1, radau_repeats: 1}
+  peers: {n: 8, s_min: 1.0e-2, s_max: 1.0e+2, rounds: 1, n_ref: 2}

@@ -13,6 +13,7 @@ WORK_PRECISION_KEYS = ("limits", "seed", "tolerance_factor", "speed", "work_prec
                        "work_precision.repeats", "work_precision.repeat_below",
                        "work_precision.vector_n")
 STABILITY_KEYS = ("limits", "tolerance_factor", "stability.settings")
+PEERS_KEYS = ("seed", "peers")
 HEREDITARY_KEYS = ("hereditary",)
 # all cores: no other job runs beside the timing (1 on a cluster executor)
 BENCH_TIMING_THREADS = all_cores()
@@ -160,6 +161,24 @@ rule bench_plot_hereditary:
         "../scripts/bench_plot.py"
 
 
+rule bench_peers:
+    """ours against heyoka (scalar, batch) and numbalsoda (LSODA, DOP853) at equal accuracy,
+    timed interleaved in one process; missing peers are skipped and named."""
+    input:
+        src=pkg_deps("bench.peers", "io"),
+    output:
+        nc="results/bench/peers.nc",
+        txt="results/bench/peers.txt",
+    params:
+        bench=config_keys("bench", PEERS_KEYS),
+    # all cores: no other job runs beside the timing
+    threads: BENCH_TIMING_THREADS
+    log:
+        "logs/bench_peers.log",
+    script:
+        "../scripts/bench_peers.py"
+
+
 rule bench_summary:
     """Speed ratios at equal accuracy, the timings, the work-precision table and where each
     method fails, and the hereditary solver's lines, as text."""
@@ -189,6 +208,7 @@ rule bench:
         rules.bench_summary.output,
         rules.bench_hereditary.output,
         rules.bench_plot_hereditary.output,
+        rules.bench_peers.output,
 
 
 # `make report` (rule report_targets) shows the charts once `make bench` has made them

@@ -5,7 +5,7 @@ description: >
 type: object
 additionalProperties: false
 required: [reference_dps, seed, tolerance_factor, limits, work_precision, speed, stability,
-           hereditary]
+           hereditary, peers]
 $defs:
   s_bound:
     type: number
@@ -195,3 +195,29 @@ properties:
         type: integer
         minimum: 1
         maximum: 20
+  peers:
+    description: >
+      ours against the strongest peers (viscoimpact.bench.peers): heyoka scalar and batch,
+      numbalsoda LSODA and DOP853, one thread each, interleaved rotated rounds; a peer whose
+      package is missing is skipped and named (make bench installs the [bench] extra).
+    type: object
+    additionalProperties: false
+    required: [n, s_min, s_max, rounds, n_ref]
+    properties:
+      n:
+        description: Points (g1 = 1, s log-uniform) timed per round.
+        type: integer
+        minimum: 1
+        maximum: 1000000
+      s_min: {$ref: "#/$defs/s_bound"}
+      s_max: {$ref: "#/$defs/s_bound"}
+      rounds:
+        description: Rotated timing rounds (the minimum counts).
+        type: integer
+        minimum: 1
+        maximum: 101
+      n_ref:
+        description: Points of the 30-digit reference the errors are measured on.
+        type: integer
+        minimum: 1
+        maximum: 10000
