@@ -95,7 +95,7 @@ rule measurements_restitution:
     """Fit what the impacts identify when contact times are missing (or a modulus is given,
     or the constant-moduli law is chosen): least squares in ln K and ln t_i."""
     input:
-        csv=lambda wildcards: measurement(wildcards)["file"],
+        csv=lambda wildcards: measurement_file(measurement(wildcards)),
         src=pkg_deps("measurements.read", "measurements.identify", "io"),
     output:
         nc="results/measurements/{name}/restitution_fit.nc",

@@ -2,8 +2,6 @@
 identifies without (all) contact times into results/measurements/{name}/restitution_fit.nc.
 The science is in viscoimpact.measurements.identify."""
 
-import hashlib
-from pathlib import Path
 
 from viscoimpact.io import script_log, write_netcdf
 from viscoimpact.measurements.identify import restitution_dataset
@@ -19,7 +17,7 @@ with script_log(smk.log[0]) as log:
              "from %s)", imp.n, int(imp.has_time.sum()), imp.path, imp.speed_source,
              imp.restitution_source)
     ds = restitution_dataset(imp, entry, name=entry["name"])
-    ds.attrs["source_sha256"] = hashlib.sha256(Path(smk.input.csv).read_bytes()).hexdigest()
+    ds.attrs["source_sha256"] = imp.sha256  # the hash of the bytes that were parsed
     a = ds.attrs
     for k in ("q", "T_s", "C_Pa", "T_C25", "G_i_Pa", "eta_i_Pa_s", "P_eta_over_G35"):
         if k in a:
