@@ -5,7 +5,7 @@ rule fig2_compute:
     """Solve Eqs. (8)-(9) on the beta grid, evaluate the asymptotes (11), (12), check the
     paper's validity claims."""
     input:
-        src=pkg_deps("replication.fig2", "replication.captions", "io"),
+        src=pkg_deps("replication.fig2", "io"),
     output:
         nc="results/fig2/k_beta.nc",
         csv=report(
@@ -13,7 +13,6 @@ rule fig2_compute:
             caption="../report/asymptote_validity.rst",
             category="Fig. 2",
         ),
-        table="results/fig2/asymptote_validity.rst",
     params:
         fig2=config["fig2"],
     log:
@@ -41,6 +40,8 @@ rule fig2_plot:
             category="Fig. 2",
         ),
         numbers="results/fig2/fig2_numbers.rst",
+        # the validity table as the report shows it (the CSV's caption includes it)
+        table="results/fig2/asymptote_validity.rst",
     params:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:

@@ -1,8 +1,7 @@
 """Snakemake adapter for rule fig2_compute: K(beta) on the configured grid, and the validity
-ranges of the asymptotes (11), (12).  The science is in viscoimpact.curve."""
+ranges of the asymptotes (11), (12).  The science is in viscoimpact.replication.fig2."""
 
 from viscoimpact.io import script_log, write_csv, write_netcdf
-from viscoimpact.replication.captions import data_table, write_fragment
 from viscoimpact.replication.fig2 import asymptote_validity, k_beta_dataset
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
@@ -23,6 +22,4 @@ with script_log(smk.log[0]) as log:
     log.info("asymptote validity:\n%s", validity.to_string(index=False))
     write_netcdf(ds, smk.output.nc, config={"fig2": cfg})
     write_csv(validity, smk.output.csv)
-    # the table as the report shows it (its caption includes it), 4 significant digits
-    write_fragment([data_table(validity)], smk.output.table)
-    log.info("wrote %s, %s and %s", smk.output.nc, smk.output.csv, smk.output.table)
+    log.info("wrote %s and %s", smk.output.nc, smk.output.csv)
