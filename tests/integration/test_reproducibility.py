@@ -239,8 +239,8 @@ def _rules_reading(section: str, key: str) -> set[str]:
     ("bench", "work_precision.repeats", {"bench_work_precision"}),
     ("bench", "stability.settings", {"bench_stability_method", "bench_stability"}),
     ("bench", "stability.n_s", {"bench_reference"}),
-    ("materials", "poisson_ratio_glassy", {"fig3_compute"}),
-    ("materials", "density_steel", {"fig4_compute", "approx7_br_part"}),
+    ("materials", "poisson_ratio_glassy", {"fig3_compute", "contact_laws_compute"}),
+    ("materials", "density_steel", {"fig4_compute", "approx7_br_part", "adequacy7_compute"}),
     ("hereditary", "one_mode_g1", {"approx7_one_mode_part"}),
     ("hereditary", "tolerance", {"approx7_compute"}),
 ])
@@ -276,8 +276,10 @@ def test_config_change_reruns_only_its_stage(reports, change):
         if name not in by_params:
             assert reason.startswith("Input files updated by another job"), (name, reason)
     if section == "fig2":  # every fig2 setting feeds the solve, and the plot reads its output
-        # (Fig. 3c draws fig2.validity_tolerance, and only fig3_plot takes it: no re-solve)
-        extra = {"fig3_plot"} if key == "validity_tolerance" else set()
+        # (Fig. 3c draws fig2.validity_tolerance, and only fig3_plot takes it: no re-solve,
+        # and Fig. 4b's NR lines show Eq. (11) only where it holds: fig4_compute takes it)
+        extra = ({"fig3_plot", "fig4_compute", "fig4_plot"} if key == "validity_tolerance"
+                 else set())
         assert set(jobs) == {"fig2_compute", "fig2_plot", "replication"} | extra
 
 
@@ -296,7 +298,8 @@ def _rules() -> dict[str, tuple[Path | None, set[str] | None]]:
         consts = _named_strings(text, r"^(\w+_SRC) = (.*?)\n\n")
         for name, body in _rule_blocks(text):
             script = re.search(r'^\s+script:\s*\n?\s*"([^"]+)"', body, flags=re.MULTILINE)
-            src = re.search(r"^\s+src=(.*)$", body, flags=re.MULTILINE)
+            # a pkg_deps(...) call may span lines
+            src = re.search(r"^\s+src=(pkg_deps\([^)]*\)[^\n]*|.*)$", body, flags=re.MULTILINE)
             named = None
             if src:
                 named = set(re.findall(r'"([\w.]+)"', src.group(1)))

@@ -182,7 +182,8 @@ rule adequacy7_plot:
     output:
         png=report("results/models/approx7_adequacy.png", caption="../report/adequacy7.rst",
                    category="Beyond the paper"),
-        pdf="results/models/approx7_adequacy.pdf",
+        pdf=report("results/models/approx7_adequacy.pdf", caption="../report/adequacy7.rst",
+                   category="Beyond the paper"),
     params:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
