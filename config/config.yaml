@@ -105,6 +105,21 @@ hereditary:
   one_mode_lam_max: 1.0e+3
   one_mode_n_lam: 25
 
+br_full:
+  # Beyond the paper: the BR (T, q, C) of Eq. (10) fitted through the full hereditary model,
+  # Eqs. (1)-(6), to the paper's Fig. 4 curves (STAND-IN DATA, not the measurements) at the six
+  # balls of Fig. 4b and n_speeds log-spaced speeds over 0.03-1.7 m/s (materials.yaml)
+  n_speeds: 6
+  # t_i grid (s, log-spaced) on which the paper's and the fitted G_i/G_e, eta_i, H are drawn
+  t_min: 1.0e-4
+  t_max: 1.0e-1
+  n_t: 61
+  # local tolerance of the fast hereditary solver inside the fit: 1e-6 gives K, t_i within
+  # ~1e-7 of rtol 1e-9 (well below the fit's residuals and standard errors)
+  rtol: 1.0e-6
+  # relative difference within which a fitted T, q, C/G_e "agrees" with the paper's (table)
+  tolerance: 0.1
+
 bench:
   # Speed against accuracy (`make bench`, not part of `make results`).  Every method of
   # viscoimpact.bench at every setting on the same points, against the 30-digit reference.

@@ -475,6 +475,10 @@ def check_config(cfg: Mapping, basedir: str | Path) -> None:
         if not isinstance(her[key], int):
             raise ConfigError(f"invalid config: hereditary.{key} must be an integer; got "
                               f"{her[key]!r}")
+    check_grid(cfg, "br_full", "t_min", "t_max", "n_t")
+    if not isinstance(cfg["br_full"]["n_speeds"], int):
+        raise ConfigError("invalid config: br_full.n_speeds must be an integer; got "
+                          f"{cfg['br_full']['n_speeds']!r}")
     check_materials_config(cfg, basedir)
     check_bench_config(cfg)
 

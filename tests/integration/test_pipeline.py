@@ -32,7 +32,9 @@ OUTPUTS = ["results/fig2/k_beta.nc", "results/fig2/asymptote_validity.csv",
            "results/models/kv_vs_paper.png", "results/models/approx7_br.nc",
            "results/models/approx7_one_mode.nc", "results/models/approx7_rows.csv",
            "results/models/approx7.png", "results/models/approx7_adequacy.nc",
-           "results/models/approx7_adequacy.png"]
+           "results/models/approx7_adequacy.png", "results/models/br_full.nc",
+           "results/models/br_full_params.csv", "results/models/br_full.png",
+           "results/models/br_full.pdf", "results/models/br_full_numbers.rst"]
 VARIABLES = ["K", "s", "tau_i", "tau_m", "y_m", "K_small_beta", "K_large_beta"]
 CSV_COLUMNS = ["asymptote", "beta_min", "beta_max", "K_min", "K_max", "tolerance",
                "paper_claim", "rel_err_at_paper_bound", "confirmed"]
@@ -124,6 +126,35 @@ def test_fig4_netcdf(pipeline):
         "bound_BR": ("t",), "K_NR": ("nr_case", "t"), "X_min": ("ball",)})
     assert np.all(f4["bound_BR"].values <= SMALL["fig4"]["tolerance"])
     assert np.all(np.diff(f4["K_BR"].values) > 0)  # longer impacts, smaller beta, larger K
+
+
+def test_every_listed_output_exists(pipeline):
+    for rel in OUTPUTS:
+        path = pipeline["work"] / rel
+        assert path.is_file() and path.stat().st_size > 0, rel
+
+
+def test_br_full_outputs(pipeline):
+    """The BR spectrum through the full model: every variable labelled, the stand-in data said
+    so, the small config's grid, the fit no worse than the paper's values under the same
+    model, and its rows in the replication table with the stand-in note."""
+    work = pipeline["work"]
+    ds = _nc_checked(work / "results/models/br_full.nc", {
+        "K_data": ("impact",), "K_fit": ("reading", "impact"), "params": ("model", "param"),
+        "cov": ("reading", "param", "param2"), "G_ratio": ("model", "t"), "H": ("model", "t")})
+    cfg = json.loads(ds.attrs["config"])
+    assert cfg["br_full"]["n_speeds"] == SMALL["br_full"]["n_speeds"]
+    assert ds.sizes["impact"] == 6 * SMALL["br_full"]["n_speeds"]
+    assert ds.sizes["t"] == SMALL["br_full"]["n_t"] and "STAND-IN" in ds.attrs["data_note"]
+    assert np.all(ds["rms_residual"].values < ds["rms_residual_paper"].values)
+    params = pd.read_csv(work / "results/models/br_full_params.csv")
+    assert list(params["model"]) == ["paper", "kept", "dropped"]
+    np.testing.assert_allclose(params["q"], ds["params"].sel(param="q").values, rtol=1e-12)
+    for ext, magic in (("png", b"\x89PNG"), ("pdf", b"%PDF")):
+        assert (work / f"results/models/br_full.{ext}").read_bytes().startswith(magic)
+    df = pd.read_csv(work / "results/replication.csv").set_index("id")
+    ids = [i for i in df.index if i.startswith("br_full.")]
+    assert len(ids) == 6 and df.loc[ids, "note"].str.contains("STAND-IN DATA").all()
 
 
 def test_replication_table(pipeline):

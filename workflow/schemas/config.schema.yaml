@@ -16,6 +16,7 @@ required:
   - measurements
   - models
   - hereditary
+  - br_full
   - bench
 properties:
   fig1: {$ref: "fig1.schema.yaml"}
@@ -27,4 +28,5 @@ properties:
   measurements: {$ref: "measurements.schema.yaml"}
   models: {$ref: "models.schema.yaml"}
   hereditary: {$ref: "hereditary.schema.yaml"}
+  br_full: {$ref: "br_full.schema.yaml"}
   bench: {$ref: "bench.schema.yaml"}

@@ -368,6 +368,32 @@ def approx7_numbers(br: xr.Dataset, one: xr.Dataset, br_alt: xr.Dataset | None =
     return substitutions(values)
 
 
+def br_full_numbers(ds: xr.Dataset) -> str:
+    """Fragment for the caption of the BR full-model figure (results/models/br_full.nc): the
+    paper's and each full-model fit's T, q, C/G_e of Eq. (10) with standard errors, the rms of
+    ln(model/data), and K of the full model at the paper's (T, q, C) over the stand-in K."""
+    Ge = float(ds.attrs["G_e"])
+    values: dict[str, str] = {"n_impacts": str(ds.sizes["impact"]),
+                              "n_balls": str(np.unique(ds["diameter"].values).size),
+                              "rtol": number(float(ds.attrs["rtol"]), 2)}
+    for m in ds["model"].values:
+        m = str(m)
+        T, q, C = (float(x) for x in ds["params"].sel(model=m).values)
+        values[f"t_{m}"] = number(1e3 * T, 3)
+        values[f"q_{m}"] = number(q, 3)
+        values[f"c_{m}"] = number(C / Ge, 3)
+        if m != "paper":
+            sT, sq, sC = (float(x) for x in ds["params_se"].sel(model=m).values)
+            values[f"t_{m}_se"] = number(1e3 * sT, 2)
+            values[f"q_{m}_se"] = number(sq, 2)
+            values[f"c_{m}_se"] = number(sC / Ge, 2)
+            values[f"rms_{m}"] = percent(float(ds["rms_residual"].sel(reading=m)), 2)
+            values[f"rms_paper_{m}"] = percent(float(ds["rms_residual_paper"].sel(reading=m)), 2)
+            ratio = (ds["K_paper_full"].sel(reading=m) / ds["K_data"]).values
+            values[f"k_paper_ratio_{m}"] = span(np.min(ratio), np.max(ratio))
+    return substitutions(values)
+
+
 def measurements_numbers(ds: xr.Dataset, boot: xr.Dataset | None = None) -> str:
     """Fragment for the caption of an inverted measurement (results/measurements/<name>/
     spectrum.nc): the fitted beta = (T/t_i)^q and C of Eq. (10) with their standard errors

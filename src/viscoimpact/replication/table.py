@@ -22,6 +22,8 @@ Verdict rules (``verdict``), each a definition stated in results/replication.md:
 * ``misprint``: the recomputed value is compared with the printed and the corrected expression
   (to FORMULA_RTOL): ``agrees`` with the printed one, ``corrected`` if it matches only the
   corrected one, otherwise ``differs``.
+* ``tolerance``: rows appended by :func:`with_extra_rows` from beyond-the-paper stages
+  (approx7, br_full) agree if |rel_diff| is within the stage's configured tolerance.
 
 Everything else is ``differs``.  ``rel_diff`` is recomputed/printed - 1 (central value).
 """
@@ -464,13 +466,17 @@ def replication_table(paper: dict[str, PaperNumber],
     return pd.DataFrame(rows, columns=list(COLUMNS))
 
 
-#: rows from beyond-the-paper stages that test an assertion of the paper (results/models)
-EXTRA_ROW_IDS = ("approx7.K.max_over_range", "approx7.K.max_over_range.other_dashpot")
+#: rows from beyond-the-paper stages that test an assertion of the paper (results/models):
+#: that (7) applies (approx7), and the BR (T, q, C) refitted through the full model (br_full)
+EXTRA_ROW_IDS = ("approx7.K.max_over_range", "approx7.K.max_over_range.other_dashpot",
+                 *(f"br_full.{p}.{r}" for r in ("kept", "dropped")
+                   for p in ("T", "q", "C_over_G_e")))
 
 
 def with_extra_rows(df: pd.DataFrame, extra: pd.DataFrame) -> pd.DataFrame:
     """Append the rows of ``extra`` named in EXTRA_ROW_IDS: assertions the paper makes in words
-    (e.g. that approximation (7) applies), judged by another stage (no printed number)."""
+    (e.g. that approximation (7) applies) and its BR (T, q, C) refitted through the full
+    model, judged by another stage by the ``tolerance`` rule."""
     import pandas as pd
 
     rows = extra[extra["id"].isin(EXTRA_ROW_IDS)]
@@ -498,6 +504,10 @@ Verdict rules (viscoimpact.replication):
   a relative 1e-8 of it.
 * **misprint** — the recomputed value is compared with the printed and the corrected expression:
   *agrees* with the printed one, *corrected* if it matches only the corrected one.
+* **tolerance** — a row from a beyond-the-paper stage (ids approx7.*, br_full.*: the paper's
+  assertion that approximation (7) applies, and its BR T, q, C refitted through the full model)
+  *agrees* if |rel_diff| <= the stage's configured tolerance (hereditary.tolerance,
+  br_full.tolerance), stated in its note.
 
 Anything else *differs*. rel_diff = recomputed/printed - 1.
 """
