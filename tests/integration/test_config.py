@@ -64,6 +64,8 @@ BAD = {
     "diameters neither fig4b nor a list": ({"hereditary": {"diameters": "all"}},
                                             "hereditary.diameters"),
     "negative diameter": ({"hereditary": {"diameters": [-0.01]}}, "hereditary.diameters"),
+    "reversed br_full t range": ({"br_full": {"t_min": 0.1, "t_max": 0.01}}, "br_full.t_min"),
+    "float br_full speeds": ({"br_full": {"n_speeds": 4.0}}, "br_full.n_speeds"),
 }
 
 

@@ -538,7 +538,8 @@ def to_markdown(df: pd.DataFrame, paper: dict[str, PaperNumber]) -> str:
     summary = ", ".join(f"{counts.get(v, 0)} {v}" for v in VERDICTS)
     lines = ["# Replication table", "",
              "Each number the paper prints that the pipeline recomputes, generated from the "
-             "pipeline's results files (results/fig2, results/fig3, results/fig4) by rule "
+             "pipeline's results files (results/fig2, results/fig3, results/fig4, "
+             "results/models) by rule "
              "`replication` (also results/replication.csv).", "",
              f"{len(df)} numbers: {summary}.", "", RULES_TEXT,
              "| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
