@@ -311,6 +311,24 @@ def test_approx7_caption_numbers_come_from_the_results(pipeline, report):
                                                              rel=5e-2)
 
 
+def test_br_full_caption_numbers_come_from_the_results(pipeline, report):
+    results, _, _ = report
+    text = _text(results["results/models/br_full.png"]["caption"])
+    assert text.count("STAND-IN DATA") == 1 and "not available" in text
+    ds = read_netcdf(pipeline["work"] / "results/models/br_full.nc")
+    Ge = float(ds.attrs["G_e"])
+    T, q, C = ds["params"].sel(model="kept").values
+    assert _after(text, "kept, T =") == pytest.approx(1e3 * T, rel=5e-3)
+    assert _after(text, "ms, q =") == pytest.approx(q, rel=5e-3)
+    kept = text[text.index("kept, T ="):]
+    assert _after(kept, "C =") == pytest.approx(C / Ge, rel=5e-3)
+    assert _after(text, "the paper's, through (7): T =") == pytest.approx(
+        1e3 * float(ds["params"].sel(model="paper", param="T")), rel=5e-3)
+    r = (ds["K_paper_full"].sel(reading="kept") / ds["K_data"]).values
+    np.testing.assert_allclose(_range(text, "miss the stand-in K by a factor"),
+                               [r.min(), r.max()], rtol=5e-3)
+
+
 #: the paper's numbers that the captions used to type (issue #6): they come from the results
 TYPED = ["1.517e-3", "0.362", "0.87", "1.4e6", "9.8 mm", "9.85", "8.09", "0.0439", "2.35",
          "0.146", "2.18", "0.0831", "1.444", "23-55", "0.6 m/s", "0.05 m/s", "0.03-1.7",

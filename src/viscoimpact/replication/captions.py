@@ -375,7 +375,8 @@ def br_full_numbers(ds: xr.Dataset) -> str:
     Ge = float(ds.attrs["G_e"])
     values: dict[str, str] = {"n_impacts": str(ds.sizes["impact"]),
                               "n_balls": str(np.unique(ds["diameter"].values).size),
-                              "rtol": number(float(ds.attrs["rtol"]), 2)}
+                              "rtol": number(float(ds.attrs["rtol"]), 2),
+                              "speeds": span(float(ds["speed"].min()), float(ds["speed"].max()))}
     for m in ds["model"].values:
         m = str(m)
         T, q, C = (float(x) for x in ds["params"].sel(model=m).values)
