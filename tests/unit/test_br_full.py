@@ -2,14 +2,14 @@
 per ball): properties any least-squares fit must have (its residuals below those of the
 paper's (T, q, C) under the same full model; a symmetric positive-definite covariance), the
 fitted curves of Eq. (10) against their closed forms, the replication rows and their verdict
-rule, the figure written reproducibly, and a failed fit that raises and returns nothing."""
+rule, the figure's panels and labels, and a failed fit that raises and returns nothing."""
 
 import numpy as np
 import pytest
 
 from viscoimpact.fit_full import eq10_full_model
 from viscoimpact.ladder import Eq10Law
-from viscoimpact.plots.br_full import STAND_IN_LABEL, draw_br_full, plot_br_full
+from viscoimpact.plots.br_full import STAND_IN_LABEL, draw_br_full
 from viscoimpact.replication import br_full as bf
 from viscoimpact.replication.table import EXTRA_ROW_IDS, VERDICTS
 
@@ -92,9 +92,10 @@ def test_rows_verdicts_by_tolerance(ds):
         bf.br_full_rows(ds, tol=0.0)
 
 
-def test_figure_labels_stand_in_and_is_written(ds, tmp_path):
-    """Every panel drawn, the stand-in data labelled so in (d) and (e); PNG and PDF written
-    (their byte reproducibility is save_figure's, tests/unit/test_plots.py)."""
+def test_figure_labels_stand_in(ds):
+    """Every panel drawn, the stand-in data labelled so in (d) and (e).  Not saved here (two
+    renders, ~10 s): plot_br_full is draw_br_full + save_figure, whose byte reproducibility
+    tests/unit/test_plots.py checks; the pipeline test checks the PNG and PDF it writes."""
     import matplotlib.pyplot as plt
 
     fig = draw_br_full(ds)
@@ -110,8 +111,6 @@ def test_figure_labels_stand_in_and_is_written(ds, tmp_path):
                                    ds["G_ratio"].sel(model="paper").values)
     finally:
         plt.close(fig)
-    paths = plot_br_full(ds, tmp_path / "x")
-    assert [p.read_bytes()[:4] for p in paths] == [b"\x89PNG", b"%PDF"]
 
 
 def test_caption_numbers(ds):
