@@ -142,6 +142,12 @@ bench:
       radau: [1.0e-3, 1.0e-5, 1.0e-7, 1.0e-9, 1.0e-11]
       lsoda: [1.0e-3, 1.0e-5, 1.0e-7, 1.0e-9, 1.0e-11, 1.0e-13]
       taylor: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10, 1.0e-12, 1.0e-14, 1.0e-15]
+      # the peers (skipped when their package is missing: `pip install .[bench]`); tightest:
+      # heyoka 2.22e-16, numbalsoda LSODA 5e-14 (it refuses less), DOP853 1e-16
+      heyoka: [1.0e-6, 1.0e-9, 1.0e-12, 1.0e-14, 2.3e-16]
+      heyoka_batch: [1.0e-6, 1.0e-9, 1.0e-12, 1.0e-14, 2.3e-16]
+      numbalsoda_lsoda: [1.0e-6, 1.0e-9, 1.0e-12, 5.0e-14]
+      numbalsoda_dop853: [1.0e-6, 1.0e-9, 1.0e-12, 1.0e-14, 1.0e-16]
   speed:
     # warm solve_impact on batch_n pairs (g1 + g2 = 1, s log-uniform in [s_min, s_max]),
     # fastest of `repeats`; scipy DOP853 on dop853_n of the same points; fresh_runs fresh

@@ -36,7 +36,12 @@ def _errors(out: dict, refs: list) -> tuple[float, float]:
     return eK, eT
 
 
-@pytest.mark.parametrize("name", list(SOLVERS))
+#: numbalsoda's kernels take ~60 s of numba compilation in a fresh process
+SLOW = pytest.mark.slow
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=SLOW) if bp.PEERS[n] == "numbalsoda"
+                                  else n for n in SOLVERS])
 def test_peer_agrees_with_reference(name, reference):
     pytest.importorskip(bp.PEERS[name])
     g1, g2, refs = reference
@@ -76,3 +81,46 @@ def test_compare_peers_table():
     assert np.all(np.isfinite(ds.us_per_solve)) and np.all(ds.failed == 0)
     assert float(ds.ratio.sel(solver=ds.attrs["ours"])) == 1.0
     assert "us/solve" in bp.format_table(ds)
+
+
+@pytest.fixture(scope="module")
+def wp_reference():
+    from viscoimpact.bench.reference_set import reference_dataset, reference_subset
+
+    ref = reference_dataset({"work_precision": np.array([1e-4, 0.05, 3.0, 1e4])}, dps=25)
+    return reference_subset(ref, "work_precision")
+
+
+@pytest.mark.parametrize("method", ["heyoka", "heyoka_batch",
+                                    pytest.param("numbalsoda_lsoda", marks=SLOW),
+                                    pytest.param("numbalsoda_dop853", marks=SLOW)])
+def test_peer_rows_of_work_precision(method, wp_reference):
+    """A peer in the work-precision run: its errors against the independent reference fall
+    with its tolerance to what test_peer_agrees_with_reference asserts, it is timed, and the
+    summary names it with the ratio ours / best peer."""
+    from viscoimpact.bench.methods import PEER_METHODS, peer_method_available
+    from viscoimpact.bench.summary import _peer_lines
+    from viscoimpact.bench.work_precision import work_precision
+
+    if not peer_method_available(method):
+        pytest.skip(f"{PEER_METHODS[method]} peer not installed")
+    tight = bp.TIGHTEST[PEER_METHODS[method]]
+    settings = {"taylor": [1e-8, 1e-15], method: [1e-6, tight]}
+    ds = work_precision(wp_reference, settings, ["taylor", method], {}, repeats=1,
+                        vector_n=4)
+    i = list(ds.method.values).index(method)
+    loose, tightest = ds["max_err_K"].values[i, :2]
+    assert tightest <= TOL[PEER_METHODS[method]] < loose or tightest <= 1e-13, (loose, tightest)
+    assert tightest < loose
+    assert np.all(ds["n_fail"].values[i] == 0)
+    assert np.all(ds["time_per_solve"].values[i] > 0)
+    text = "\n".join(_peer_lines(ds, list(ds.method.values), 0, 1e-5))
+    assert method in text and "ours/best peer" in text
+
+
+def test_peer_below_its_tightest_is_refused():
+    from viscoimpact.bench.methods import run_method
+
+    pytest.importorskip("numbalsoda")
+    with pytest.raises(ValueError, match="numbalsoda_lsoda.*tightest"):
+        run_method("numbalsoda_lsoda", 1e-16, [1.0], [0.1])

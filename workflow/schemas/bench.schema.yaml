@@ -42,6 +42,34 @@ $defs:
       radau: {$ref: "#/$defs/rtol_list"}
       lsoda: {$ref: "#/$defs/rtol_list"}
       taylor: {$ref: "#/$defs/taylor_list"}
+  peer_list:
+    description: >
+      Tolerances of a peer (heyoka's tol; numbalsoda's rtol, atol = 1e-12 rtol), loose to
+      tight, each at least the peer's tightest (viscoimpact.bench.peers.TIGHTEST: heyoka
+      2.22e-16, numbalsoda LSODA 5e-14, DOP853 1e-16; checked by the job).
+    type: array
+    minItems: 1
+    maxItems: 20
+    items: {type: number, minimum: 1.0e-16, maximum: 0.1}
+  wp_settings:
+    description: >
+      The settings of the work-precision chart: those of the stability map, and the optional
+      peers (benchmark-only packages, `pip install .[bench]`; a peer whose package is missing
+      is skipped and named in the log and the dataset).
+    type: object
+    additionalProperties: false
+    required: [rk2, rk45, dop853, radau, lsoda, taylor]
+    properties:
+      rk2: {$ref: "#/$defs/dt_list"}
+      rk45: {$ref: "#/$defs/rtol_list"}
+      dop853: {$ref: "#/$defs/rtol_list"}
+      radau: {$ref: "#/$defs/rtol_list"}
+      lsoda: {$ref: "#/$defs/rtol_list"}
+      taylor: {$ref: "#/$defs/taylor_list"}
+      heyoka: {$ref: "#/$defs/peer_list"}
+      heyoka_batch: {$ref: "#/$defs/peer_list"}
+      numbalsoda_lsoda: {$ref: "#/$defs/peer_list"}
+      numbalsoda_dop853: {$ref: "#/$defs/peer_list"}
 properties:
   reference_dps:
     description: Digits of the mpmath reference (the tests check 30 against 40).
@@ -111,7 +139,7 @@ properties:
         type: number
         exclusiveMinimum: 0
         exclusiveMaximum: 1
-      settings: {$ref: "#/$defs/settings"}
+      settings: {$ref: "#/$defs/wp_settings"}
   speed:
     type: object
     additionalProperties: false

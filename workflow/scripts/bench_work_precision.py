@@ -3,6 +3,7 @@ work-precision batch, then the speed measurements of solve_impact, all in this o
 
 import numba
 
+from viscoimpact.bench.methods import PEER_METHODS, peer_method_available
 from viscoimpact.bench.reference_set import reference_subset
 from viscoimpact.bench.summary import attach_speed, speed_measurements
 from viscoimpact.bench.work_precision import work_precision
@@ -19,6 +20,13 @@ with script_log(smk.log[0]) as log:
     limits = dict(cfg["limits"])
     methods = ["rk2", "rk45", "dop853", "radau", "lsoda", "taylor", "interpolant", "eq11",
                "eq12"]
+    # the peers configured and installed; the others are named, in the log and the dataset
+    wanted = [m for m in PEER_METHODS if m in wp["settings"]]
+    skipped = [m for m in wanted if not peer_method_available(m)]
+    methods += [m for m in wanted if m not in skipped]
+    if skipped:
+        log.warning("peers skipped (package not installed; `pip install .[bench]`): %s",
+                    ", ".join(skipped))
     ds = work_precision(
         ref, wp["settings"], methods, limits, repeats=wp["repeats"],
         repeat_below=wp["repeat_below"], vector_n=wp["vector_n"],
@@ -32,5 +40,6 @@ with script_log(smk.log[0]) as log:
     )
     log.info("speed: %s", speed)
     ds = attach_speed(ds, speed)
+    ds.attrs["skipped_peers"] = ", ".join(skipped) if skipped else "none"
     write_netcdf(ds, smk.output[0], config={"bench": cfg})
     log.info("wrote %s", smk.output[0])

@@ -61,10 +61,15 @@ WRONG_EVENT_REL = 0.1
 SCIPY_METHODS = {"rk45": "RK45", "dop853": "DOP853", "radau": "Radau", "lsoda": "LSODA"}
 
 
+#: the optional peers (:mod:`viscoimpact.bench.peers`, benchmark-only packages) as the
+#: work-precision names them, and each one's solver name in ``peers``
+PEER_METHODS = {"heyoka": "heyoka", "heyoka_batch": "heyoka_batch",
+                "numbalsoda_lsoda": "lsoda", "numbalsoda_dop853": "dop853"}
+
 #: every method name the benchmark knows; ``<name>_nan`` is the same method with guard="nan"
 METHODS = (
     "rk2", "rk2_nan", "rk45", "rk45_nan", "dop853", "dop853_nan", "radau", "radau_nan",
-    "lsoda", "lsoda_nan", "taylor", "interpolant", "eq11", "eq12",
+    "lsoda", "lsoda_nan", "taylor", "interpolant", "eq11", "eq12", *PEER_METHODS,
 )
 
 
@@ -73,6 +78,7 @@ SETTING_KIND = {
     **{m: "dt" for m in ("rk2", "rk2_nan")},
     **{m: "rtol" for m in METHODS if m.split("_")[0] in SCIPY_METHODS},
     "taylor": "rtol", "interpolant": "none", "eq11": "none", "eq12": "none",
+    **{m: "rtol" for m in PEER_METHODS},
 }
 
 
@@ -394,12 +400,49 @@ def solve_vector(method: str, g1, g2, rtol: float | None = None) -> dict:
     }
 
 
+def solve_peer(method: str, g1, g2, rtol: float) -> dict:
+    """A peer of :data:`PEER_METHODS` at ``rtol`` on the points, in the output format of the
+    other methods (the peers do not report y_m, tau_m or a step count: NaN, 0)."""
+    from . import peers
+
+    name = PEER_METHODS[method]
+    g1 = np.atleast_1d(np.asarray(g1, dtype=float))
+    g2 = np.atleast_1d(np.asarray(g2, dtype=float))
+    solve = {"heyoka": peers.solve_heyoka, "heyoka_batch": peers.solve_heyoka_batch,
+             "lsoda": peers.solve_lsoda, "dop853": peers.solve_dop853}[name]
+    if not float(rtol) >= peers.TIGHTEST[name]:
+        raise ValueError(f"{method}: rtol {rtol!r} is below its tightest, "
+                         f"{peers.TIGHTEST[name]:g}")
+    t0 = time.perf_counter()
+    r = solve(g1, g2, rtol=float(rtol))
+    dt = time.perf_counter() - t0
+    n = g1.size
+    nan = np.full(n, np.nan)
+    K, tau_i = np.asarray(r["K"], float), np.asarray(r["tau_i"], float)
+    return {
+        "K": K, "tau_i1": tau_i * g1**0.4, "s": s_of(g1, g2), "tau_m": nan, "y_m": nan,
+        "tau_i": tau_i, "u_e": np.sqrt(np.abs(K)), "seconds": np.full(n, dt / n),
+        "steps": np.zeros(n, dtype=np.int64),
+        "raw": np.where(np.asarray(r["status"]) == 0, FINISHED, FAILED).astype(np.int8),
+        "negative": np.zeros(n, dtype=np.int64),
+    }
+
+
+def peer_method_available(method: str) -> bool:
+    """Whether the package of peer ``method`` (a key of :data:`PEER_METHODS`) is installed."""
+    from .peers import peer_available
+
+    return peer_available(PEER_METHODS[method])
+
+
 def run_method(method: str, setting: float | None, g1, g2, max_steps: int = 10**7,
                max_nfev: int = 200_000, max_seconds: float = 5.0) -> dict:
     """Dispatch ``method`` (one of :data:`METHODS`) with its ``setting`` (step size ``dt`` for
     rk2, ``rtol`` for the scipy methods and taylor, ignored otherwise) on the points."""
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; known: {list(METHODS)}")
+    if method in PEER_METHODS:
+        return solve_peer(method, g1, g2, float(setting))
     base, _, suffix = method.partition("_")
     guard = "nan" if suffix == "nan" else "clamp"
     if base == "rk2":

@@ -6,7 +6,7 @@ import os
 
 import numpy as np
 
-from .methods import OK, SETTING_KIND, STATUS, first_reaching
+from .methods import OK, PEER_METHODS, SETTING_KIND, STATUS, first_reaching
 from .timing import batch_pairs, time_batch, time_dop853, time_fresh_process
 
 #: 0-d variables of the speed measurements: name -> (long_name, units)
@@ -114,6 +114,46 @@ def _fmt_setting(method: str, x: float) -> str:
     return "-" if kind == "none" or not np.isfinite(x) else f"{kind}={x:.0e}"
 
 
+def _peer_lines(wp, methods: list, it: int, target: float) -> list[str]:
+    """Ours against the peers (heyoka, numbalsoda) at equal accuracy: at ``target`` and at the
+    tightest max error in K that both reach with no failure, the ratio ours / best peer."""
+    peers = [m for m in methods if m in PEER_METHODS]
+    lines = ["", "Peers (heyoka, numbalsoda; one thread each; ours on the job's numba threads "
+             "here, on one thread in results/bench/peers.txt)"]
+    skipped = wp.attrs.get("skipped_peers", "none")
+    if not peers:
+        return lines + [f"  no peer ran (skipped: {skipped}; `pip install .[bench]`)"]
+    if skipped != "none":
+        lines.append(f"  skipped (package not installed): {skipped}")
+    ok = wp["n_fail"].values == 0
+    err = np.where(ok, wp["max_err_K"].values, np.nan)
+    tps = wp["time_per_solve"].values
+
+    def cheapest(i, level):
+        js = [j for j in range(err.shape[1]) if np.isfinite(err[i, j]) and err[i, j] <= level]
+        return min(js, key=lambda j: tps[i, j]) if js else None
+
+    best_peer = np.nanmin(err[[methods.index(m) for m in peers]])
+    tight = max(float(np.nanmin(err[it])), float(best_peer))
+    for level, what in ((target, f"{target:g}"), (tight, f"{tight:.1e} (tightest both reach)")):
+        jo = cheapest(it, level)
+        if jo is None:
+            lines.append(f"  at max error in K <= {what}: ours never")
+            continue
+        row = []
+        for m in peers:
+            j = cheapest(methods.index(m), level)
+            if j is not None:
+                row.append((tps[methods.index(m), j], m))
+        if not row:
+            lines.append(f"  at max error in K <= {what}: no peer reaches it")
+            continue
+        t_peer, m_best = min(row)
+        lines.append(f"  at max error in K <= {what}: ours {tps[it, jo]:.3g} s/solve, best peer "
+                     f"{m_best} {t_peer:.3g} s/solve: ours/best peer {tps[it, jo] / t_peer:.3g}")
+    return lines
+
+
 def summary(wp, stab, target: float = 1e-10) -> str:
     """The benchmark summary: the speed measurements, the speed ratios at equal accuracy
     (each method at the first setting whose max error in K is <= ``target`` with no failure,
@@ -159,7 +199,7 @@ def summary(wp, stab, target: float = 1e-10) -> str:
     jt = first_reaching(np.where(wp["n_fail"].values[it] == 0, wp["max_err_K"].values[it],
                                  np.nan), target)
     t_ours = float(wp["time_per_solve"].values[it, jt]) if jt is not None else np.nan
-    lines.append(f"  {'method':<12} {'setting':<12} {'s/solve':>10} {'max err K':>10} "
+    lines.append(f"  {'method':<18} {'setting':<12} {'s/solve':>10} {'max err K':>10} "
                  f"{'vs ours':>9}")
     for i, m in enumerate(methods):
         errs = np.where(wp["n_fail"].values[i] == 0, wp["max_err_K"].values[i], np.nan)
@@ -167,21 +207,22 @@ def summary(wp, stab, target: float = 1e-10) -> str:
         if j is None:
             finite = np.isfinite(wp["max_err_K"].values[i])
             best = np.nanmin(wp["max_err_K"].values[i]) if np.any(finite) else np.nan
-            lines.append(f"  {m:<12} never (best max error in K {best:.1e})")
+            lines.append(f"  {m:<18} never (best max error in K {best:.1e})")
             continue
         t = float(wp["time_per_solve"].values[i, j])
-        lines.append(f"  {m:<12} {_fmt_setting(m, wp['setting'].values[i, j]):<12} {t:>10.3g} "
+        lines.append(f"  {m:<18} {_fmt_setting(m, wp['setting'].values[i, j]):<12} {t:>10.3g} "
                      f"{wp['max_err_K'].values[i, j]:>10.1e} {t / t_ours:>8.3g}x")
+    lines += _peer_lines(wp, methods, it, target)
     lines += ["", "Work-precision table (time per solve; max / median relative error; "
               "failures of the points)"]
-    lines.append(f"  {'method':<12} {'setting':<12} {'s/solve':>10} {'max err K':>10} "
+    lines.append(f"  {'method':<18} {'setting':<12} {'s/solve':>10} {'max err K':>10} "
                  f"{'med err K':>10} {'max err tau':>11} {'fail':>5}")
     for i, m in enumerate(methods):
         for j in range(wp.sizes["level"]):
             if wp["n_fail"].values[i, j] < 0:
                 continue
             lines.append(
-                f"  {m:<12} {_fmt_setting(m, wp['setting'].values[i, j]):<12} "
+                f"  {m:<18} {_fmt_setting(m, wp['setting'].values[i, j]):<12} "
                 f"{wp['time_per_solve'].values[i, j]:>10.3g} {wp['max_err_K'].values[i, j]:>10.1e}"
                 f" {wp['median_err_K'].values[i, j]:>10.1e} "
                 f"{wp['max_err_tau_i'].values[i, j]:>11.1e} {int(wp['n_fail'].values[i, j]):>5}")
@@ -212,7 +253,7 @@ def summary(wp, stab, target: float = 1e-10) -> str:
                              f"{s[cols].max():.0e}; {', '.join(levels)})")
         ran = st >= 0
         nneg = int(((neg > 0) & ran).sum())
-        head = f"  {m:<12} {int((st == OK).sum())}/{int(ran.sum())} ok"
+        head = f"  {m:<18} {int((st == OK).sum())}/{int(ran.sum())} ok"
         lines.append(head + ("; " + "; ".join(parts) if parts else ""))
         if nneg:
             lines.append(f"  {'':<12} y < 0 visited (a step or stage overshooting the stop) in "

@@ -15,6 +15,7 @@ from .methods import (
     ATOL_FACTOR,
     INACCURATE,
     OK,
+    PEER_METHODS,
     SETTING_KIND,
     STATUS,
     WRONG_EVENT_REL,
@@ -30,7 +31,8 @@ from .methods import (
 
 
 def _locates_events(method: str) -> bool:
-    return SETTING_KIND[method] != "none"
+    """Whether the method reports y_m (the peers stop at the events but do not report it)."""
+    return SETTING_KIND[method] != "none" and method not in PEER_METHODS
 
 
 def _compare(method: str, res: dict, ref, tolerance: float) -> dict:
@@ -85,10 +87,12 @@ def work_precision(ref, settings: dict[str, Sequence[float]], methods: Sequence[
     setting = np.full(shape2, np.nan)
     tps = np.full(shape2, np.nan)
     load_start = os.getloadavg()[0]
-    # compile and warm up every method once, outside the timing
+    # compile and warm up every method once, outside the timing; each peer at every setting
+    # (heyoka compiles one integrator pair per tolerance)
     for m in methods:
         first = settings[m][0] if SETTING_KIND[m] != "none" else None
-        run_method(m, first, g1[:1], g2[:1], **limits)
+        for st in (settings[m] if m in PEER_METHODS else [first]):
+            run_method(m, st, g1[:1], g2[:1], **limits)
     total = sum(len(settings[m]) if SETTING_KIND[m] != "none" else 1 for m in methods)
     prog = Progress(log, total, "work-precision")
     for i, m in enumerate(methods):
@@ -185,9 +189,6 @@ def _status_attrs() -> dict:
 
 
 def _common_attrs(tolerance_factor: float) -> dict:
-    pass  # removed-old-import .curve
-
-
     return {
         "paper": PAPER,
         "equations": "Eqs. (8)-(9) at the paper's scale g1 + g2 = 1; K = u^2 and tau_i at "
@@ -201,4 +202,8 @@ def _common_attrs(tolerance_factor: float) -> dict:
         "atol": f"scipy: atol = {ATOL_FACTOR:g} rtol in stage 1; in stage 2 times (y_m, "
                 "sqrt(0.8 g1 y_m^2.5)) for (y_e, u)",
         "rk2": "Heun's method, fixed step dt in tau, events by linear interpolation",
+        "peers": "heyoka (scalar, batch), numbalsoda (LSODA, DOP853) as in "
+                 "viscoimpact.bench.peers (one thread; heyoka compiled outside the timing); "
+                 "'taylor' here runs on the job's numba threads, results/bench/peers.nc "
+                 "compares on one thread each",
     }

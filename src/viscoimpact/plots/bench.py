@@ -31,6 +31,10 @@ METHOD_STYLE = {
     "interpolant": {"color": "tab:green", "marker": "*", "label": "universal-curve interpolant"},
     "eq11": {"color": "tab:blue", "marker": "P", "label": "Eq. (11) asymptote"},
     "eq12": {"color": "tab:cyan", "marker": "X", "label": "Eq. (12) asymptote"},
+    "heyoka": {"color": "tab:olive", "marker": "h", "label": "heyoka taylor_adaptive"},
+    "heyoka_batch": {"color": "tab:gray", "marker": "H", "label": "heyoka batch (8 lanes)"},
+    "numbalsoda_lsoda": {"color": "gold", "marker": ">", "label": "numbalsoda LSODA"},
+    "numbalsoda_dop853": {"color": "darkred", "marker": "d", "label": "numbalsoda DOP853"},
 }
 #: colour of each status of the stability map, in the order of bench.STATUS
 STATUS_COLORS = ["#d9f0d3", "#fee08b", "#fdae61", "#d73027", "#762a83", "#4575b4", "#222222"]
