@@ -134,6 +134,9 @@ bench:
     vector_n: 10000
     # equal-accuracy level of the speed ratios: max relative error in K
     target_error: 1.0e-10
+    # the peers beside scipy (skipped and named when their package is missing:
+    # `pip install .[bench]`, which `make bench` does)
+    peers: [heyoka, heyoka_batch, numbalsoda_lsoda, numbalsoda_dop853]
     # settings of each method, loose to tight: dt for rk2, rtol otherwise
     settings:
       rk2: [0.1, 0.03, 0.01, 3.0e-3, 1.0e-3, 3.0e-4, 1.0e-4, 3.0e-5, 1.0e-5]
@@ -142,7 +145,7 @@ bench:
       radau: [1.0e-3, 1.0e-5, 1.0e-7, 1.0e-9, 1.0e-11]
       lsoda: [1.0e-3, 1.0e-5, 1.0e-7, 1.0e-9, 1.0e-11, 1.0e-13]
       taylor: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10, 1.0e-12, 1.0e-14, 1.0e-15]
-      # the peers (skipped when their package is missing: `pip install .[bench]`); tightest:
+      # the peers' tolerances (see `peers` below); tightest:
       # heyoka 2.22e-16, numbalsoda LSODA 5e-14 (it refuses less), DOP853 1e-16
       heyoka: [1.0e-6, 1.0e-9, 1.0e-12, 1.0e-14, 2.3e-16]
       heyoka_batch: [1.0e-6, 1.0e-9, 1.0e-12, 1.0e-14, 2.3e-16]

@@ -438,6 +438,18 @@ def check_bench_config(cfg: Mapping) -> None:
                     f"invalid config: bench.{part}.settings.{method} must be strictly "
                     f"decreasing (loose to tight); got {values!r}"
                 )
+    from .bench.peers import PEER_METHODS, TIGHTEST
+
+    wp = b["work_precision"]
+    for peer in wp["peers"]:
+        if peer not in wp["settings"]:
+            raise ConfigError(f"invalid config: bench.work_precision.peers lists {peer!r} but "
+                              f"bench.work_precision.settings.{peer} is missing")
+        tight = TIGHTEST[PEER_METHODS[peer]]
+        if min(wp["settings"][peer]) < tight:
+            raise ConfigError(f"invalid config: bench.work_precision.settings.{peer} goes "
+                              f"below its tightest tolerance {tight:g}; got "
+                              f"{wp['settings'][peer]!r}")
     ints = [("reference_dps",), ("seed",), ("limits", "max_steps"), ("limits", "max_nfev")]
     ints += [("work_precision", k) for k in ("n_s", "repeats", "vector_n")]
     ints += [("speed", k) for k in ("batch_n", "repeats", "dop853_n", "fresh_n", "fresh_runs")]

@@ -9,8 +9,10 @@ bench:
     repeat_below: 0.0
     vector_n: 10
     target_error: 1.0e-4
+    # heyoka alone (its row where it is installed, the skip note where not)
+    peers: [heyoka]
     settings: {rk2: [0.03], rk45: [1.0e-6], dop853: [1.0e-6], radau: [1.0e-6], lsoda: [1.0e-6],
-               taylor: [1.0e-8]}
+               taylor: [1.0e-8], heyoka: [1.0e-8]}
   speed: {batch_n: 10, repeats: 1, dop853_n: 2, fresh_n: 5, fresh_runs: 1}
   stability:
     n_s: 3

@@ -63,6 +63,10 @@ def test_shipped_config_passes_the_checks():
     (lambda c: c["bench"]["work_precision"]["settings"].update(rk45=[1e-9, 1e-3]),
      "bench.work_precision.settings.rk45"),
     (lambda c: c["bench"].update(seed=1.0), "bench.seed"),
+    (lambda c: c["bench"]["work_precision"]["settings"].pop("heyoka"),
+     "bench.work_precision.peers"),
+    (lambda c: c["bench"]["work_precision"]["settings"].update(numbalsoda_lsoda=[1e-6, 1e-15]),
+     "bench.work_precision.settings.numbalsoda_lsoda"),
 ])
 def test_bad_settings_are_named(edit, named):
     cfg = _config()

@@ -110,7 +110,8 @@ properties:
   work_precision:
     type: object
     additionalProperties: false
-    required: [n_s, s_min, s_max, repeats, repeat_below, vector_n, target_error, settings]
+    required: [n_s, s_min, s_max, repeats, repeat_below, vector_n, target_error, peers,
+               settings]
     properties:
       n_s:
         description: Points of the batch (each costs 0.1-1 s of reference).
@@ -139,6 +140,14 @@ properties:
         type: number
         exclusiveMinimum: 0
         exclusiveMaximum: 1
+      peers:
+        description: >
+          The peers to run (each needs its settings); a peer whose package is missing is
+          skipped and named.
+        type: array
+        uniqueItems: true
+        maxItems: 4
+        items: {enum: [heyoka, heyoka_batch, numbalsoda_lsoda, numbalsoda_dop853]}
       settings: {$ref: "#/$defs/wp_settings"}
   speed:
     type: object

@@ -21,7 +21,7 @@ with script_log(smk.log[0]) as log:
     methods = ["rk2", "rk45", "dop853", "radau", "lsoda", "taylor", "interpolant", "eq11",
                "eq12"]
     # the peers configured and installed; the others are named, in the log and the dataset
-    wanted = [m for m in PEER_METHODS if m in wp["settings"]]
+    wanted = [m for m in PEER_METHODS if m in wp["peers"]]
     skipped = [m for m in wanted if not peer_method_available(m)]
     methods += [m for m in wanted if m not in skipped]
     if skipped:

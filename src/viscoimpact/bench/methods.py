@@ -39,6 +39,8 @@ from collections.abc import Callable, Sequence
 import numpy as np
 from numba import njit
 
+from .peers import PEER_METHODS
+
 #: raw outcome of one solve, before comparison with the reference
 RAW_STATUS = ("finished", "missed_event", "failed", "dnf")
 
@@ -61,10 +63,6 @@ WRONG_EVENT_REL = 0.1
 SCIPY_METHODS = {"rk45": "RK45", "dop853": "DOP853", "radau": "Radau", "lsoda": "LSODA"}
 
 
-#: the optional peers (:mod:`viscoimpact.bench.peers`, benchmark-only packages) as the
-#: work-precision names them, and each one's solver name in ``peers``
-PEER_METHODS = {"heyoka": "heyoka", "heyoka_batch": "heyoka_batch",
-                "numbalsoda_lsoda": "lsoda", "numbalsoda_dop853": "dop853"}
 
 #: every method name the benchmark knows; ``<name>_nan`` is the same method with guard="nan"
 METHODS = (

@@ -48,6 +48,11 @@ PEERS = {"heyoka": "heyoka", "heyoka_batch": "heyoka", "lsoda": "numbalsoda",
 TIGHTEST = {"heyoka": 2.220446049250313e-16, "heyoka_batch": 2.220446049250313e-16,
             "lsoda": 5e-14, "dop853": 1e-16}
 
+#: the peers as the work-precision chart names them (bench.methods.METHODS), and each one's
+#: solver here
+PEER_METHODS = {"heyoka": "heyoka", "heyoka_batch": "heyoka_batch",
+                "numbalsoda_lsoda": "lsoda", "numbalsoda_dop853": "dop853"}
+
 _OK, _FAILED = 0, 1
 
 
