@@ -173,11 +173,12 @@ def summary(wp, stab, target: float = 1e-10) -> str:
         f"  {int(v['batch_n'])} pairs, s log-uniform in [1e-4, 1e4], warm: "
         f"{v['batch_seconds']:.3f} s on {int(v['batch_threads'])} numba threads "
         f"({v['batch_seconds'] / v['batch_n'] * 1e6:.1f} us per solve), "
-        f"{v['batch_seconds_1thread']:.3f} s on 1 thread   [target <= 0.25 s]",
+        f"{v['batch_seconds_1thread']:.3f} s on 1 thread   [target <= 0.05 s on 2 threads, "
+        "issue #13]",
         f"  fresh process (start python, import viscoimpact, solve {int(v['fresh_n'])} points): "
         f"first {v['fresh_wall_first']:.2f} s, best {v['fresh_wall_best']:.2f} s, worst "
         f"{v['fresh_wall_worst']:.2f} s (import {v['fresh_import_best']:.2f} s)   "
-        "[target <= 1.5 s]",
+        "[target <= 0.8 s, issue #13]",
         f"  scipy DOP853 with events on {int(v['dop853_n'])} of the same points at rtol "
         f"{v['dop853_rtol']:.0e} (its most accurate setting: max error {v['dop853_max_err']:.1e}"
         f", vs {v['taylor_max_err']:.1e} for ours): {v['dop853_seconds_per_solve'] * 1e3:.2f} "
