@@ -13,6 +13,7 @@ and the results are byte-identical to the uninterrupted run.  The cases run conc
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -50,6 +51,28 @@ def _stalling_replace(src, dst, *args, **kwargs):
     return _replace(src, dst, *args, **kwargs)
 
 os.replace = _stalling_replace
+'''
+
+# the same stall one step earlier, at the fsync of the output's temporary file: before the
+# job checks that its run is alive (io.atomic_path); the mark holds the job's pid
+STALL_BEFORE_CHECK = '''
+import json, os, time
+_spec = json.loads(os.environ["VISCOIMPACT_TEST_STALL"])
+_fsync = os.fsync
+_name = os.path.basename(_spec["target"])
+
+def _stalling_fsync(fd):
+    path = os.readlink(f"/proc/self/fd/{fd}")
+    if (os.path.dirname(path) == os.path.dirname(_spec["target"])
+            and os.path.basename(path).startswith("." + _name + ".")):
+        with open(_spec["mark"], "w") as fh:
+            fh.write(str(os.getpid()))
+        t0 = time.monotonic()
+        while not os.path.exists(_spec["release"]) and time.monotonic() - t0 < 300:
+            time.sleep(0.05)
+    return _fsync(fd)
+
+os.fsync = _stalling_fsync
 '''
 
 # (signal, whom, output whose write is interrupted); the outputs are looked up in the finished
@@ -171,3 +194,135 @@ def _kill_and_recover(pipeline, tmp_path, case):
     if sig == signal.SIGKILL:
         after = run_snakemake(pipeline["snakefile"], work, "-n", configfile=pipeline["config"])
         assert "Nothing to be done" in after.stdout + after.stderr, proc_output(after)
+
+
+def test_orphan_of_a_killed_run_does_not_overwrite_a_newer_result(pipeline, tmp_path):
+    """Issue 16, row 1, end to end: ``kill -9`` of the snakemake process alone (not its group)
+    while fig2_compute is about to move k_beta.nc into place; a rerun with a changed config
+    finishes; then the orphaned job goes on.  It must not move its stale k_beta.nc over the
+    rerun's (io.check_run_alive), and the rerun's results must stand (``-n``: nothing to do)."""
+    import yaml
+
+    target = "results/fig2/k_beta.nc"
+    work = clone_run(pipeline, tmp_path / "work")
+    (work / target).unlink()
+    site = tmp_path / "site"
+    site.mkdir()
+    (site / "sitecustomize.py").write_text(STALL_BEFORE_CHECK)
+    mark, release = tmp_path / "stalled", tmp_path / "release"
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, [
+        str(site), os.environ.get("PYTHONPATH")])), VISCOIMPACT_TEST_STALL=json.dumps({
+            "target": os.path.realpath(work / target), "mark": str(mark),
+            "release": str(release)}))
+    argv = snakemake_argv(pipeline["snakefile"], work, "--cores", "2",
+                          configfile=pipeline["config"])
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", *argv], cwd=work, env=env,
+                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    orphan = None
+    try:
+        t0 = time.monotonic()
+        while not (mark.exists() and mark.read_text()):
+            assert proc.poll() is None, "the run ended before the stall:\n" + proc.stdout.read()
+            assert time.monotonic() - t0 < 300, "the job never reached the stall"
+            time.sleep(0.05)
+        orphan = int(mark.read_text())
+        proc.send_signal(signal.SIGKILL)  # snakemake alone: its job lives on
+        proc.communicate(timeout=60)
+        os.kill(orphan, 0)  # the orphan is still there, held at the move
+
+        changed = yaml.safe_load(Path(pipeline["config"]).read_text())
+        changed["fig2"]["n_beta"] = int(changed["fig2"]["n_beta"]) + 2
+        cfg = tmp_path / "changed.yaml"
+        cfg.write_text(yaml.safe_dump(changed))
+        rerun = run_snakemake(pipeline["snakefile"], work, "--cores", "2", configfile=cfg)
+        assert rerun.returncode == 0, proc_output(rerun)
+        newer = (work / target).read_bytes()
+
+        release.touch()  # the orphan goes on to its move into place
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 120:
+            try:
+                os.kill(orphan, 0)
+            except ProcessLookupError:
+                break
+            time.sleep(0.05)
+        else:
+            raise AssertionError("the orphaned job did not end after its release")
+        orphan = None
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+        if orphan is not None:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(orphan, signal.SIGKILL)
+    assert (work / target).read_bytes() == newer, "the orphan overwrote the newer result"
+    assert _temps(work) == [], result_files(work)
+    from viscoimpact.io import read_netcdf
+
+    assert read_netcdf(work / target).sizes["beta"] == changed["fig2"]["n_beta"]
+    after = run_snakemake(pipeline["snakefile"], work, "-n", configfile=cfg)
+    assert "Nothing to be done" in after.stdout + after.stderr, proc_output(after)
+
+
+def _held_run(pipeline, work: Path, tmp_path: Path, name: str, target: str):
+    """Start snakemake on ``target`` alone, its job held before moving ``target`` into place;
+    returns (process, release file) once the job is held."""
+    site = tmp_path / f"site_{name}"
+    site.mkdir()
+    (site / "sitecustomize.py").write_text(STALL)
+    mark, release = tmp_path / f"stalled_{name}", tmp_path / f"release_{name}"
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, [
+        str(site), os.environ.get("PYTHONPATH")])), VISCOIMPACT_TEST_STALL=json.dumps({
+            "target": os.path.realpath(work / target), "mark": str(mark),
+            "release": str(release)}))
+    argv = snakemake_argv(pipeline["snakefile"], work, "--cores", "1", target,
+                          configfile=pipeline["config"])
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", *argv], cwd=work, env=env,
+                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    t0 = time.monotonic()
+    while not mark.exists():
+        if proc.poll() is not None:
+            raise AssertionError(f"run {name} ended before the stall:\n" + proc.stdout.read())
+        assert time.monotonic() - t0 < 300, f"the job of run {name} never reached the stall"
+        time.sleep(0.05)
+    return proc, release
+
+
+def test_a_runs_exit_keeps_the_locks_of_a_run_beside_it(pipeline, tmp_path):
+    """Issue 16, row 2, end to end: run A builds Fig. 2's data, run B (started during A) Fig.
+    1's; when A exits, B's lock files must stay, so that run C on B's target, started then, is
+    refused (Snakemake's LockException) instead of running B's job a second time."""
+    a_target, b_target = "results/fig2/k_beta.nc", "results/fig1/contact_radius.nc"
+    work = clone_run(pipeline, tmp_path / "work")
+    for t in (a_target, b_target):
+        (work / t).unlink()
+    procs = []
+    try:
+        a, release_a = _held_run(pipeline, work, tmp_path, "a", a_target)
+        procs.append(a)
+        b, release_b = _held_run(pipeline, work, tmp_path, "b", b_target)
+        procs.append(b)
+        release_a.touch()
+        out_a, _ = a.communicate(timeout=300)
+        assert a.returncode == 0, out_a
+        locks = work / ".snakemake" / "locks"
+        assert locks.is_dir() and any(locks.iterdir()), "run A removed run B's lock files"
+        c = run_snakemake(pipeline["snakefile"], work, "--cores", "1", b_target,
+                          configfile=pipeline["config"])
+        assert c.returncode != 0 and "cannot be locked" in c.stdout + c.stderr, proc_output(c)
+        release_b.touch()
+        out_b, _ = b.communicate(timeout=300)
+        assert b.returncode == 0, out_b
+    finally:
+        for p in procs:
+            if p.poll() is None:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait()
+    assert not (work / ".snakemake" / "locks").exists() or not any(
+        (work / ".snakemake" / "locks").iterdir())
+    assert _temps(work) == [], result_files(work)
+    for t in (a_target, b_target):
+        assert digests(work)[t] == pipeline["digests"][t]
