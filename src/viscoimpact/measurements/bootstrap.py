@@ -1,4 +1,6 @@
-"""Pairs bootstrap of T, q, C (refits only; the K -> beta inversion is not repeated)."""
+"""Pairs bootstrap of T, q, C (refits only; the K -> beta inversion is not repeated; a fit
+through the full model is refitted by one linearised Gauss-Newton step, :func:`.full.
+bootstrap_full`)."""
 
 from __future__ import annotations
 
@@ -11,6 +13,7 @@ from .. import __version__
 from ..paper import PAPER
 from ..spectrum import beta_power_law, effective_viscosity, relaxation_modulus, spectrum
 from .dataset import _v
+from .full import bootstrap_full
 from .invert import _log_law
 
 
@@ -61,9 +64,19 @@ def bootstrap_dataset(ds: xr.Dataset, n_resamples: int, seed: int, chunk: int = 
     """Bootstrap of the fit in ``ds`` (from :func:`spectrum_dataset`): resampled T, q, C
     (dim ``resample``), their standard deviations and 95 % percentile intervals, and percentile
     bands of beta, G_i/C, eta_i and H on the t_i grid of ``ds``."""
-    res = bootstrap(ds["contact_time"].values, ds["beta"].values, ds["G_i"].values,
-                    ds["in_fit"].values.astype(bool), n_resamples, seed, chunk=chunk,
-                    progress=progress)
+    full = ds.attrs.get("model_served") == "full"
+    if full:  # one-step linearised refits of the full model (no solver call)
+        x = bootstrap_full(ds["jac_lnK"].values, ds["jac_lnt"].values, ds["res_lnK"].values,
+                           ds["res_lnt"].values, ds.attrs["full_x"], n_resamples, seed,
+                           chunk=chunk, progress=progress)
+        i = {k: j for j, k in enumerate(ds["parameter"].values.tolist())}
+        with np.errstate(all="ignore"):
+            res = {"T": np.exp(x[:, i["ln_T"]]), "q": x[:, i["q"]], "C": np.exp(x[:, i["ln_C"]])}
+        res["degenerate"] = ~np.isfinite(res["q"])
+    else:
+        res = bootstrap(ds["contact_time"].values, ds["beta"].values, ds["G_i"].values,
+                        ds["in_fit"].values.astype(bool), n_resamples, seed, chunk=chunk,
+                        progress=progress)
     ok = ~res["degenerate"]
     T, q, C = res["T"][ok], res["q"][ok], res["C"][ok]
     tg = ds["t_i"].values
@@ -86,9 +99,14 @@ def bootstrap_dataset(ds: xr.Dataset, n_resamples: int, seed: int, chunk: int = 
         "title": "Pairs bootstrap of the fit beta = (T/t_i)^q and C",
         "paper": PAPER,
         "method": (
+            "resample impacts with replacement (numpy default_rng(seed)); full model: one "
+            "Gauss-Newton step from the fit on the resampled impacts' ln K and ln t_i rows, "
+            "with the Jacobian at the fit (linearised refit, viscoimpact.measurements.full."
+            "bootstrap_full); singular resamples dropped" if full else
             "resample impacts with replacement (numpy default_rng(seed)), refit ln beta on "
             "ln t_i (impacts with K < 1) and C; degenerate resamples (one distinct t_i) dropped"
         ),
+        "model_served": "full" if full else "approx7",
         "n_resamples": int(n_resamples), "seed": int(seed),
         "n_degenerate": int(res["degenerate"].sum()),
         "source_file": ds.attrs["source_file"],

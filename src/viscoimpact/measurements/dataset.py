@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -9,6 +11,8 @@ import xarray as xr
 from scipy.stats import t as student_t
 
 from .. import __version__, universal
+from ..fit_full import FIT_RTOL
+from ..ladder import Eq10Law
 from ..paper import PAPER
 from ..spectrum import (
     beta_power_law,
@@ -17,8 +21,18 @@ from ..spectrum import (
     relaxation_modulus,
     spectrum,
 )
+from .full import (
+    DEFAULT_MODEL,
+    DEFAULT_TOLERANCE,
+    DIFF_STEP,
+    approx7_bounds,
+    approx7_warning,
+    check_model,
+    fit_full,
+    served_model,
+)
 from .invert import invert_impacts, paper_br_law
-from .read import Impacts
+from .read import Impacts, MeasurementsWarning
 
 EQUATIONS = (
     "universal curve K(beta) of Eqs. (8)-(9) inverted for beta_i; beta = (T/t_i)^q (Fig. 4b); "
@@ -26,10 +40,33 @@ EQUATIONS = (
 )
 
 
+EQUATIONS_FULL = (
+    "full hereditary model, Eqs. (1)-(6), with the spectrum of Eq. (10) (derived exponent "
+    "(1-q)/q, Newtonian part C T kept) as a Prony series; Eq. (14) for G_i, eta_i = beta G_i t_i "
+    "of each impact read through (7) and the universal curve K(beta) of Eqs. (8)-(9)"
+)
+
+
+SOLVER_FULL_NOTE = (
+    "viscoimpact.solve_hereditary_fast_batch (compiled, one thread) at local rtol {rtol:g} on "
+    "the Prony series of Eq. (10), 3 modes per decade over [1e-8 min t, 1e8 max t] s "
+    "(viscoimpact.fit_full.eq10_full_model); scipy least_squares (trf), finite-difference "
+    "Jacobian with relative step {step:g}"
+)
+
+
 SOLVER_NOTE = (
     "K(s) and tau_i(1, s) from viscoimpact.universal (piecewise Chebyshev interpolant of "
     "viscoimpact.solve_impact, relative error <= 1e-11 on s in [1e-6, 1e6], the solver "
     "outside); s(K) by Brent's method in ln s to |d ln s| <= 1e-13"
+)
+
+
+FIT_FULL_NOTE = (
+    "least squares in ln K and ln t_i of the impacts with K < 1 through the full model "
+    "(parameters q, ln T, ln C, started from the (7) fit), equal weights; covariance "
+    "s^2 (J'J)^-1, s^2 = RSS/(n - 3); T, C errors by the delta method "
+    "(viscoimpact.measurements.full.fit_full)"
 )
 
 
@@ -44,17 +81,84 @@ def time_grid(t, n: int, pad: float = 1.5) -> np.ndarray:
 
 
 def spectrum_dataset(imp: Impacts, nu: float, n_grid: int = 200, paper: dict | None = None,
-                     name: str | None = None) -> xr.Dataset:
+                     name: str | None = None, model: str = DEFAULT_MODEL,
+                     tolerance: float = DEFAULT_TOLERANCE) -> xr.Dataset:
     """The inversion of ``imp`` as a Dataset: per impact (dim ``impact``), the fitted law and the
-    paper's BR law on a t_i grid (dim ``t_i``); fitted T, q, C with standard errors as attrs."""
+    paper's BR law on a t_i grid (dim ``t_i``); fitted T, q, C with standard errors as attrs.
+
+    ``model`` (:mod:`.full`): ``approx7`` fits through (7) and the universal curve, ``full``
+    through the full hereditary model (Eqs. 1-6), ``auto`` through the full model where the
+    ladder's bound of the error of (7) at an impact of the (7)-fitted material exceeds
+    ``tolerance``.  Attributes ``model``, ``model_served``, ``model_tolerance``,
+    ``approx7_error_bound`` (the largest over the impacts) and ``approx7_warning`` (non-empty
+    when (7) serves beyond the tolerance; also a :class:`MeasurementsWarning`)."""
+    model, tolerance = check_model(model, tolerance)
+    br = paper if paper is not None else paper_br_law()
     inv = invert_impacts(imp, nu)
     fit = inv.fit
     T, q, C = fit.T, fit.q, inv.C
-    br = paper if paper is not None else paper_br_law()
     t = imp.contact_time_s
+    law7 = Eq10Law(T, q, C)
+    bounds = approx7_bounds(law7, imp, nu)
+    bound = float(bounds[inv.in_fit].max())
+    served = served_model(model, bound, tolerance)
+    warn = approx7_warning(bound, tolerance, served)
+    if warn:
+        warnings.warn(f"{imp.path}: {warn}", MeasurementsWarning, stacklevel=2)
+    T_se, q_se, C_se, dof = fit.T_stderr, fit.q_stderr, inv.C_stderr, fit.dof
+    cov_lnT_q = fit.cov
+    ln_beta_se = fit.ln_beta_stderr
+    full_vars: dict[str, tuple] = {}
+    full_attrs: dict = {}
+    K_fit_i = None
+    if served == "full":
+        ff = fit_full(imp, nu, ("q", "ln_T", "ln_C"), [q, math.log(T), math.log(C)],
+                      use=inv.in_fit)
+        T, q, C = math.exp(ff.theta["ln_T"]), ff.theta["q"], math.exp(ff.theta["ln_C"])
+        c = ff.cov  # order q, ln T, ln C
+        T_se, q_se, C_se = T * math.sqrt(c[1, 1]), math.sqrt(c[0, 0]), C * math.sqrt(c[2, 2])
+        dof = ff.dof
+        cov_lnT_q = np.array([[c[1, 1], c[1, 0]], [c[0, 1], c[0, 0]]])
+
+        lnT_full = math.log(T)
+
+        def ln_beta_se(tt, c=c, lnT=lnT_full, q=q):
+            # ln beta = q (ln T - ln t): gradient (ln T - ln t, q) in (q, ln T)
+            g0 = lnT - np.log(np.asarray(tt, float))
+            return np.sqrt(np.maximum(g0 * g0 * c[0, 0] + 2 * q * g0 * c[0, 1]
+                                      + q * q * c[1, 1], 0.0))
+
+        K_fit_i = ff.K
+        par = ("parameter", list(ff.params), {"long_name": "fitted parameter (natural log "
+                                              "of T s, C Pa)", "units": "1"})
+        full_vars = {
+            "K_full": _v("impact", ff.K, "K of the full model at the fitted law", "1"),
+            "t_full": _v("impact", ff.t_i, "t_i of the full model at the fitted law", "s"),
+            "jac_lnK": (("impact", "parameter"), ff.jac_lnK,
+                        {"long_name": "Jacobian of ln K (full model) in the parameters at the "
+                                      "fit (0: impact not fitted)", "units": "1"}),
+            "jac_lnt": (("impact", "parameter"), ff.jac_lnt,
+                        {"long_name": "Jacobian of ln t_i (full model) in the parameters at "
+                                      "the fit (0: impact not fitted)", "units": "1"}),
+            "res_lnK": _v("impact", ff.res_lnK, "residual ln K_model - ln K (0: not fitted)",
+                          "1"),
+            "res_lnt": _v("impact", ff.res_lnt, "residual ln t_model - ln t_i (0: not fitted)",
+                          "1"),
+        }
+        full_attrs = {
+            "cov_q_lnT_lnC": ff.cov.ravel(), "full_parameters": ", ".join(ff.params),
+            "full_x": ff.x, "residual_sd_full": ff.residual_sd, "full_nfev": ff.nfev,
+            "full_njev": ff.njev, "full_seconds": ff.seconds,
+            "full_jacobian_condition": ff.condition,
+        }
+        full_coords = {"parameter": par}
+    else:
+        full_coords = {}
     tg = time_grid(t, n_grid)
-    half = float(student_t.ppf(0.975, fit.dof)) * fit.ln_beta_stderr(tg)
-    bfit_i = fit.beta(t)
+    half = float(student_t.ppf(0.975, dof)) * ln_beta_se(tg)
+    bfit_i = beta_power_law(t, T, q)
+    if K_fit_i is None:
+        K_fit_i = universal.k_of_beta(bfit_i)
     imp_vars = {
         "line": _v("impact", imp.line, "line of the impact in the input file", "1"),
         "ball_diameter": _v("impact", imp.ball_diameter_m, "ball diameter", "m"),
@@ -78,19 +182,24 @@ def spectrum_dataset(imp: Impacts, nu: float, n_grid: int = 200, paper: dict | N
         "beta_fit": _v("impact", bfit_i, "fitted beta = (T/t_i)^q at t_i", "1"),
         "G_fit": _v("impact", relaxation_modulus(t, T, q, C), "fitted G_i, Eq. (10)", "Pa"),
         "H_fit": _v("impact", spectrum(t, T, q, C), "fitted spectrum H(t_i), Eq. (10)", "Pa"),
-        "K_fit": _v("impact", universal.k_of_beta(bfit_i), "K(beta) of the fitted beta", "1"),
+        "K_fit": _v("impact", K_fit_i, "K of the fitted law ((7): K(beta) of the fitted "
+                    "beta; full: the full model)", "1"),
+        "approx7_bound": _v("impact", bounds, "ladder's bound of the error of (7) in K and t_i "
+                            "at this impact on the (7)-fitted law", "1"),
+        **full_vars,
     }
     grid_vars = {
-        "beta_law": _v("t_i", fit.beta(tg), "fitted beta = (T/t_i)^q", "1"),
-        "beta_law_lo": _v("t_i", fit.beta(tg) * np.exp(-half),
+        "beta_law": _v("t_i", beta_power_law(tg, T, q), "fitted beta = (T/t_i)^q", "1"),
+        "beta_law_lo": _v("t_i", beta_power_law(tg, T, q) * np.exp(-half),
                           "95 % confidence band of the fitted beta, lower (covariance)", "1"),
-        "beta_law_hi": _v("t_i", fit.beta(tg) * np.exp(half),
+        "beta_law_hi": _v("t_i", beta_power_law(tg, T, q) * np.exp(half),
                           "95 % confidence band of the fitted beta, upper (covariance)", "1"),
         "G_law": _v("t_i", relaxation_modulus(tg, T, q, C), "fitted G_i(t_i), Eq. (10)", "Pa"),
         "eta_law": _v("t_i", effective_viscosity(tg, T, q, C), "fitted eta_i(t_i), Eq. (10)",
                       "Pa s"),
         "H_law": _v("t_i", spectrum(tg, T, q, C), "fitted spectrum H(t_i), Eq. (10)", "Pa"),
-        "K_law": _v("t_i", universal.k_of_beta(fit.beta(tg)), "K(beta(t_i)) of the fit", "1"),
+        "K_law": _v("t_i", universal.k_of_beta(beta_power_law(tg, T, q)),
+                    "K(beta(t_i)) of the fitted law through (7)", "1"),
         "mass_speed_law": _v("t_i", fig4a_viscoelastic(tg, T, q, C, nu),
                              "X = (M^2/(R U0))^(1/5) giving t_i on the fitted law, Eq. (14)",
                              "kg2/5 s1/5 m-2/5"),
@@ -116,26 +225,34 @@ def spectrum_dataset(imp: Impacts, nu: float, n_grid: int = 200, paper: dict | N
         coords={
             "impact": ("impact", np.arange(imp.n), {"long_name": "impact index", "units": "1"}),
             "t_i": ("t_i", tg, {"long_name": "contact time t_i (grid)", "units": "s"}),
+            **full_coords,
         },
         attrs={
             "title": "Relaxation characteristics inverted from impact measurements",
             "measurement": name if name is not None else Path(imp.path).stem,
             "paper": PAPER,
-            "equations": EQUATIONS,
-            "solver": SOLVER_NOTE,
-            "fit": (
+            "equations": EQUATIONS_FULL if served == "full" else EQUATIONS,
+            "solver": (SOLVER_FULL_NOTE.format(rtol=FIT_RTOL, step=DIFF_STEP) + "; the (7) start: "
+                       + SOLVER_NOTE) if served == "full" else SOLVER_NOTE,
+            "fit": FIT_FULL_NOTE if served == "full" else (
                 "ln beta_i = q ln T - q ln t_i by ordinary least squares over impacts with K < 1; "
                 "standard errors from the covariance (residual variance, n - 2 dof), the delta "
                 "method for T; ln C = mean(ln G_i - ((1-q)/q) ln(1 + (T/t_i)^q)) over the same "
                 "impacts, its error linearised: scatter of the mean, (a, b) covariance and their "
                 "cross term (viscoimpact.measurements.fit_constant)"
             ),
-            "T_s": fit.T, "T_s_stderr": fit.T_stderr,
-            "q": fit.q, "q_stderr": fit.q_stderr,
-            "C_Pa": inv.C, "C_Pa_stderr": inv.C_stderr,
-            "cov_lnT_q": fit.cov.ravel(),
+            "T_s": T, "T_s_stderr": T_se,
+            "q": q, "q_stderr": q_se,
+            "C_Pa": C, "C_Pa_stderr": C_se,
+            "cov_lnT_q": np.asarray(cov_lnT_q).ravel(),
             "residual_sd_ln_beta": fit.residual_sd,
-            "n_impacts": imp.n, "n_fit": int(inv.in_fit.sum()), "dof": fit.dof,
+            "n_impacts": imp.n, "n_fit": int(inv.in_fit.sum()), "dof": dof,
+            "model": model, "model_served": served, "model_tolerance": tolerance,
+            "approx7_error_bound": bound, "approx7_warning": warn or "none",
+            "approx7_T_s": fit.T, "approx7_T_s_stderr": fit.T_stderr,
+            "approx7_q": fit.q, "approx7_q_stderr": fit.q_stderr,
+            "approx7_C_Pa": inv.C, "approx7_C_Pa_stderr": inv.C_stderr,
+            **full_attrs,
             "poisson_ratio": float(nu),
             "source_file": str(imp.path),
             "synthetic": synthetic,

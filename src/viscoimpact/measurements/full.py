@@ -1,0 +1,277 @@
+"""Users' impacts through the full hereditary model, and the ladder's choice of model.
+
+A measurement entry's ``model`` (docs/own-data.md) says how the law of Eq. (10) is fitted:
+
+* ``approx7``: the paper's inversion through approximation (7) and the universal curve
+  (:mod:`.invert`, :mod:`.identify`);
+* ``full``: through the full hereditary model, Eqs. (1)-(6), with the spectrum of Eq. (10) as a
+  Prony series (:func:`viscoimpact.fit_full.eq10_full_model`, solved by
+  :func:`viscoimpact.solve_hereditary_fast_batch`): least squares in ln K and ln t_i over the
+  parameters that :func:`.identify.plan` says the data identify (the same rules as for (7):
+  the full model, like (7), depends on ball and speed through X = (M^2/(R U0))^(1/5) and on T,
+  C through T C^(2/5) once times are scaled by Hertz's t0 with modulus C), started from the (7)
+  fit;
+* ``auto``: the (7) fit, then the ladder's bound of the error (7) makes
+  (:func:`viscoimpact.ladder.approx7_bound` of the indicator at each impact of the fitted
+  material); if any exceeds ``model_tolerance`` the full model serves.
+
+Whatever serves, the (7) fit's bound is recorded, and an ``approx7`` inversion where it exceeds
+the tolerance carries a warning (:func:`approx7_warning`).  For the constant-moduli law
+(G_i, eta_i constant: a spring and a dashpot) (7) is no approximation: Eqs. (8)-(9) are then the
+full model, and every choice serves the same fit (bound 0).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from ..fit_full import FIT_RTOL, eq10_full_model
+from ..ladder import TOL_RANGE, Eq10Law, approx7_bound, approx7_indicator, impact_approx7, prony_of
+from ..scales import scales
+from .read import Impacts, MeasurementsError
+
+#: the entry's ``model`` choices
+MODELS = ("approx7", "full", "auto")
+#: the default of ``model`` (workflow/schemas/measurements.schema.yaml; docs/own-data.md says
+#: why: the shipped examples are generated under (7), and (7) costs no solver call)
+DEFAULT_MODEL = "approx7"
+#: the default of ``model_tolerance``: relative error of (7) in K and t_i that the ladder allows
+DEFAULT_TOLERANCE = 1e-2
+#: the C (Pa) at which a law known only through T C^(2/5) is evaluated (K does not depend on it)
+C_REF = 1.0e6
+#: bounds of q in the full fit (as the (7) restitution fit)
+Q_BOUNDS = (0.02, 0.98)
+#: condition number of the scaled Jacobian beyond which the full fit counts as not identifiable
+MAX_CONDITION = 1e8
+#: relative step of the finite-difference Jacobian (the solver's own error at FIT_RTOL is
+#: ~3e-8, so the default sqrt(eps) step would difference its noise)
+DIFF_STEP = 1e-4
+#: iterations (function evaluations, Jacobians not counted) before the fit gives up
+MAX_NFEV = 60
+
+
+def check_model(model, tolerance, where: str = "") -> tuple[str, float]:
+    """``(model, tolerance)`` checked: ``model`` in :data:`MODELS`, ``tolerance`` a number in
+    the ladder's :data:`viscoimpact.ladder.TOL_RANGE`.  Raises :class:`MeasurementsError`
+    naming the key (prefixed by ``where``)."""
+    if not (isinstance(model, str) and model in MODELS):
+        raise MeasurementsError(f"{where}model: must be one of {', '.join(MODELS)}; got "
+                                f"{model!r}")
+    lo, hi = TOL_RANGE
+    ok = isinstance(tolerance, (int, float, np.floating)) and not isinstance(tolerance, bool)
+    if not (ok and math.isfinite(float(tolerance)) and lo <= float(tolerance) <= hi):
+        raise MeasurementsError(
+            f"{where}model_tolerance: must be a number in [{lo:g}, {hi:g}] (the relative error "
+            f"of (7) in K and t_i the ladder can bound); got {tolerance!r}")
+    return model, float(tolerance)
+
+
+def entry_model(entry: Mapping, where: str = "") -> tuple[str, float]:
+    """The checked ``model`` and ``model_tolerance`` of a measurement entry (defaults
+    :data:`DEFAULT_MODEL`, :data:`DEFAULT_TOLERANCE`)."""
+    return check_model(entry.get("model", DEFAULT_MODEL),
+                       entry.get("model_tolerance", DEFAULT_TOLERANCE), where)
+
+
+def law_of(theta: Mapping[str, float], dashpot: bool = True) -> Eq10Law:
+    """The Eq. (10) law of a parameter set (``q`` and ``ln_T``, ``ln_C``, or ``ln_TC25`` alone:
+    then C = :data:`C_REF`, T = T C^(2/5)/C_REF^(2/5), which gives the same K)."""
+    q = float(theta["q"])
+    if "ln_T" in theta and "ln_C" in theta:
+        return Eq10Law(math.exp(theta["ln_T"]), q, math.exp(theta["ln_C"]), dashpot)
+    return Eq10Law(math.exp(theta["ln_TC25"]) / C_REF**0.4, q, C_REF, dashpot)
+
+
+def approx7_bounds(law: Eq10Law, imp: Impacts, nu: float) -> np.ndarray:
+    """The ladder's bound of the error (7) makes in K and t_i (SAFETY A7 I^P7,
+    :func:`viscoimpact.ladder.approx7_bound`) at each impact of ``imp`` on ``law``: I at the
+    self-consistent t_i and G_i of (7) (:func:`viscoimpact.ladder.impact_approx7`)."""
+    M, R, U = imp.ball_mass_kg, imp.ball_radius_m, imp.speed_m_s
+    out = np.empty(imp.n)
+    for k in range(imp.n):
+        a7 = impact_approx7(law.G_i, law.eta_i, float(M[k]), float(R[k]), float(U[k]), nu)
+        ind = approx7_indicator(prony_of(law, a7["t_i"]), a7["t_i"], a7["G_i"])
+        out[k] = approx7_bound(ind)
+    return out
+
+
+def served_model(model: str, bound: float, tolerance: float) -> str:
+    """The model that serves: ``model`` itself, or for ``auto`` ``full`` where the bound of
+    (7) exceeds the tolerance, else ``approx7``."""
+    if model != "auto":
+        return model
+    return "full" if bound > tolerance else "approx7"
+
+
+def approx7_warning(bound: float, tolerance: float, served: str) -> str:
+    """The warning an inversion served by (7) carries where the ladder bounds its error above
+    the tolerance ("" where none)."""
+    if served != "approx7" or not bound > tolerance:
+        return ""
+    return (f"approximation (7) may be off by up to {bound:.3g} (relative, in K and t_i) at "
+            f"these impacts on the fitted material, above model_tolerance {tolerance:g}: the "
+            "(7) inversion's T, q, C may be biased; invert with model: full (or auto)")
+
+
+@dataclass(frozen=True)
+class FullFit:
+    """The full-model fit of :func:`fit_full`: ``params`` (natural logs except q) and their
+    values ``x``, ``theta`` (with the fixed ones), covariance ``cov`` (order of ``params``),
+    the model's K and t_i at every impact, the Jacobian and residuals of ln K and ln t_i per
+    impact (rows of impacts not fitted are 0), and the fit's figures."""
+
+    params: tuple[str, ...]
+    x: np.ndarray
+    theta: dict[str, float]
+    cov: np.ndarray
+    K: np.ndarray
+    t_i: np.ndarray
+    jac_lnK: np.ndarray
+    jac_lnt: np.ndarray
+    res_lnK: np.ndarray
+    res_lnt: np.ndarray
+    residual_sd: float
+    dof: int
+    n_obs: int
+    nfev: int
+    njev: int
+    condition: float
+    seconds: float
+
+    @property
+    def law(self) -> Eq10Law:
+        return law_of(self.theta)
+
+
+def _t_range(imp: Impacts, law: Eq10Law, nu: float) -> tuple[float, float]:
+    """Durations the Prony series must cover: Hertz's t0 with the relaxed modulus C (the
+    longest an impact on the law can last, up to tau_i ~ 3.3) and the measured t_i."""
+    t0 = np.asarray(scales(law.C, imp.ball_radius_m, imp.speed_m_s, nu,
+                           M=imp.ball_mass_kg).t0, float)
+    t = imp.contact_time_s[imp.has_time]
+    lo = min(float(t0.min()), float(t.min()) if t.size else math.inf)
+    hi = max(4.0 * float(t0.max()), float(t.max()) if t.size else 0.0)
+    return lo, hi
+
+
+def fit_full(imp: Impacts, nu: float, params: Sequence[str], x0: Sequence[float],
+             fixed: Mapping[str, float] | None = None, use: np.ndarray | None = None,
+             rtol: float = FIT_RTOL, max_nfev: int = MAX_NFEV) -> FullFit:
+    """Fit the law of Eq. (10) to the impacts through the full hereditary model, Eqs. (1)-(6).
+
+    Least squares in ln K (impacts in ``use``, default all) and ln t_i (those with a contact
+    time, when ``params`` include ``ln_T``), residuals weighted alike; ``params`` from
+    :func:`.identify.plan` (``q`` first), started at ``x0`` (the (7) fit), ``fixed`` the rest
+    (``ln_C`` of a given modulus).  Covariance ``s^2 (J'J)^-1``, ``s^2 = RSS/(n - p)``.
+
+    Raises :class:`MeasurementsError` if the fit does not converge (with the last iterate), is
+    not identifiable (condition of the scaled Jacobian > :data:`MAX_CONDITION`) or runs q to a
+    bound."""
+    params = tuple(params)
+    if not params or params[0] != "q" or not set(params) <= {"q", "ln_T", "ln_C", "ln_TC25"}:
+        raise ValueError(f"params must be q then ln_T, ln_C or ln_TC25; got {params}")
+    fixed = dict(fixed or {})
+    use = np.ones(imp.n, bool) if use is None else np.asarray(use, bool)
+    ht = imp.has_time & use if "ln_T" in params or "ln_T" in fixed else np.zeros(imp.n, bool)
+    lnK, lnt = np.log(imp.K), np.log(np.where(ht, imp.contact_time_s, 1.0))
+
+    def theta(x) -> dict[str, float]:
+        return {**dict(zip(params, (float(v) for v in x), strict=True)), **fixed}
+
+    x0 = np.asarray(x0, float).copy()
+    x0[0] = min(max(x0[0], Q_BOUNDS[0] + 1e-3), Q_BOUNDS[1] - 1e-3)
+    t_range = _t_range(imp, law_of(theta(x0)), nu)
+    D, rho, U = imp.ball_diameter_m, imp.ball_density_kg_m3, imp.speed_m_s
+
+    def model(x):
+        return eq10_full_model(law_of(theta(x)), D, rho, U, nu, t_range, rtol)
+
+    def resid(x):
+        Km, tm = model(x)
+        return np.concatenate([(np.log(Km) - lnK)[use], (np.log(tm) - lnt)[ht]])
+
+    lb = np.full(x0.size, -np.inf)
+    ub = np.full(x0.size, np.inf)
+    lb[0], ub[0] = Q_BOUNDS
+    start = time.perf_counter()
+    try:
+        res = least_squares(resid, x0, bounds=(lb, ub), x_scale="jac", diff_step=DIFF_STEP,
+                            xtol=1e-10, ftol=1e-10, gtol=1e-10, max_nfev=max_nfev)
+    except ValueError as err:  # the solver refused an iterate (e.g. a modulus overflow)
+        raise MeasurementsError(f"{imp.path}: the full-model fit failed: {err}") from None
+    seconds = time.perf_counter() - start
+    last = ", ".join(f"{k} = {v:.6g}" for k, v in theta(res.x).items())
+    if not res.success:
+        raise MeasurementsError(
+            f"{imp.path}: the full-model fit of the law of Eq. (10) did not converge in "
+            f"{res.nfev} evaluations ({res.message}); last iterate {last}; no result written")
+    J = res.jac
+    m, p = J.shape
+    dof = m - p
+    if dof <= 0:
+        raise MeasurementsError(f"{imp.path}: {m} data for {p} parameters {params}: no degree "
+                                "of freedom left for the errors")
+    scale = np.linalg.norm(J, axis=0)
+    cond = math.inf if np.any(scale == 0) else float(np.linalg.cond(J / scale))
+    if not cond < MAX_CONDITION:
+        raise MeasurementsError(
+            f"{imp.path}: the parameters {params} are not identifiable through the full model "
+            f"from these impacts (condition number {cond:.3g} of the fit's Jacobian)")
+    if not Q_BOUNDS[0] + 1e-6 < res.x[0] < Q_BOUNDS[1] - 1e-6:
+        raise MeasurementsError(
+            f"{imp.path}: the full-model fit runs to q = {res.x[0]:.3g} at the bound "
+            f"{Q_BOUNDS}: these impacts do not follow the law of Eq. (10); last iterate {last}")
+    s2 = float(res.fun @ res.fun) / dof
+    cov = s2 * np.linalg.inv(J.T @ J)
+    Km, tm = model(res.x)
+    nu_ = int(use.sum())
+    jK = np.zeros((imp.n, p))
+    jt = np.zeros((imp.n, p))
+    rK = np.zeros(imp.n)
+    rt = np.zeros(imp.n)
+    jK[use], rK[use] = J[:nu_], res.fun[:nu_]
+    jt[ht], rt[ht] = J[nu_:], res.fun[nu_:]
+    return FullFit(params, res.x.copy(), theta(res.x), cov, Km, tm, jK, jt, rK, rt,
+                   math.sqrt(s2), dof, m, int(res.nfev), int(res.njev or 0), cond, seconds)
+
+
+def bootstrap_full(jac_lnK, jac_lnt, res_lnK, res_lnt, x, n_resamples: int, seed: int,
+                   chunk: int = 1000,
+                   progress: Callable[[int, int], None] | None = None) -> np.ndarray:
+    """One-step (linearised) pairs bootstrap of a full-model fit: resample impacts with
+    replacement (``numpy.random.default_rng(seed)``, the draws of the (7) bootstrap) and take
+    one Gauss-Newton step from the fit ``x`` on the resampled rows, x* = x - (J'WJ)^-1 J'W r
+    (W the multiplicities), with the Jacobian and residuals at the fit: no solver call, exact
+    to first order in the resampling's shift.  Returns x* (resample x parameter); resamples
+    whose J'WJ is singular give NaN."""
+    jK, jt = np.asarray(jac_lnK, float), np.asarray(jac_lnt, float)
+    rK, rt = np.asarray(res_lnK, float), np.asarray(res_lnt, float)
+    x = np.asarray(x, float)
+    n, p = jK.shape
+    A_i = np.einsum("ip,iq->ipq", jK, jK) + np.einsum("ip,iq->ipq", jt, jt)
+    b_i = jK * rK[:, None] + jt * rt[:, None]
+    rng = np.random.default_rng(seed)
+    out = np.full((n_resamples, p), np.nan)
+    done = 0
+    while done < n_resamples:
+        m = min(chunk, n_resamples - done)
+        idx = rng.integers(0, n, size=(m, n))
+        w = np.zeros((m, n))
+        np.add.at(w, (np.repeat(np.arange(m), n), idx.ravel()), 1.0)
+        A = np.einsum("mi,ipq->mpq", w, A_i)
+        b = np.einsum("mi,ip->mp", w, b_i)
+        ok = np.linalg.cond(A) < 1e12
+        dx = np.full((m, p), np.nan)
+        if ok.any():
+            dx[ok] = np.linalg.solve(A[ok], b[ok][..., None])[..., 0]
+        out[done:done + m] = x - dx
+        done += m
+        if progress is not None:
+            progress(done, n_resamples)
+    return out
