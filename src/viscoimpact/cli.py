@@ -27,6 +27,7 @@ PROG = "viscoimpact"
 GRID_POINTS = (10, 10000)
 BOOTSTRAP_RESAMPLES = (0, 100000)
 SEED = (0, 4294967295)
+MODEL_TOLERANCE = (1e-4, 0.3)  # viscoimpact.ladder.TOL_RANGE
 #: the materials and codes of ``export`` (viscoimpact.replication.contact_laws MATERIALS,
 #: CODES; spelled out so that ``--help`` does not import the library)
 EXPORT_MATERIALS = ("BR", "NR", "PMMA", "PS")
@@ -83,6 +84,15 @@ def _tolerance(text: str) -> float:
     x = _number(text)
     if not 0.0 < x < 1.0:
         raise argparse.ArgumentTypeError(f"relative tolerance must lie in (0, 1); got {text!r}")
+    return x
+
+
+def _tolerance(text: str) -> float:
+    x = _number(text)
+    lo, hi = MODEL_TOLERANCE
+    if not lo <= x <= hi:
+        raise argparse.ArgumentTypeError(f"model tolerance must lie in [{lo:g}, {hi:g}]; got "
+                                         f"{text!r}")
     return x
 
 
@@ -202,6 +212,13 @@ def build_parser() -> argparse.ArgumentParser:
                      help="--modulus is a shear (default) or Young's modulus")
     inv.add_argument("--gravity", type=_positive("gravity"), default=9.80665, metavar="G",
                      help="g for drop heights and bounce intervals, m/s^2 (default 9.80665)")
+    inv.add_argument("--model", choices=("approx7", "full", "auto"), default="approx7",
+                     help=("fit through approximation (7) (default), the full hereditary model, "
+                           "or auto: the full model where the ladder bounds the error of (7) "
+                           "above --model-tolerance (docs/own-data.md)"))
+    inv.add_argument("--model-tolerance", type=_tolerance, default=0.01, metavar="TOL",
+                     help=("relative error of (7) in K and t_i allowed, dimensionless, in "
+                           f"[{MODEL_TOLERANCE[0]:g}, {MODEL_TOLERANCE[1]:g}] (default 0.01)"))
     inv.set_defaults(run=_invert, subparser=inv)
 
     exp = sub.add_parser(
@@ -407,7 +424,8 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
         parser.error(f"argument CSV: {err}")
     from .measurements.identify import plan, shear_modulus, uses_identify
 
-    rentry = {"law": args.law, "poisson_ratio": args.poisson,
+    rentry = {"law": args.law, "poisson_ratio": args.poisson, "model": args.model,
+              "model_tolerance": args.model_tolerance,
               "modulus_Pa": None if args.modulus is None else shear_modulus(
                   args.modulus, args.modulus_kind, args.poisson)}
     if uses_identify(imp, rentry):
@@ -433,20 +451,24 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     # the config entry of workflow/rules/measurements.smk, schema defaults filled in
     entry = {"name": name, "file": given, "poisson_ratio": args.poisson,
              "bootstrap_resamples": args.bootstrap, "seed": args.seed,
-             "grid_points": args.grid_points, "gravity_m_s2": args.gravity}
+             "grid_points": args.grid_points, "gravity_m_s2": args.gravity,
+             "model": args.model, "model_tolerance": args.model_tolerance}
     print(f"read {imp.n} impacts from {imp.path} (restitution from column "
           f"{imp.restitution_source})")
     # rule measurements_compute (workflow/scripts/measurements_compute.py)
     try:
         ds = spectrum_dataset(imp, nu=args.poisson, n_grid=args.grid_points,
-                              paper=paper_br_law(load_materials(), nu=NU_RUBBER), name=name)
+                              paper=paper_br_law(load_materials(), nu=NU_RUBBER), name=name,
+                              model=args.model, tolerance=args.model_tolerance)
     except MeasurementsError as err:
         parser.error(f"argument CSV: {err}")
     ds.attrs["source_sha256"] = imp.sha256  # of the bytes parsed
     a = ds.attrs
     print(f"T = {a['T_s']:.6g} +- {a['T_s_stderr']:.2g} s, q = {a['q']:.6g} +- "
           f"{a['q_stderr']:.2g}, C = {a['C_Pa']:.6g} +- {a['C_Pa_stderr']:.2g} Pa "
-          f"({a['n_fit']} of {a['n_impacts']} impacts in the fit)")
+          f"({a['n_fit']} of {a['n_impacts']} impacts in the fit; model {a['model_served']}, "
+          f"bound of (7)'s error {a['approx7_error_bound']:.3g})")
+    # an approx7_warning is the library's MeasurementsWarning (on stderr)
     nc = write_netcdf(ds, out / "spectrum.nc", config={"measurement": entry})
     written = [nc]
     # rule measurements_bootstrap (workflow/scripts/measurements_bootstrap.py)
@@ -495,8 +517,11 @@ def _invert_restitution(parser, args, imp, entry) -> int:
         if k in a:
             print(f"{k} = {a[k]:.6g} +- {a[k + '_stderr']:.2g}")
     print(f"not identifiable: {a['not_identifiable']}; {a['notes']}")
+    print(f"model {a['model_served']}, bound of (7)'s error {a['approx7_error_bound']:.3g}")
+    # an approx7_warning is the library's MeasurementsWarning (on stderr)
     cfg = {"name": name, "file": str(args.csv), "poisson_ratio": args.poisson,
-           "law": args.law, "modulus_Pa": entry["modulus_Pa"], "gravity_m_s2": args.gravity}
+           "law": args.law, "modulus_Pa": entry["modulus_Pa"], "gravity_m_s2": args.gravity,
+           "model": args.model, "model_tolerance": args.model_tolerance}
     nc = write_netcdf(ds, out / "restitution_fit.nc", config={"measurement": cfg})
     ds = read_netcdf(nc)
     written = [nc, *plot_restitution_fit(ds, out / "restitution_fit"),

@@ -80,3 +80,24 @@ items:
       minimum: 1.0
       maximum: 30.0
       default: 9.80665
+    model:
+      description: >
+        How the law of Eq. (10) is fitted (docs/own-data.md): approx7 = the paper's inversion
+        through approximation (7) and the universal curve; full = through the full hereditary
+        model, Eqs. (1)-(6), with the spectrum as a Prony series (a few seconds for 36 impacts);
+        auto = approx7, then the full model where the ladder bounds the error of (7) at an
+        impact of the fitted material above model_tolerance.  Default approx7 (the shipped
+        examples are generated under (7); every approx7 inversion where the ladder bounds (7)'s
+        error above model_tolerance carries a warning in the log and the dataset).
+      type: string
+      enum: [approx7, full, auto]
+      default: approx7
+    model_tolerance:
+      description: >
+        Relative error of (7) in K and t_i that the ladder allows (viscoimpact.ladder:
+        bound SAFETY A7 I^P7 of the indicator I): auto switches to the full model above it, and
+        an approx7 inversion above it is flagged.  Within the range the ladder can meet.
+      type: number
+      minimum: 1.0e-4
+      maximum: 0.3
+      default: 0.01

@@ -23,5 +23,9 @@ with script_log(smk.log[0]) as log:
         if k in a:
             log.info("%s = %.6g +- %.2g", k, a[k], a[f"{k}_stderr"])
     log.info("not identifiable: %s; notes: %s", a["not_identifiable"], a["notes"])
+    # an approx7_warning reaches the log as the library's MeasurementsWarning (script_log)
+    log.info("model %s (tolerance %g): served by %s; the ladder bounds the error of (7) at "
+             "these impacts by %.3g", a["model"], a["model_tolerance"], a["model_served"],
+             a["approx7_error_bound"])
     write_netcdf(ds, smk.output.nc, config={"measurement": entry})
     log.info("wrote %s", smk.output.nc)

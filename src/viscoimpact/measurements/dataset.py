@@ -25,12 +25,12 @@ from .full import (
     DEFAULT_MODEL,
     DEFAULT_TOLERANCE,
     DIFF_STEP,
-    approx7_bounds,
     approx7_warning,
     check_model,
     fit_full,
     served_model,
 )
+from .identify import approx7_scenes
 from .invert import invert_impacts, paper_br_law
 from .read import Impacts, MeasurementsWarning
 
@@ -99,7 +99,7 @@ def spectrum_dataset(imp: Impacts, nu: float, n_grid: int = 200, paper: dict | N
     T, q, C = fit.T, fit.q, inv.C
     t = imp.contact_time_s
     law7 = Eq10Law(T, q, C)
-    bounds = approx7_bounds(law7, imp, nu)
+    bounds = approx7_scenes(law7, imp, nu)
     bound = float(bounds[inv.in_fit].max())
     served = served_model(model, bound, tolerance)
     warn = approx7_warning(bound, tolerance, served)

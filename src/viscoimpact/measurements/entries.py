@@ -14,6 +14,7 @@ from collections.abc import Callable, Mapping, MutableMapping, Sequence
 from pathlib import Path
 
 from . import read
+from .full import entry_model
 from .identify import entry_modulus, plan, uses_identify
 from .read import (
     NAME_PATTERN,
@@ -32,7 +33,8 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements",
                   known_good: MutableMapping[str, list[str]] | None = None,
                   resolve: Callable[[str], Path] = Path) -> list[dict]:
     """Check the config's measurement entries beyond the schema: each name a safe identifier
-    and unique, each file path free of braces (Snakemake would expand ``{name}`` in it), each
+    and unique, its ``model`` and ``model_tolerance`` valid (:func:`.full.check_model`), each
+    file path free of braces (Snakemake would expand ``{name}`` in it), each
     file present, regular and well-formed (:func:`read_impacts`).  Raises
     :class:`MeasurementsError` naming the config key; returns the entries as dicts.
 
@@ -56,6 +58,7 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements",
                 f"{where}.name: {name!r} is already the name of {key}[{names[name]}]"
             )
         names[name] = i
+        entry_model(e, f"{where} ({name}): ")  # model, model_tolerance: before any file
         file = str(e["file"])
         if "{" in file or "}" in file:
             raise MeasurementsError(

@@ -13,7 +13,7 @@ A measurement entry's ``model`` (docs/own-data.md) says how the law of Eq. (10) 
   fit;
 * ``auto``: the (7) fit, then the ladder's bound of the error (7) makes
   (:func:`viscoimpact.ladder.approx7_bound` of the indicator at each impact of the fitted
-  material); if any exceeds ``model_tolerance`` the full model serves.
+  material, at (7)'s t_i and G_i); if any exceeds ``model_tolerance`` the full model serves.
 
 Whatever serves, the (7) fit's bound is recorded, and an ``approx7`` inversion where it exceeds
 the tolerance carries a warning (:func:`approx7_warning`).  For the constant-moduli law
@@ -32,7 +32,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from ..fit_full import FIT_RTOL, eq10_full_model
-from ..ladder import TOL_RANGE, Eq10Law, approx7_bound, approx7_indicator, impact_approx7, prony_of
+from ..ladder import TOL_RANGE, Eq10Law, approx7_bound, approx7_indicator, prony_of
 from ..scales import scales
 from .read import Impacts, MeasurementsError
 
@@ -88,17 +88,17 @@ def law_of(theta: Mapping[str, float], dashpot: bool = True) -> Eq10Law:
     return Eq10Law(math.exp(theta["ln_TC25"]) / C_REF**0.4, q, C_REF, dashpot)
 
 
-def approx7_bounds(law: Eq10Law, imp: Impacts, nu: float) -> np.ndarray:
+def approx7_bounds(law: Eq10Law, t_i, G_i) -> np.ndarray:
     """The ladder's bound of the error (7) makes in K and t_i (SAFETY A7 I^P7,
-    :func:`viscoimpact.ladder.approx7_bound`) at each impact of ``imp`` on ``law``: I at the
-    self-consistent t_i and G_i of (7) (:func:`viscoimpact.ladder.impact_approx7`)."""
-    M, R, U = imp.ball_mass_kg, imp.ball_radius_m, imp.speed_m_s
-    out = np.empty(imp.n)
-    for k in range(imp.n):
-        a7 = impact_approx7(law.G_i, law.eta_i, float(M[k]), float(R[k]), float(U[k]), nu)
-        ind = approx7_indicator(prony_of(law, a7["t_i"]), a7["t_i"], a7["G_i"])
-        out[k] = approx7_bound(ind)
-    return out
+    :func:`viscoimpact.ladder.approx7_bound`) at impacts on ``law`` whose (7) duration and
+    modulus are ``t_i`` (s) and ``G_i`` (Pa): the indicator I on the law's Prony series about
+    each t_i (:func:`viscoimpact.ladder.prony_of`).  The (7) values come from
+    :func:`.identify.approx7_scenes` (the self-consistent t_i of Eq. 14 on the universal
+    curve, as :func:`viscoimpact.ladder.impact_approx7` finds with the solver)."""
+    t_i, G_i = np.atleast_1d(np.asarray(t_i, float)), np.atleast_1d(np.asarray(G_i, float))
+    return np.array([approx7_bound(approx7_indicator(prony_of(law, float(t)), float(t),
+                                                     float(g)))
+                     for t, g in zip(t_i, G_i, strict=True)])
 
 
 def served_model(model: str, bound: float, tolerance: float) -> str:

@@ -25,6 +25,7 @@ standard errors of derived quantities by the delta method.
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -32,9 +33,18 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from .. import universal
+from ..fit_full import FIT_RTOL
 from ..scales import similarity_parameter
 from ..universal import s_of_k_brent
-from .read import Impacts, MeasurementsError
+from .full import (
+    approx7_bounds,
+    approx7_warning,
+    entry_model,
+    fit_full,
+    law_of,
+    served_model,
+)
+from .read import Impacts, MeasurementsError, MeasurementsWarning
 
 LAWS = ("spectrum", "constant")
 #: s range of the universal interpolant (K and tau_i to 1e-11), where the fit's roots lie
@@ -162,6 +172,46 @@ def forward(theta: Mapping[str, float], imp: Impacts, nu: float, law: str) -> di
             "eta_i": beta * G * t}
 
 
+def derived(pl: Plan, th: Mapping[str, float], cov: np.ndarray) -> tuple[dict, dict]:
+    """Values and standard errors (delta method with ``cov``, order of ``pl.params``) of the
+    physical quantities of the fitted parameters ``th``."""
+    law = pl.law
+    p = len(pl.params)
+    values, stderr = {}, {}
+    idx = {k: i for i, k in enumerate(pl.params)}
+
+    def put(name, val, grad: Mapping[str, float]):
+        g = np.zeros(p)
+        for k, v in grad.items():
+            if k in idx:
+                g[idx[k]] = v
+        values[name] = float(val)
+        stderr[name] = float(math.sqrt(max(g @ cov @ g, 0.0)))
+
+    if law == "constant":
+        if "ln_P" in th:
+            P = math.exp(th["ln_P"])
+            put("P_eta_over_G35", P, {"ln_P": P})
+        else:
+            G, eta = math.exp(th["ln_G"]), math.exp(th["ln_eta"])
+            put("G_i_Pa", G, {"ln_G": G})
+            put("eta_i_Pa_s", eta, {"ln_eta": eta})
+            put("P_eta_over_G35", eta / G**0.6, {"ln_eta": eta / G**0.6,
+                                                 "ln_G": -0.6 * eta / G**0.6})
+    else:
+        put("q", th["q"], {"q": 1.0})
+        if "ln_TC25" in th:
+            v = math.exp(th["ln_TC25"])
+            put("T_C25", v, {"ln_TC25": v})
+        else:
+            T, C = math.exp(th["ln_T"]), math.exp(th["ln_C"])
+            put("T_s", T, {"ln_T": T})
+            put("C_Pa", C, {"ln_C": C})
+            v = T * C**0.4
+            put("T_C25", v, {"ln_T": v, "ln_C": 0.4 * v})
+    return values, stderr
+
+
 @dataclass(frozen=True)
 class RestitutionFit:
     """The least-squares fit of :func:`fit_restitution`: ``values`` and ``stderr`` of the
@@ -271,38 +321,7 @@ def fit_restitution(imp: Impacts, nu: float, law: str = "spectrum",
             f"{where}: the fit of the law of Eq. (10) runs to q = {th['q']:.3g} at the bound "
             f"({lb[0]}, {ub[0]}): these impacts do not follow beta = (T/t_i)^q; try law: "
             "constant")
-    values, stderr = {}, {}
-    idx = {k: i for i, k in enumerate(pl.params)}
-
-    def put(name, val, grad: Mapping[str, float]):
-        g = np.zeros(p)
-        for k, v in grad.items():
-            if k in idx:
-                g[idx[k]] = v
-        values[name] = float(val)
-        stderr[name] = float(math.sqrt(max(g @ cov @ g, 0.0)))
-
-    if law == "constant":
-        if "ln_P" in th:
-            P = math.exp(th["ln_P"])
-            put("P_eta_over_G35", P, {"ln_P": P})
-        else:
-            G, eta = math.exp(th["ln_G"]), math.exp(th["ln_eta"])
-            put("G_i_Pa", G, {"ln_G": G})
-            put("eta_i_Pa_s", eta, {"ln_eta": eta})
-            put("P_eta_over_G35", eta / G**0.6, {"ln_eta": eta / G**0.6,
-                                                 "ln_G": -0.6 * eta / G**0.6})
-    else:
-        put("q", th["q"], {"q": 1.0})
-        if "ln_TC25" in th:
-            v = math.exp(th["ln_TC25"])
-            put("T_C25", v, {"ln_TC25": v})
-        else:
-            T, C = math.exp(th["ln_T"]), math.exp(th["ln_C"])
-            put("T_s", T, {"ln_T": T})
-            put("C_Pa", C, {"ln_C": C})
-            v = T * C**0.4
-            put("T_C25", v, {"ln_T": v, "ln_C": 0.4 * v})
+    values, stderr = derived(pl, th, cov)
     notes = []
     if pl.not_identifiable:
         notes.append(f"not identifiable: {', '.join(pl.not_identifiable)}: {pl.reason}")
@@ -311,6 +330,55 @@ def fit_restitution(imp: Impacts, nu: float, law: str = "spectrum",
                      "(given modulus_Pa, shear)")
     return RestitutionFit(pl, th, cov, values, stderr, forward(th, imp, nu, law),
                           math.sqrt(s2), dof, n, cond, notes)
+
+
+def approx7_scenes(law, imp: Impacts, nu: float) -> np.ndarray:
+    """The ladder's bound of the error of (7) at each impact of ``imp`` on the Eq. (10)
+    ``law`` (:func:`.full.approx7_bounds`), at (7)'s self-consistent t_i and G_i there
+    (:func:`forward`, the universal curve)."""
+    th = {"q": law.q, "ln_T": math.log(law.T), "ln_C": math.log(law.C)}
+    m = forward(th, imp, nu, "spectrum")
+    return approx7_bounds(law, m["t_i"], m["G_i"])
+
+
+def model_choice(fit: RestitutionFit, imp: Impacts, nu: float, model: str,
+                 tol: float) -> tuple[RestitutionFit, dict, np.ndarray]:
+    """The fit that serves ``model`` (:mod:`.full`), what decided it, and the per-impact bounds
+    of (7): the (7) fit ``fit`` itself, or the full model's from it (law spectrum: where
+    ``model`` is ``full``, or ``auto`` and the ladder bounds the error of (7) above ``tol`` at
+    an impact).  For law constant (7) is exact (a spring and a dashpot: Eqs. 8-9 are the full
+    model), bound 0."""
+    pl = fit.plan
+    if pl.law == "constant":
+        bounds = np.zeros(imp.n)
+        served = "approx7"
+        note = ("constant moduli: (7) is exact (G_i, eta_i are a spring and a dashpot, whose "
+                "full model is Eqs. 8-9), whatever the model chosen")
+    else:
+        bounds = approx7_scenes(law_of(fit.theta), imp, nu)
+        served = served_model(model, float(bounds.max()), tol)
+        note = ""
+    bound = float(bounds.max())
+    choice = {"model": model, "model_served": served, "model_tolerance": tol,
+              "approx7_error_bound": bound,
+              "approx7_warning": approx7_warning(bound, tol, served), "model_note": note}
+    out = fit
+    if served == "full":
+        fixed = {"ln_C": math.log(pl.modulus)} if pl.modulus is not None else {}
+        ff = fit_full(imp, nu, pl.params, [fit.theta[k] for k in pl.params], fixed)
+        values, stderr = derived(pl, ff.theta, ff.cov)
+        mod = dict(forward(ff.theta, imp, nu, pl.law))
+        mod["K"], mod["t_i"] = ff.K, ff.t_i
+        out = RestitutionFit(pl, ff.theta, ff.cov, values, stderr, mod, ff.residual_sd,
+                             ff.dof, ff.n_obs, ff.condition,
+                             [*fit.notes, f"through the full model, Eqs. (1)-(6) ({ff.nfev} "
+                              f"evaluations, {ff.seconds:.3g} s); the (7) fit: "
+                              + ", ".join(f"{k} = {v:.6g} +- {fit.stderr[k]:.2g}"
+                                          for k, v in fit.values.items())])
+        choice["full_seconds"] = ff.seconds
+        choice.update({f"approx7_{k}": v for k, v in fit.values.items()})
+        choice.update({f"approx7_{k}_stderr": v for k, v in fit.stderr.items()})
+    return out, choice, bounds
 
 
 def uses_identify(imp: Impacts, entry: Mapping) -> bool:
@@ -340,7 +408,12 @@ def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
 
     nu = float(entry["poisson_ratio"])
     law = entry.get("law", "spectrum")
+    model, tol = entry_model(entry)
     fit = fit_restitution(imp, nu, law, entry_modulus(entry))
+    fit, choice, bounds = model_choice(fit, imp, nu, model, tol)
+    if choice["approx7_warning"]:
+        warnings.warn(f"{imp.path}: {choice['approx7_warning']}", MeasurementsWarning,
+                      stacklevel=2)
     m = fit.model
 
     def v(data, long_name, units):
@@ -358,7 +431,11 @@ def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
                       " t_i of Eq. (14)" if law == "constant" else
                       "Eq. (10): beta = (T/t_i)^q, G_i = C (1 + beta)^((1-q)/q), t_i "
                       "self-consistent by Eq. (14), K = K(beta) (Eqs. 8-9)"),
-        "solver": ("K(s), tau_i(1, s) from viscoimpact.universal (interpolant, <= 1e-11); "
+        "solver": (("full model: viscoimpact.solve_hereditary_fast_batch on the Prony series of "
+                    "Eq. (10) (viscoimpact.fit_full.eq10_full_model, local rtol "
+                    f"{FIT_RTOL:g}), started from the (7) fit: " if choice["model_served"]
+                    == "full" else "")
+                   + "K(s), tau_i(1, s) from viscoimpact.universal (interpolant, <= 1e-11); "
                    "Eq. (14) root by bisection in ln s; scipy least_squares (trf)"),
         "fit": ("least squares in ln K (every impact) and ln t_i (impacts with a contact time),"
                 " equal weights; covariance s^2 (J'J)^-1, s^2 = RSS/(n - p); derived "
@@ -368,6 +445,7 @@ def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
         "notes": "; ".join(fit.notes) or "none",
         "cov": fit.cov.ravel(),
         "residual_sd": fit.residual_sd, "dof": fit.dof, "n_obs": fit.n_obs,
+        **{k: (v if v != "" else "none") for k, v in choice.items()},
         "n_impacts": imp.n, "n_contact_times": int(imp.has_time.sum()),
         "jacobian_condition": fit.condition,
         "poisson_ratio": nu,
@@ -392,11 +470,13 @@ def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
             "mass_speed": v(imp.mass_speed, "X = (M^2/(R U0))^(1/5), Eq. (14)",
                             "kg2/5 s1/5 m-2/5"),
             "synthetic": v(imp.synthetic.astype(np.int8), "1 if generated, not measured", "1"),
-            "K_fit": v(m["K"], "K of the fitted model", "1"),
+            "K_fit": v(m["K"], "K of the fitted model (the full model where it served)", "1"),
             "s_fit": v(m["s"], "s of the fitted model", "1"),
             "beta_fit": v(m["beta"], "beta = eta_i/(G_i t_i) of the fitted model", "1"),
-            "t_fit": v(m["t_i"] if t_ok else nan, "t_i of the fitted model, Eq. (14) (NaN: "
-                       "not identifiable)", "s"),
+            "t_fit": v(m["t_i"] if t_ok else nan, "t_i of the fitted model, Eq. (14) or the "
+                       "full model where it served (NaN: not identifiable)", "s"),
+            "approx7_bound": v(bounds, "ladder's bound of the error of (7) in K and "
+                               "t_i at this impact on the (7)-fitted law", "1"),
         },
         coords={"impact": ("impact", np.arange(imp.n), {"long_name": "impact index",
                                                         "units": "1"})},
