@@ -239,7 +239,7 @@ def test_invert_writes_the_workflows_files(capsys, tmp_path):
     entry = json.loads(a["config"])["measurement"]
     assert entry == {"name": "br_synthetic", "file": str(BR_CSV), "poisson_ratio": 0.5,
                      "bootstrap_resamples": 200, "seed": 1, "grid_points": 50,
-                     "gravity_m_s2": 9.80665}
+                     "gravity_m_s2": 9.80665, "model": "approx7", "model_tolerance": 0.01}
     schema = yaml.safe_load((REPO / "workflow" / "schemas" / "measurements.schema.yaml")
                             .read_text())["items"]["properties"]
     # the keys of the restitution-only fit do not enter this inversion (every row has a time)

@@ -17,6 +17,7 @@ import pytest
 import yaml
 
 from viscoimpact.fit_full import eq10_full_model
+from viscoimpact.io import read_netcdf, write_netcdf
 from viscoimpact.ladder import (
     TOL_RANGE,
     Eq10Law,
@@ -31,6 +32,8 @@ from viscoimpact.measurements.dataset import spectrum_dataset
 from viscoimpact.measurements.entries import check_entries
 from viscoimpact.measurements.identify import approx7_scenes, restitution_dataset
 from viscoimpact.measurements.read import Impacts, MeasurementsError, MeasurementsWarning
+from viscoimpact.plots.measurements import plot_measurement
+from viscoimpact.replication.captions import measurements_numbers
 
 REPO = Path(__file__).resolve().parents[2]
 NU = 0.5
@@ -53,7 +56,7 @@ def _scene(law, diameters, speeds, noise=0.0, seed=4, times=True):
 
 
 @pytest.mark.slow
-def test_full_inversion_recovers_the_law_and_approx7_is_biased():
+def test_full_inversion_recovers_the_law_and_approx7_is_biased(tmp_path):
     """36 impacts, 4 balls x 9 speeds, 1 % noise: auto serves the full model, which recovers
     T, q, C within 3 standard errors; the (7) inversion of the same impacts misses them by
     far more (bias measured), and says so in a warning."""
@@ -88,9 +91,15 @@ def test_full_inversion_recovers_the_law_and_approx7_is_biased():
     assert boot["model_served"] == "full" and boot["n_degenerate"] == 0
     for k in truth:
         assert boot[f"{k}_boot_stderr"] == pytest.approx(a[f"{k}_stderr"], rel=0.3)
+    # written by the project's helper, drawn and captioned as served by the full model
+    nc = write_netcdf(ds, tmp_path / "spectrum.nc")
+    back = read_netcdf(nc)
+    assert back.attrs["model_served"] == "full" and back["jac_lnK"].dims == ("impact",
+                                                                              "parameter")
+    assert [p.suffix for p in plot_measurement(back, tmp_path / "spectrum")] == [".png", ".pdf"]
+    assert "full hereditary model" in measurements_numbers(back)
 
 
-@pytest.mark.slow
 def test_restitution_only_fit_through_the_full_model():
     """No contact times, the relaxed modulus given (parameters q, ln T): noise-free impacts of
     the full model are recovered to the Prony discretisation, and (7) is far off."""

@@ -23,6 +23,7 @@ _POINTS = {"color": "tab:blue", "marker": "o", "ls": "none", "ms": 3.5, "mfc": "
 _FIT = {"color": "tab:blue", "ls": "-", "lw": 1.4}
 _BAND = {"color": "tab:blue", "alpha": 0.18, "lw": 0}
 _PAPER = {"color": "k", "ls": "--", "lw": 1.1}
+_FULL = {"color": "tab:red", "marker": "x", "ls": "none", "ms": 4.0}
 
 
 def _ticks_125(axis) -> None:
@@ -57,6 +58,8 @@ def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
     elif "beta_law_lo" in ds:
         band = {"beta": (ds["beta_law_lo"].values, ds["beta_law_hi"].values)}
     band_label = "95 % band (bootstrap)" if boot is not None else "95 % band (covariance)"
+    full = a.get("model_served") == "full" and "K_full" in ds
+    pts_label = "impacts (Eq. 14 and K" + (", read through (7))" if full else ")")
 
     panels = [
         ("(a)", "restitution coefficient $K$", ds["K"].values, ds["K_law"].values,
@@ -78,7 +81,7 @@ def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
                 ax.plot(tg, law, label=fit_label, **_FIT)
                 ax.plot(tg, paper, label=paper_label, **_PAPER)
                 if pts is not None:
-                    ax.plot(t, pts, label="impacts (Eq. 14 and K)", **_POINTS)
+                    ax.plot(t, pts, label=pts_label, **_POINTS)
                 ax.set_xscale("log")
                 ax.set_yscale("log")
                 ax.set_xlabel("contact time $t_i$ (s)")
@@ -87,7 +90,16 @@ def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
             for axx in (axes[0, 1], axes[0, 2]):
                 _ticks_125(axx.yaxis)
             handles, labels = axes[0, 1].get_legend_handles_labels()
-            fig.legend(handles, labels, loc="outside lower center", ncol=len(labels))
+            if full:
+                full_label = "full model at the impacts (lines in a, f: the fit through (7))"
+                axes[0, 0].plot(ds["t_full"].values, ds["K_full"].values, label=full_label,
+                                **_FULL)
+                axes[1, 2].plot(ds["mass_speed"].values, ds["t_full"].values, **_FULL)
+                h, lab = axes[0, 0].get_legend_handles_labels()
+                handles.append(h[lab.index(full_label)])
+                labels.append(full_label)
+            fig.legend(handles, labels, loc="outside lower center",
+                       ncol=len(labels) if len(labels) < 5 else 3)
             ax = axes[1, 2]
             ax.plot(ds["mass_speed_law"].values, tg, label=fit_label, **_FIT)
             ax.plot(ds["mass_speed_paper"].values, tg, label=paper_label, **_PAPER)
@@ -102,6 +114,7 @@ def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
             for axx in axes.flat[:5]:
                 axx.set_xlim(*xlim)
             synth = " - SYNTHETIC DATA" if a.get("synthetic") in ("all", "some") else ""
+            synth += " - full hereditary model" if full else ""
             fig.suptitle(
                 f"{name}{synth}: T = {_pm(a['T_s'] * 1e3, a['T_s_stderr'] * 1e3)} ms, "
                 f"q = {_pm(a['q'], a['q_stderr'])}, C = {_pm(C, a['C_Pa_stderr'], '.4g')} Pa "

@@ -368,6 +368,25 @@ def approx7_numbers(br: xr.Dataset, one: xr.Dataset, br_alt: xr.Dataset | None =
     return substitutions(values)
 
 
+def _model_sentence(a) -> str:
+    """What served an inversion (attrs of spectrum.nc: model, model_served, ...)."""
+    if "model_served" not in a:
+        return "Fitted through approximation (7)."
+    bound = f"{number(a['approx7_error_bound'], 2)} (tolerance {number(a['model_tolerance'], 2)})"
+    if a["model_served"] == "full":
+        return (f"Fitted through the full hereditary model, Eqs. (1)-(6) (model {a['model']}); "
+                "crosses in (a) and (f): the full model at the impacts; the lines of (a) and "
+                "(f) and the points of (a)-(d): the fitted law and the impacts read through "
+                f"approximation (7), whose fit gives T = {number(1e3 * a['approx7_T_s'], 4)} ms,"
+                f" q = {number(a['approx7_q'], 4)}, C = {number(a['approx7_C_Pa'], 4)} Pa; the "
+                f"ladder bounds the error of (7) at these impacts by {bound}.")
+    out = (f"Fitted through approximation (7) (model {a['model']}); the ladder bounds its "
+           f"error at these impacts by {bound}")
+    if a.get("approx7_warning", "none") != "none":
+        out += ": WARNING, beyond the tolerance, the fit may be biased (model: full or auto)"
+    return out + "."
+
+
 def measurements_numbers(ds: xr.Dataset, boot: xr.Dataset | None = None) -> str:
     """Fragment for the caption of an inverted measurement (results/measurements/<name>/
     spectrum.nc): the fitted beta = (T/t_i)^q and C of Eq. (10) with their standard errors
@@ -392,10 +411,12 @@ def measurements_numbers(ds: xr.Dataset, boot: xr.Dataset | None = None) -> str:
         "paper_e": number(2.0 * (1.0 + float(a["paper_poisson_ratio"])) * Ge, 4),
         "paper_nu": number(a["paper_poisson_ratio"], 3),
     }
+    values["model_sentence"] = _model_sentence(a)
     if boot is not None:
         b = boot.attrs
         values["bootstrap"] = (
-            f"pairs bootstrap ({int(b['n_resamples'])} resamples): standard errors "
+            ("linearised " if b.get("model_served") == "full" else "")
+            + f"pairs bootstrap ({int(b['n_resamples'])} resamples): standard errors "
             f"{number(1e3 * b['T_s_boot_stderr'], 2)} ms, {number(b['q_boot_stderr'], 2)}, "
             f"{number(b['C_Pa_boot_stderr'], 2)} Pa")
     else:
