@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import xarray as xr
 import yaml
 
 from viscoimpact.fit_full import eq10_full_model
@@ -33,7 +34,7 @@ from viscoimpact.measurements.entries import check_entries
 from viscoimpact.measurements.identify import approx7_scenes, restitution_dataset
 from viscoimpact.measurements.read import Impacts, MeasurementsError, MeasurementsWarning
 from viscoimpact.plots.measurements import plot_measurement
-from viscoimpact.replication.captions import measurements_numbers
+from viscoimpact.replication.captions import measurements_numbers, restitution_fit_numbers
 
 REPO = Path(__file__).resolve().parents[2]
 NU = 0.5
@@ -102,7 +103,8 @@ def test_full_inversion_recovers_the_law_and_approx7_is_biased(tmp_path):
 
 def test_restitution_only_fit_through_the_full_model():
     """No contact times, the relaxed modulus given (parameters q, ln T): noise-free impacts of
-    the full model are recovered to the Prony discretisation, and (7) is far off."""
+    the full model are recovered to the Prony discretisation, and (7) is far off; without the
+    modulus, q and T C^(2/5)."""
     imp = _scene(BROAD, [0.0064, 0.0254], np.geomspace(0.03, 1.7, 4), times=False)
     entry = {"poisson_ratio": NU, "modulus_Pa": BROAD.C}
     a7 = restitution_dataset(imp, {**entry, "model": "approx7"}).attrs
@@ -111,6 +113,12 @@ def test_restitution_only_fit_through_the_full_model():
     assert a["q"] == pytest.approx(BROAD.q, rel=1e-4)
     assert a["T_s"] == pytest.approx(BROAD.T, rel=1e-4)
     assert abs(a7["T_s"] / BROAD.T - 1) > 0.3 and "full model" in a["notes"]
+    # nothing separates T and C: the same plan (q and T C^(2/5)) through the full model
+    b = restitution_dataset(imp, {"poisson_ratio": NU, "model": "auto"}).attrs
+    assert b["parameters"] == "q, ln_TC25" and b["model_served"] == "full"
+    assert b["q"] == pytest.approx(BROAD.q, rel=1e-4)
+    assert b["T_C25"] == pytest.approx(BROAD.T * BROAD.C**0.4, rel=1e-4)
+    assert "full hereditary model" in restitution_fit_numbers(xr.Dataset(attrs=b))
 
 
 def test_auto_keeps_approx7_where_it_is_adequate():

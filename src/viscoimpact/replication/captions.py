@@ -368,18 +368,25 @@ def approx7_numbers(br: xr.Dataset, one: xr.Dataset, br_alt: xr.Dataset | None =
     return substitutions(values)
 
 
-def _model_sentence(a) -> str:
-    """What served an inversion (attrs of spectrum.nc: model, model_served, ...)."""
+def _model_sentence(a, panels: bool = True) -> str:
+    """What served an inversion (attrs of spectrum.nc or restitution_fit.nc: model,
+    model_served, approx7_error_bound, ...); ``panels``: name the crosses of the spectrum
+    figure's (a) and (f)."""
     if "model_served" not in a:
         return "Fitted through approximation (7)."
     bound = f"{number(a['approx7_error_bound'], 2)} (tolerance {number(a['model_tolerance'], 2)})"
     if a["model_served"] == "full":
-        return (f"Fitted through the full hereditary model, Eqs. (1)-(6) (model {a['model']}); "
-                "crosses in (a) and (f): the full model at the impacts; the lines of (a) and "
-                "(f) and the points of (a)-(d): the fitted law and the impacts read through "
-                f"approximation (7), whose fit gives T = {number(1e3 * a['approx7_T_s'], 4)} ms,"
-                f" q = {number(a['approx7_q'], 4)}, C = {number(a['approx7_C_Pa'], 4)} Pa; the "
-                f"ladder bounds the error of (7) at these impacts by {bound}.")
+        seven = ", ".join(f"{lab} = {number(f * a['approx7_' + k], 4)}{unit}"
+                          for k, lab, f, unit in (("T_s", "T", 1e3, " ms"), ("q", "q", 1.0, ""),
+                                                  ("C_Pa", "C", 1.0, " Pa"),
+                                                  ("T_C25", "T C^(2/5)", 1.0, " s Pa^(2/5)"))
+                          if "approx7_" + k in a)
+        where = ("; crosses in (a) and (f): the full model at the impacts; the lines of (a) and "
+                 "(f) and the points of (a)-(d): the fitted law and the impacts read through "
+                 "approximation (7)" if panels else "")
+        return (f"Fitted through the full hereditary model, Eqs. (1)-(6) (model {a['model']})"
+                f"{where}; the fit through (7) gives {seven}; the ladder bounds the error of (7)"
+                f" at these impacts by {bound}.")
     out = (f"Fitted through approximation (7) (model {a['model']}); the ladder bounds its "
            f"error at these impacts by {bound}")
     if a.get("approx7_warning", "none") != "none":
@@ -488,4 +495,5 @@ def restitution_fit_numbers(ds: xr.Dataset) -> str:
         "not_identifiable": str(a["not_identifiable"]), "notes": str(a["notes"]),
         "n_impacts": str(int(a["n_impacts"])), "n_times": str(int(a["n_contact_times"])),
         "speed_source": str(a["speed_source"]), "residual_sd": number(a["residual_sd"], 3),
+        "model_sentence": _model_sentence(a, panels=False),
     })
