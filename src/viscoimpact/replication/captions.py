@@ -395,6 +395,32 @@ def br_full_numbers(ds: xr.Dataset) -> str:
     return substitutions(values)
 
 
+def _model_sentence(a, panels: bool = True) -> str:
+    """What served an inversion (attrs of spectrum.nc or restitution_fit.nc: model,
+    model_served, approx7_error_bound, ...); ``panels``: name the crosses of the spectrum
+    figure's (a) and (f)."""
+    if "model_served" not in a:
+        return "Fitted through approximation (7)."
+    bound = f"{number(a['approx7_error_bound'], 2)} (tolerance {number(a['model_tolerance'], 2)})"
+    if a["model_served"] == "full":
+        seven = ", ".join(f"{lab} = {number(f * a['approx7_' + k], 4)}{unit}"
+                          for k, lab, f, unit in (("T_s", "T", 1e3, " ms"), ("q", "q", 1.0, ""),
+                                                  ("C_Pa", "C", 1.0, " Pa"),
+                                                  ("T_C25", "T C^(2/5)", 1.0, " s Pa^(2/5)"))
+                          if "approx7_" + k in a)
+        where = ("; crosses in (a) and (f): the full model at the impacts; the lines of (a) and "
+                 "(f) and the points of (a)-(d): the fitted law and the impacts read through "
+                 "approximation (7)" if panels else "")
+        return (f"Fitted through the full hereditary model, Eqs. (1)-(6) (model {a['model']})"
+                f"{where}; the fit through (7) gives {seven}; the ladder bounds the error of (7)"
+                f" at these impacts by {bound}.")
+    out = (f"Fitted through approximation (7) (model {a['model']}); the ladder bounds its "
+           f"error at these impacts by {bound}")
+    if a.get("approx7_warning", "none") != "none":
+        out += ": WARNING, beyond the tolerance, the fit may be biased (model: full or auto)"
+    return out + "."
+
+
 def measurements_numbers(ds: xr.Dataset, boot: xr.Dataset | None = None) -> str:
     """Fragment for the caption of an inverted measurement (results/measurements/<name>/
     spectrum.nc): the fitted beta = (T/t_i)^q and C of Eq. (10) with their standard errors
@@ -419,10 +445,12 @@ def measurements_numbers(ds: xr.Dataset, boot: xr.Dataset | None = None) -> str:
         "paper_e": number(2.0 * (1.0 + float(a["paper_poisson_ratio"])) * Ge, 4),
         "paper_nu": number(a["paper_poisson_ratio"], 3),
     }
+    values["model_sentence"] = _model_sentence(a)
     if boot is not None:
         b = boot.attrs
         values["bootstrap"] = (
-            f"pairs bootstrap ({int(b['n_resamples'])} resamples): standard errors "
+            ("linearised " if b.get("model_served") == "full" else "")
+            + f"pairs bootstrap ({int(b['n_resamples'])} resamples): standard errors "
             f"{number(1e3 * b['T_s_boot_stderr'], 2)} ms, {number(b['q_boot_stderr'], 2)}, "
             f"{number(b['C_Pa_boot_stderr'], 2)} Pa")
     else:
@@ -494,4 +522,5 @@ def restitution_fit_numbers(ds: xr.Dataset) -> str:
         "not_identifiable": str(a["not_identifiable"]), "notes": str(a["notes"]),
         "n_impacts": str(int(a["n_impacts"])), "n_times": str(int(a["n_contact_times"])),
         "speed_source": str(a["speed_source"]), "residual_sd": number(a["residual_sd"], 3),
+        "model_sentence": _model_sentence(a, panels=False),
     })
