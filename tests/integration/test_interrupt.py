@@ -216,19 +216,23 @@ def test_orphan_of_a_killed_run_does_not_overwrite_a_newer_result(pipeline, tmp_
             "release": str(release)}))
     argv = snakemake_argv(pipeline["snakefile"], work, "--cores", "2",
                           configfile=pipeline["config"])
+    # output to a file: the orphan keeps the killed run's stdout open (a pipe would not end)
+    out = (tmp_path / "run.log").open("w")
     proc = subprocess.Popen([sys.executable, "-m", "snakemake", *argv], cwd=work, env=env,
-                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+                            stdin=subprocess.DEVNULL, stdout=out, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+    out.close()
     orphan = None
     try:
         t0 = time.monotonic()
         while not (mark.exists() and mark.read_text()):
-            assert proc.poll() is None, "the run ended before the stall:\n" + proc.stdout.read()
+            assert proc.poll() is None, ("the run ended before the stall:\n"
+                                         + (tmp_path / "run.log").read_text())
             assert time.monotonic() - t0 < 300, "the job never reached the stall"
             time.sleep(0.05)
         orphan = int(mark.read_text())
         proc.send_signal(signal.SIGKILL)  # snakemake alone: its job lives on
-        proc.communicate(timeout=60)
+        proc.wait(timeout=60)
         os.kill(orphan, 0)  # the orphan is still there, held at the move
 
         changed = yaml.safe_load(Path(pipeline["config"]).read_text())
