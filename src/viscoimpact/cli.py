@@ -212,10 +212,10 @@ def build_parser() -> argparse.ArgumentParser:
                      help="--modulus is a shear (default) or Young's modulus")
     inv.add_argument("--gravity", type=_positive("gravity"), default=9.80665, metavar="G",
                      help="g for drop heights and bounce intervals, m/s^2 (default 9.80665)")
-    inv.add_argument("--model", choices=("approx7", "full", "auto"), default="approx7",
-                     help=("fit through approximation (7) (default), the full hereditary model, "
-                           "or auto: the full model where the ladder bounds the error of (7) "
-                           "above --model-tolerance (docs/own-data.md)"))
+    inv.add_argument("--model", choices=("approx7", "full", "auto"), default="auto",
+                     help=("fit through approximation (7), the full hereditary model, or auto "
+                           "(default): (7) where the ladder bounds its error within "
+                           "--model-tolerance, the full model elsewhere (docs/own-data.md)"))
     inv.add_argument("--model-tolerance", type=_tolerance, default=0.01, metavar="TOL",
                      help=("relative error of (7) in K and t_i allowed, dimensionless, in "
                            f"[{MODEL_TOLERANCE[0]:g}, {MODEL_TOLERANCE[1]:g}] (default 0.01)"))

@@ -86,12 +86,13 @@ items:
         through approximation (7) and the universal curve; full = through the full hereditary
         model, Eqs. (1)-(6), with the spectrum as a Prony series (a few seconds for 36 impacts);
         auto = approx7, then the full model where the ladder bounds the error of (7) at an
-        impact of the fitted material above model_tolerance.  Default approx7 (the shipped
-        examples are generated under (7); every approx7 inversion where the ladder bounds (7)'s
-        error above model_tolerance carries a warning in the log and the dataset).
+        impact of the fitted material above model_tolerance.  Default auto ((7) is the paper's
+        approximation: it serves where the ladder bounds its error within model_tolerance, the
+        full model elsewhere; an approx7 inversion where the ladder bounds (7)'s error above
+        model_tolerance carries a warning in the log and the dataset).
       type: string
       enum: [approx7, full, auto]
-      default: approx7
+      default: auto
     model_tolerance:
       description: >
         Relative error of (7) in K and t_i that the ladder allows (viscoimpact.ladder:

@@ -39,8 +39,9 @@ from .read import Impacts, MeasurementsError
 #: the entry's ``model`` choices
 MODELS = ("approx7", "full", "auto")
 #: the default of ``model`` (workflow/schemas/measurements.schema.yaml; docs/own-data.md says
-#: why: the shipped examples are generated under (7), and (7) costs no solver call)
-DEFAULT_MODEL = "approx7"
+#: why: (7) is the paper's approximation, served where the ladder bounds its error within the
+#: tolerance; elsewhere the full model serves)
+DEFAULT_MODEL = "auto"
 #: the default of ``model_tolerance``: relative error of (7) in K and t_i that the ladder allows
 DEFAULT_TOLERANCE = 1e-2
 #: the C (Pa) at which a law known only through T C^(2/5) is evaluated (K does not depend on it)
