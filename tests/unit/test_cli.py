@@ -210,6 +210,7 @@ def test_python_dash_m(tmp_path):
 # --- invert ---------------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_invert_writes_the_workflows_files(capsys, tmp_path):
     import yaml
 
@@ -226,11 +227,13 @@ def test_invert_writes_the_workflows_files(capsys, tmp_path):
     assert (out_dir / "spectrum.pdf").read_bytes()[:5] == b"%PDF-"
     ds = read_netcdf(out_dir / "spectrum.nc")
     a = ds.attrs
-    # the synthetic data come from the paper's BR law (the file's header says so): the fit
+    # the synthetic data come from the paper's BR law through the full hereditary model (the
+    # file's header says so): the default model (auto) serves the full model there, and the fit
     # recovers T = 1.517e-3 s, q = 0.362, C = 0.87 G_e, G_e = 1.4e6/3 Pa, within 3 std errors
     header = "".join(line for line in BR_CSV.read_text().splitlines(True)
                      if line.startswith("#"))
-    assert "T = 1.517e-3 s, q = 0.362" in header
+    assert "T = 1.517e-3 s, q = 0.362" in header and "full hereditary model" in header
+    assert a["model"] == "auto" and a["model_served"] == "full"
     assert abs(a["T_s"] - 1.517e-3) < 3 * a["T_s_stderr"]
     assert abs(a["q"] - 0.362) < 3 * a["q_stderr"]
     assert abs(a["C_Pa"] - 0.87 * 1.4e6 / 3) < 3 * a["C_Pa_stderr"]
@@ -239,7 +242,7 @@ def test_invert_writes_the_workflows_files(capsys, tmp_path):
     entry = json.loads(a["config"])["measurement"]
     assert entry == {"name": "br_synthetic", "file": str(BR_CSV), "poisson_ratio": 0.5,
                      "bootstrap_resamples": 200, "seed": 1, "grid_points": 50,
-                     "gravity_m_s2": 9.80665, "model": "approx7", "model_tolerance": 0.01}
+                     "gravity_m_s2": 9.80665, "model": "auto", "model_tolerance": 0.01}
     schema = yaml.safe_load((REPO / "workflow" / "schemas" / "measurements.schema.yaml")
                             .read_text())["items"]["properties"]
     # the keys of the restitution-only fit do not enter this inversion (every row has a time)
@@ -252,14 +255,17 @@ def test_invert_writes_the_workflows_files(capsys, tmp_path):
 
 
 def test_invert_without_bootstrap(capsys, tmp_path):
+    # --model approx7 (no solver call): this file is the full model's, so (7) is flagged
     rc, _, err = run(capsys, "invert", str(BR_CSV), "--poisson", "0.5", "--out",
-                     str(tmp_path), "--bootstrap", "0", "--name", "mine")
+                     str(tmp_path), "--bootstrap", "0", "--name", "mine", "--model", "approx7")
     assert rc == 0, err
     assert not (tmp_path / "bootstrap.nc").exists()
     assert "no bootstrap" in (tmp_path / "spectrum_numbers.rst").read_text()
     from viscoimpact.io import read_netcdf
 
-    assert read_netcdf(tmp_path / "spectrum.nc").attrs["measurement"] == "mine"
+    a = read_netcdf(tmp_path / "spectrum.nc").attrs
+    assert a["measurement"] == "mine" and a["model_served"] == "approx7"
+    assert "may be biased" in a["approx7_warning"]
 
 
 def test_invert_bad_input_names_the_option_or_file(capsys, tmp_path):
