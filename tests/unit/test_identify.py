@@ -140,3 +140,16 @@ def test_shear_modulus_of_young():
     with pytest.raises(MeasurementsError, match="modulus_kind"):
         idf.shear_modulus(1.0, "bulk", 0.5)
     assert math.isfinite(idf.shear_modulus(1.0, "shear", 0.3))
+
+
+def test_shipped_restitution_examples_regenerate(tmp_path):
+    """The shipped e-only, drop-height and bounce files are what the generator writes (BR files
+    by the full hereditary model, the NR one by Eqs. 8-9), byte for byte."""
+    from viscoimpact.measurements.read import EXAMPLES_DIR
+    from viscoimpact.measurements.synthetic import regenerate_restitution_examples
+
+    fresh = regenerate_restitution_examples(tmp_path)
+    for p in fresh.values():
+        assert p.read_bytes() == (EXAMPLES_DIR / p.name).read_bytes(), p.name
+    assert "full hereditary model" in fresh["restitution"].read_text()
+    assert "full hereditary model" in fresh["heights"].read_text()
