@@ -5,7 +5,8 @@ BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 CORES   ?= all
 
-.PHONY: results report test test-unit test-slurm lint clean venv bench
+.PHONY: results report test test-unit test-faults test-release test-all test-slurm lint clean \
+	venv bench
 
 venv: $(STAMP)
 
@@ -32,8 +33,24 @@ bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet numbalsoda==0.3.4 || echo "numbalsoda not installed (it needs gfortran): its rows are skipped"
 	$(BIN)/snakemake --cores $(CORES) bench
 
-# everything CI runs: ruff, the unit tests and the pipeline runs (tests/integration)
+# the test command (< 10 min here): ruff, every unit test and the pipeline runs of
+# tests/integration but those of test-faults and test-release; CI (.ci/run) runs all three
 test: $(STAMP)
+	$(BIN)/ruff check src tests workflow
+	$(BIN)/python -m pytest -m "not faults and not release"
+
+# runs killed, interrupted or starved on purpose (issue 16): kill -9 mid-write, orphaned jobs,
+# two runs' locks, a read-only package and HOME
+test-faults: $(STAMP)
+	$(BIN)/python -m pytest -m faults
+
+# the package and workflow as shipped: the installed wheel, reuse as a Snakemake module, the
+# report after `snakemake bench`, byte-identical reruns
+test-release: $(STAMP)
+	$(BIN)/python -m pytest -m release
+
+# all of the above in one pytest session
+test-all: $(STAMP)
 	$(BIN)/ruff check src tests workflow
 	$(BIN)/python -m pytest
 

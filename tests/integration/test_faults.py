@@ -10,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.faults
+
 SRC = Path(__file__).resolve().parents[2] / "src"
 
 

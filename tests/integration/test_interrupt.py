@@ -35,7 +35,7 @@ from conftest import (
     snakemake_argv,
 )
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.faults]
 
 STALL = '''
 import json, os, time

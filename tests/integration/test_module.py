@@ -7,9 +7,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from conftest import copy_workflow, proc_output, run_snakemake
 
 from viscoimpact.io import read_netcdf
+
+pytestmark = [pytest.mark.slow, pytest.mark.release]
 
 OUTER = '''\
 configfile: "small.yaml"

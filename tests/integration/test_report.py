@@ -26,7 +26,7 @@ from scipy.special import beta as beta_fn
 
 from viscoimpact.io import read_netcdf
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.release]
 
 PAPER_TITLE = "Collision of polymer particle with rigid barrier"
 #: the paper's validity claims, text after Eq. (12)

@@ -33,7 +33,7 @@ from pkg_imports import closure, script_imports
 from viscoimpact import __version__
 from viscoimpact.io import read_netcdf
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.release]
 
 PKG = REPO / "src" / "viscoimpact"
 SCHEMAS = REPO / "workflow" / "schemas"

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 from conftest import REPO
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.release]
 
 #: the truth of the shipped synthetic example (src/viscoimpact/data/README.md)
 TRUE_T, TRUE_Q = 1.517e-3, 0.362
