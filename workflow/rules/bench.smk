@@ -10,6 +10,7 @@ BENCH = config["bench"]
 REFERENCE_KEYS = ("reference_dps", "seed", "work_precision.n_s", "work_precision.s_min",
                   "work_precision.s_max", "stability.n_s", "stability.s_min", "stability.s_max")
 WORK_PRECISION_KEYS = ("limits", "seed", "tolerance_factor", "speed", "work_precision.settings",
+                       "work_precision.peers",
                        "work_precision.repeats", "work_precision.repeat_below",
                        "work_precision.vector_n")
 STABILITY_KEYS = ("limits", "tolerance_factor", "stability.settings")
@@ -22,7 +23,7 @@ BENCH_TIMING_THREADS = all_cores()
 rule bench_reference:
     """The 30-digit mpmath reference at every point of the benchmark, computed once."""
     input:
-        src=pkg_deps("bench.methods", "bench.reference_set", "io"),
+        src=pkg_deps("bench.points", "bench.reference_set", "io"),
     output:
         "results/bench/reference.nc",
     params:

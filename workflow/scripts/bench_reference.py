@@ -3,7 +3,7 @@
 
 import numpy as np
 
-from viscoimpact.bench.methods import log_uniform_s
+from viscoimpact.bench.points import log_uniform_s
 from viscoimpact.bench.reference_set import reference_dataset
 from viscoimpact.io import script_log, write_netcdf
 

@@ -386,7 +386,7 @@ def compare_peers(n: int = 2000, s_min: float = 1e-6, s_max: float = 1e6, rounds
 
     from ..model import DEFAULT_RTOL
     from ..reference import reference_impact
-    from .methods import log_uniform_s
+    from .points import log_uniform_s
 
     load0 = os.getloadavg()
     s = log_uniform_s(n, s_min, s_max, seed)
