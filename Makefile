@@ -37,7 +37,7 @@ bench: $(STAMP)
 # tests/integration but those of test-faults and test-release; CI (.ci/run) runs all three
 test: $(STAMP)
 	$(BIN)/ruff check src tests workflow
-	$(BIN)/python -m pytest -m "not faults and not release"
+	$(BIN)/python -m pytest -m "not faults and not release" --durations=15
 
 # runs killed, interrupted or starved on purpose (issue 16): kill -9 mid-write, orphaned jobs,
 # two runs' locks, a read-only package and HOME

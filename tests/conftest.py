@@ -9,6 +9,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -173,21 +174,61 @@ def snapshot(work: Path, tops=("results", "logs")) -> dict[str, tuple[str, int]]
             for top in tops for p, h in digests(work, top).items()}
 
 
+#: the shared pipeline run: started in the background as soon as the tests are collected, if
+#: any of them needs it, so that it runs while the unit tests do (testpaths: unit first)
+_PIPELINE: dict = {}
+
+
+def _start_pipeline(root: Path) -> None:
+    snakefile = copy_workflow(root / "wf")
+    cfg = write_config(root / "small.yaml", SMALL)
+    work = root / "work"
+    work.mkdir(parents=True, exist_ok=True)
+    cmd = [sys.executable, "-m", "snakemake",
+           *snakemake_argv(snakefile, work, "--cores", "2", configfile=cfg)]
+    with open(root / "pipeline.out", "w") as out, open(root / "pipeline.err", "w") as err:
+        proc = subprocess.Popen(cmd, cwd=work, stdout=out, stderr=err, stdin=subprocess.DEVNULL)
+    _PIPELINE.update(root=root, snakefile=snakefile, config=cfg, work=work, proc=proc,
+                     t0=time.monotonic())
+
+
+def pytest_collection_finish(session):
+    if session.config.option.collectonly or _PIPELINE:
+        return
+    if any("pipeline" in getattr(item, "fixturenames", ()) for item in session.items):
+        _start_pipeline(session.config._tmp_path_factory.mktemp("pipeline"))
+
+
+def pytest_sessionfinish(session):
+    proc = _PIPELINE.get("proc")
+    if proc is not None and proc.poll() is None:  # the session ended before it was needed
+        proc.kill()
+        proc.wait()
+
+
 @pytest.fixture(scope="session")
 def pipeline(tmp_path_factory):
     """The workflow copied to a temporary directory and run once, to the end, on SMALL.
 
     Shared by the tests of the pipeline's outputs; a test that changes its files must restore
-    them (or work on a copy of ``work``, see :func:`clone_run`).
+    them (or work on a copy of ``work``, see :func:`clone_run`).  The run itself was started
+    when the tests were collected (:func:`pytest_collection_finish`); this waits for it.
     """
-    root = tmp_path_factory.mktemp("pipeline")
-    snakefile = copy_workflow(root / "wf")
-    cfg = write_config(root / "small.yaml", SMALL)
-    work = root / "work"
-    proc = run_snakemake(snakefile, work, "--cores", "2", configfile=cfg, timeout=1800)
-    assert proc.returncode == 0, proc_output(proc)
-    return {"snakefile": snakefile, "config": cfg, "work": work, "digests": digests(work),
-            "stdout": proc.stdout, "stderr": proc.stderr}
+    if not _PIPELINE:
+        _start_pipeline(tmp_path_factory.mktemp("pipeline"))
+    p = _PIPELINE
+    proc = p["proc"]
+    try:
+        proc.wait(timeout=max(1.0, 1800.0 - (time.monotonic() - p["t0"])))
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+    res = subprocess.CompletedProcess(proc.args, proc.returncode,
+                                      (p["root"] / "pipeline.out").read_text(),
+                                      (p["root"] / "pipeline.err").read_text())
+    assert res.returncode == 0, proc_output(res)
+    return {"snakefile": p["snakefile"], "config": p["config"], "work": p["work"],
+            "digests": digests(p["work"]), "stdout": res.stdout, "stderr": res.stderr}
 
 
 def clone_run(pipeline: dict, dest: Path) -> Path:
