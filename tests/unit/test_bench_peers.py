@@ -124,3 +124,32 @@ def test_peer_below_its_tightest_is_refused():
     pytest.importorskip("numbalsoda")
     with pytest.raises(ValueError, match="numbalsoda_lsoda.*tightest"):
         run_method("numbalsoda_lsoda", 1e-16, [1.0], [0.1])
+
+
+@pytest.mark.parametrize("name", ["heyoka", "heyoka_batch"])
+def test_heyoka_reused_after_a_late_event_still_stops(name):
+    """An integrator reused for a new point after one whose event came late (s = 6.7e3 at tol
+    1e-6) must still stop at the new point's event: the event cooldown is reset with the time
+    (it was not, and the next solve ran on to the end of time: a hang, in a subprocess here)."""
+    pytest.importorskip("heyoka")
+    code = ("import sys; sys.path.insert(0, sys.argv[1])\n"
+            "from viscoimpact.bench import peers\n"
+            "from viscoimpact.bench.methods import paper_coefficients\n"
+            f"solve = peers.solve_{name}\n"
+            "for s in (6.66e3, 1e-4):\n"
+            "    g1, g2 = paper_coefficients([s])\n"
+            "    r = solve(g1, g2, 1e-6)\n"
+            "    print(float(r['K'][0]), int(r['status'][0]))\n")
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    src = Path(__file__).resolve().parents[2] / "src"
+    try:
+        out = subprocess.run([sys.executable, "-c", code, str(src)], capture_output=True,
+                             text=True, timeout=120)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"{name}: the second solve did not stop")
+    assert out.returncode == 0, out.stderr[-2000:]
+    k2, st2 = out.stdout.split("\n")[1].split()
+    assert int(st2) == 0 and 0.99 < float(k2) < 1.0  # s = 1e-4: all but elastic

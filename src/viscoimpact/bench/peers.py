@@ -136,10 +136,15 @@ def solve_heyoka(g1, g2, rtol: float = TIGHTEST["heyoka"]) -> dict:
     for i in range(f1.size):
         q1[0] = q2[0] = f1[i]
         q1[1] = q2[1] = f2[i]
+        # the time is reset, so the cooldown of the last point's event must be too: otherwise
+        # it can suppress this point's event, and the stage runs on to _T_END (seen at tol 1e-6
+        # after s = 6.7e3, then s = 1e-4)
         ta1.time = 0.0
+        ta1.reset_cooldowns()
         s1[0], s1[1], s1[2] = 0.0, 1.0, 0.0
         o1 = ta1.propagate_until(_T_END)[0]
         ta2.time = 0.0
+        ta2.reset_cooldowns()
         s2[0], s2[1], s2[2] = s1[0], 0.0, 0.0
         o2 = ta2.propagate_until(_T_END)[0]
         # a terminal event i ends a propagation with outcome -(i + 1)
@@ -171,6 +176,7 @@ def _heyoka_stage(ta, lanes: int, state0: np.ndarray, out: np.ndarray) -> np.nda
     catch = ta.t_events[0].callback  # the integrator's own copy
     catch.done[:] = False
     ta.set_time(np.zeros(lanes))
+    ta.reset_cooldowns()  # as in solve_heyoka: the last batch's cooldowns would carry over
     ta.state[:] = state0
     ta.propagate_until(np.full(lanes, _T_END))
     out[:] = catch.out
