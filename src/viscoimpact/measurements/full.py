@@ -57,6 +57,19 @@ DIFF_STEP = 1e-4
 MAX_NFEV = 60
 
 
+def fit_covariance(J: np.ndarray, fun: np.ndarray, dof: int,
+                   not_identifiable: Callable[[float], str]) -> tuple[np.ndarray, float, float]:
+    """Covariance ``s^2 (J'J)^{-1}`` of a least-squares fit (``s^2 = RSS/dof``), its ``s^2`` and
+    the condition number of the column-scaled Jacobian; MeasurementsError with
+    ``not_identifiable(condition)`` if that exceeds MAX_CONDITION."""
+    scale = np.linalg.norm(J, axis=0)
+    cond = math.inf if np.any(scale == 0) else float(np.linalg.cond(J / scale))
+    if not cond < MAX_CONDITION:
+        raise MeasurementsError(not_identifiable(cond))
+    s2 = float(fun @ fun) / dof
+    return s2 * np.linalg.inv(J.T @ J), s2, cond
+
+
 def check_model(model, tolerance, where: str = "") -> tuple[str, float]:
     """``(model, tolerance)`` checked: ``model`` in :data:`MODELS`, ``tolerance`` a number in
     the ladder's :data:`viscoimpact.ladder.TOL_RANGE`.  Raises :class:`MeasurementsError`
@@ -218,18 +231,14 @@ def fit_full(imp: Impacts, nu: float, params: Sequence[str], x0: Sequence[float]
     if dof <= 0:
         raise MeasurementsError(f"{imp.path}: {m} data for {p} parameters {params}: no degree "
                                 "of freedom left for the errors")
-    scale = np.linalg.norm(J, axis=0)
-    cond = math.inf if np.any(scale == 0) else float(np.linalg.cond(J / scale))
-    if not cond < MAX_CONDITION:
-        raise MeasurementsError(
-            f"{imp.path}: the parameters {params} are not identifiable through the full model "
-            f"from these impacts (condition number {cond:.3g} of the fit's Jacobian)")
+    cov, s2, cond = fit_covariance(
+        J, res.fun, dof,
+        lambda c: f"{imp.path}: the parameters {params} are not identifiable through the full "
+        f"model from these impacts (condition number {c:.3g} of the fit's Jacobian)")
     if not Q_BOUNDS[0] + 1e-6 < res.x[0] < Q_BOUNDS[1] - 1e-6:
         raise MeasurementsError(
             f"{imp.path}: the full-model fit runs to q = {res.x[0]:.3g} at the bound "
             f"{Q_BOUNDS}: these impacts do not follow the law of Eq. (10); last iterate {last}")
-    s2 = float(res.fun @ res.fun) / dof
-    cov = s2 * np.linalg.inv(J.T @ J)
     Km, tm = model(res.x)
     nu_ = int(use.sum())
     jK = np.zeros((imp.n, p))

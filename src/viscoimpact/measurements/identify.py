@@ -40,6 +40,7 @@ from .full import (
     approx7_bounds,
     approx7_warning,
     entry_model,
+    fit_covariance,
     fit_full,
     law_of,
     served_model,
@@ -49,8 +50,6 @@ from .read import Impacts, MeasurementsError, MeasurementsWarning
 LAWS = ("spectrum", "constant")
 #: s range of the universal interpolant (K and tau_i to 1e-11), where the fit's roots lie
 S_LO, S_HI = 1e-6, 1e6
-#: condition number of the scaled Jacobian beyond which the fit counts as not identifiable
-MAX_CONDITION = 1e8
 
 
 def shear_modulus(modulus: float, kind: str, nu: float) -> float:
@@ -299,22 +298,13 @@ def fit_restitution(imp: Impacts, nu: float, law: str = "spectrum",
         raise MeasurementsError(
             f"{where}: the {law} fit did not converge ({res.message}); last iterate "
             f"{dict(zip(pl.params, res.x.tolist(), strict=True))}")
-    J = res.jac
-    n, p = J.shape
+    n, p = res.jac.shape
     dof = n - p
-    scale = np.linalg.norm(J, axis=0)
-    if np.any(scale == 0):
-        cond = math.inf
-    else:
-        cond = float(np.linalg.cond(J / scale))
-    if not cond < MAX_CONDITION:
-        raise MeasurementsError(
-            f"{where}: the parameters {pl.params} are not identifiable from these impacts "
-            f"(condition number {cond:.3g} of the fit's Jacobian): give impacts over a wider "
-            "range of X = (M^2/(R U0))^(1/5), a modulus (modulus_Pa) or contact times")
-    rss = float(res.fun @ res.fun)
-    s2 = rss / dof
-    cov = s2 * np.linalg.inv(J.T @ J)
+    cov, s2, cond = fit_covariance(
+        res.jac, res.fun, dof,
+        lambda c: f"{where}: the parameters {pl.params} are not identifiable from these "
+        f"impacts (condition number {c:.3g} of the fit's Jacobian): give impacts over a wider "
+        "range of X = (M^2/(R U0))^(1/5), a modulus (modulus_Pa) or contact times")
     th = _theta(pl, res.x)
     if law == "spectrum" and not (lb[0] < th["q"] < ub[0]):
         raise MeasurementsError(
