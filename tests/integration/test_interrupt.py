@@ -92,6 +92,21 @@ CASES = {
 }
 
 
+def _stall_env(target: Path, tmp_path: Path, stall: str, name: str = ""):
+    """The environment of a run whose job stalls at ``target`` (``stall``: STALL or
+    STALL_BEFORE_CHECK, put on PYTHONPATH as sitecustomize), with the mark file the job
+    writes when held and the release file that lets it go on: (env, mark, release)."""
+    tag = f"_{name}" if name else ""
+    site = tmp_path / f"site{tag}"
+    site.mkdir()
+    (site / "sitecustomize.py").write_text(stall)
+    mark, release = tmp_path / f"stalled{tag}", tmp_path / f"release{tag}"
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, [
+        str(site), os.environ.get("PYTHONPATH")])), VISCOIMPACT_TEST_STALL=json.dumps({
+            "target": os.path.realpath(target), "mark": str(mark), "release": str(release)}))
+    return env, mark, release
+
+
 def _temps(work: Path) -> list[str]:
     return [p for p in result_files(work) if Path(p).name.startswith(".")]
 
@@ -141,14 +156,7 @@ def _kill_and_recover(pipeline, tmp_path, case):
     assert target in pipeline["digests"], f"{target} is no longer an output"
     work = clone_run(pipeline, tmp_path / "work")
     (work / target).unlink()
-    site = tmp_path / "site"
-    site.mkdir()
-    (site / "sitecustomize.py").write_text(STALL)
-    mark, release = tmp_path / "stalled", tmp_path / "release"
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, [
-        str(site), os.environ.get("PYTHONPATH")])), VISCOIMPACT_TEST_STALL=json.dumps({
-            "target": os.path.realpath(work / target), "mark": str(mark),
-            "release": str(release)}))
+    env, mark, release = _stall_env(work / target, tmp_path, STALL)
     argv = snakemake_argv(pipeline["snakefile"], work, "--cores", "2",
                           configfile=pipeline["config"])
     proc = subprocess.Popen([sys.executable, "-m", "snakemake", *argv], cwd=work, env=env,
@@ -206,14 +214,7 @@ def test_orphan_of_a_killed_run_does_not_overwrite_a_newer_result(pipeline, tmp_
     target = "results/fig2/k_beta.nc"
     work = clone_run(pipeline, tmp_path / "work")
     (work / target).unlink()
-    site = tmp_path / "site"
-    site.mkdir()
-    (site / "sitecustomize.py").write_text(STALL_BEFORE_CHECK)
-    mark, release = tmp_path / "stalled", tmp_path / "release"
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, [
-        str(site), os.environ.get("PYTHONPATH")])), VISCOIMPACT_TEST_STALL=json.dumps({
-            "target": os.path.realpath(work / target), "mark": str(mark),
-            "release": str(release)}))
+    env, mark, release = _stall_env(work / target, tmp_path, STALL_BEFORE_CHECK)
     argv = snakemake_argv(pipeline["snakefile"], work, "--cores", "2",
                           configfile=pipeline["config"])
     # output to a file: the orphan keeps the killed run's stdout open (a pipe would not end)
@@ -273,14 +274,7 @@ def test_orphan_of_a_killed_run_does_not_overwrite_a_newer_result(pipeline, tmp_
 def _held_run(pipeline, work: Path, tmp_path: Path, name: str, target: str):
     """Start snakemake on ``target`` alone, its job held before moving ``target`` into place;
     returns (process, release file) once the job is held."""
-    site = tmp_path / f"site_{name}"
-    site.mkdir()
-    (site / "sitecustomize.py").write_text(STALL)
-    mark, release = tmp_path / f"stalled_{name}", tmp_path / f"release_{name}"
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, [
-        str(site), os.environ.get("PYTHONPATH")])), VISCOIMPACT_TEST_STALL=json.dumps({
-            "target": os.path.realpath(work / target), "mark": str(mark),
-            "release": str(release)}))
+    env, mark, release = _stall_env(work / target, tmp_path, STALL, name)
     argv = snakemake_argv(pipeline["snakefile"], work, "--cores", "1", target,
                           configfile=pipeline["config"])
     proc = subprocess.Popen([sys.executable, "-m", "snakemake", *argv], cwd=work, env=env,
