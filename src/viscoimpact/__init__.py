@@ -8,12 +8,6 @@ measurements take SI units.
 """
 
 from importlib import import_module
-from importlib.metadata import PackageNotFoundError, version
-
-try:
-    __version__ = version("viscoimpact")
-except PackageNotFoundError:  # pragma: no cover - running from a source tree without install
-    __version__ = "0+unknown"
 
 #: public name -> module of the package that defines it
 API = {
@@ -48,7 +42,21 @@ from ._numba_cache import configure as _configure_numba_cache  # noqa: E402
 _configure_numba_cache()
 
 
+def _version() -> str:
+    """The installed distribution's version (importlib.metadata costs ~0.1 s: read on first
+    use, not at import)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("viscoimpact")
+    except PackageNotFoundError:  # pragma: no cover - a source tree without install
+        return "0+unknown"
+
+
 def __getattr__(name: str):
+    if name == "__version__":
+        value = globals()["__version__"] = _version()
+        return value
     module = API.get(name)
     if module is None:
         raise AttributeError(f"module 'viscoimpact' has no attribute {name!r}")

@@ -59,3 +59,19 @@ def configure() -> str | None:
         RuntimeWarning, stacklevel=2,
     )
     return str(chosen)
+
+
+def native_dirs() -> list[Path]:
+    """Where :mod:`viscoimpact.model.native` looks for its object code, first choice first:
+    beside numba's cache (``$NUMBA_CACHE_DIR/viscoimpact`` when set, else the package's
+    ``model/__pycache__``, then ``~/.cache/viscoimpact``)."""
+    env = os.environ.get("NUMBA_CACHE_DIR")
+    if env:
+        return [Path(env) / "viscoimpact"]
+    return [Path(__file__).resolve().parent / "model" / "__pycache__",
+            _user_cache().parent / "viscoimpact"]
+
+
+def writable_native_dir() -> Path | None:
+    """The first of :func:`native_dirs` that can be written (None if none can)."""
+    return next((d for d in native_dirs() if _can_write(d)), None)

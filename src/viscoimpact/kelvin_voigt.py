@@ -22,9 +22,10 @@ Numerics: the same regularisation and Taylor-series method as :mod:`viscoimpact.
 
     dp/dsigma = u,   du/dsigma = -2 g1 p^4 - 3 g2 p^2 u,   dtau/dsigma = 2 p,
 
-so loading to ``u = 0`` is :func:`viscoimpact.model._stage` itself, and unloading continues the
-same series (``model._coeffs_stage1``, Jorba-Zou steps ``model._step_size``) to the end event,
-which is again a root of a step polynomial (``model._root``): ``p = 0`` for ``end="contact"`` and
+so loading to ``u = 0`` is :func:`viscoimpact.model.kernels._stage` itself, and unloading
+continues the same series (``kernels._coeffs_stage1``, Jorba-Zou steps ``kernels._step_size``)
+to the end event, which is again a root of a step polynomial (``kernels._root``): ``p = 0`` for
+``end="contact"`` and
 ``e = g1 p^2 + (3/2) g2 u = 0`` for ``end="force"``, with ``e`` integrated as a component of its
 own (``de/dsigma = 2 g1 p u - 3 g2 p^2 e``, in the step control too), which keeps the event time
 well conditioned when the impact is strongly damped.  After ``u = 0`` both ``u`` and ``p``
@@ -79,19 +80,8 @@ import numpy as np
 from numba import njit, prange
 from scipy.special import beta as _beta_fn
 
-from .model import (
-    _MAXSTEPS,
-    _OK,
-    DEFAULT_RTOL,
-    MAX_STEPS,
-    ORDER,
-    _check_array,
-    _coeffs_stage1,
-    _horner,
-    _root,
-    _stage,
-    _step_size,
-)
+from .model import _MAXSTEPS, _OK, DEFAULT_RTOL, MAX_STEPS, ORDER, _check_array
+from .model.kernels import _coeffs_stage1, _horner, _root, _stage, _step_size
 
 #: The two ways a Kelvin-Voigt contact ends (see the module docstring).
 ENDS = ("force", "contact")
@@ -128,7 +118,7 @@ def _coeffs_force(e0, g1, g2, H, n, P, U, A, E):
     formed from p and u: near the end of a strongly damped impact e -> 0 while g1 p^2 and
     (3/2) g2 u stay large, and their difference would fix the event time only to
     ~1e-16 y/|u| (1e-8 relative at s = 1e6).  ``A`` holds the coefficients of p^2 from
-    ``model._coeffs_stage1``.
+    ``model.kernels._coeffs_stage1``.
     """
     E[0] = e0
     for k in range(n):

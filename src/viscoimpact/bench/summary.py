@@ -30,6 +30,10 @@ SPEED_VARIABLES = {
     "fresh_wall_worst": ("slowest of the fresh processes", "s"),
     "fresh_import_best": ("import time inside the fastest fresh process", "s"),
     "fresh_cpu_best": ("least CPU time (user + system) of a fresh process", "s"),
+    "batch_native": ("1 if the warm batch ran the native kernel (0: numba's, the same code)",
+                     "1"),
+    "fresh_numba_imported": ("1 if a fresh process imported numba to solve (no native kernel)",
+                             "1"),
     "batch_cpu_1thread": ("CPU time of the one-thread batch", "s"),
     "dop853_cpu_per_solve": ("DOP853 CPU time per solve", "s"),
     "ratio_dop853_cpu": ("DOP853 CPU time per solve / one-thread solve_impact CPU time per "
@@ -55,9 +59,10 @@ def speed_measurements(wp, n: int, s_min: float, s_max: float, seed: int, dop853
     the same batch, and the fresh-process timing; values keyed as :data:`SPEED_VARIABLES`."""
     import numba
 
-    from ..model import DEFAULT_RTOL
+    from ..model import DEFAULT_RTOL, native
 
     g1, g2 = batch_pairs(n, s_min, s_max, seed)
+    batch_native = float(native.kernel() is not None)
     threads = numba.get_num_threads()
     t_all, _ = time_batch(g1, g2, repeats)
     numba.set_num_threads(1)
@@ -95,6 +100,8 @@ def speed_measurements(wp, n: int, s_min: float, s_max: float, seed: int, dop853
         "fresh_n": fresh_n, "fresh_wall_first": fresh[0]["wall"], "fresh_wall_best": best["wall"],
         "fresh_wall_worst": max(f["wall"] for f in fresh), "fresh_import_best": best["import"],
         "fresh_cpu_best": min(f["cpu"] for f in fresh), "batch_cpu_1thread": c_one,
+        "fresh_numba_imported": float(any(f["numba"] for f in fresh)),
+        "batch_native": batch_native,
         "dop853_cpu_per_solve": c_dop, "ratio_dop853_cpu": c_dop / (c_one / n),
         "cores": os.cpu_count() or 0, "load_start": float(wp.attrs.get("load_start", np.nan)),
         "load_end": os.getloadavg()[0],
@@ -171,14 +178,16 @@ def summary(wp, stab, target: float = 1e-10) -> str:
         "",
         "Project's solver (numba Taylor series, ORDER 24, default rtol 1e-15):",
         f"  {int(v['batch_n'])} pairs, s log-uniform in [1e-4, 1e4], warm: "
-        f"{v['batch_seconds']:.3f} s on {int(v['batch_threads'])} numba threads "
+        f"{v['batch_seconds']:.3f} s on {int(v['batch_threads'])} threads "
+        f"({'native kernel' if v['batch_native'] else 'numba kernel'}) "
         f"({v['batch_seconds'] / v['batch_n'] * 1e6:.1f} us per solve), "
         f"{v['batch_seconds_1thread']:.3f} s on 1 thread   [target <= 0.05 s on 2 threads, "
         "issue #13]",
         f"  fresh process (start python, import viscoimpact, solve {int(v['fresh_n'])} points): "
         f"first {v['fresh_wall_first']:.2f} s, best {v['fresh_wall_best']:.2f} s, worst "
-        f"{v['fresh_wall_worst']:.2f} s (import {v['fresh_import_best']:.2f} s)   "
-        "[target <= 0.8 s, issue #13]",
+        f"{v['fresh_wall_worst']:.2f} s (import {v['fresh_import_best']:.2f} s; "
+        + ("numba's kernel: numba imported" if v["fresh_numba_imported"] else
+           "native kernel, numba not imported") + ")   [target <= 0.8 s, issue #13]",
         f"  scipy DOP853 with events on {int(v['dop853_n'])} of the same points at rtol "
         f"{v['dop853_rtol']:.0e} (its most accurate setting: max error {v['dop853_max_err']:.1e}"
         f", vs {v['taylor_max_err']:.1e} for ours): {v['dop853_seconds_per_solve'] * 1e3:.2f} "

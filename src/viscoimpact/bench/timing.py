@@ -34,7 +34,7 @@ def time_batch(g1: np.ndarray, g2: np.ndarray, repeats: int = 5) -> tuple[float,
 
 #: what the fresh process runs: import the package, draw the points, solve them
 FRESH_CODE = """\
-import json, time
+import json, sys, time
 t0 = time.perf_counter()
 import numpy as np
 from viscoimpact import solve_impact
@@ -44,14 +44,17 @@ s = np.exp(rng.uniform(np.log({s_min!r}), np.log({s_max!r}), {n}))
 r = solve_impact(np.ones({n}), s)
 t2 = time.perf_counter()
 assert np.all(np.isfinite(r.K))
-print(json.dumps({{"import": t1 - t0, "solve": t2 - t1}}))
+from viscoimpact.model import native
+print(json.dumps({{"import": t1 - t0, "solve": t2 - t1, "numba": "numba" in sys.modules,
+                  "kernel": native.status()["kernel"]}}))
 """
 
 
 def time_fresh_process(n: int, s_min: float, s_max: float, seed: int, runs: int = 3) -> list:
     """Wall time of ``runs`` fresh Python processes that import viscoimpact and solve ``n``
-    points (interpreter start, imports, numba cache loading, solving); a list of dicts with
-    ``wall`` and the child's own ``import`` and ``solve`` times."""
+    points (interpreter start, imports, loading the native kernel or numba's cache, solving);
+    a list of dicts with ``wall``, ``cpu``, the child's own ``import`` and ``solve`` times,
+    the ``kernel`` that served and whether it imported ``numba``."""
     import json
     import resource
     import subprocess

@@ -1,94 +1,33 @@
-"""The two-stage impact solver of Eqs. (8)-(9).
+"""The numba kernels of :mod:`viscoimpact.model`: the scalar Taylor integrator (``_stage``,
+used by :func:`~viscoimpact.model.trajectory` and :mod:`viscoimpact.kelvin_voigt`) and the SIMD
+lanes of :func:`~viscoimpact.model.solve_impact` (the method is described there).
 
-Dimensionless problem (paper, Eqs. 8-9), u the speed, y the displacement, y_e = x^2 the squared
-contact radius:
-
-* stage 1 (loading, ``0 <= tau <= tau_m``), Eq. (8)::
-
-      du/dtau = -g1 y^{3/2} - (3/2) g2 y^{1/2} u,   dy/dtau = u,   u(0) = 1, y(0) = 0,
-
-  ending at ``u = 0`` (``tau = tau_m``, ``y = y_m``);
-* stage 2 (unloading, ``tau > tau_m``), Eq. (9)::
-
-      du/dtau = g1 y_e^{3/2},   dy_e/dtau = -u - g2 y_e^{3/2},   u(tau_m) = 0, y_e(tau_m) = y_m,
-
-  ending at detachment ``y_e = 0`` (``tau = tau_i``); the restitution coefficient is
-  ``K = u^2`` there and ``beta = g2 / (g1 tau_i)``.
-
-How the singular ends are handled
----------------------------------
-The right-hand sides carry ``y^{1/2}`` at ``tau = 0`` and ``y_e^{3/2}`` at detachment, which drop
-the order of any Runge-Kutta method and let steps wander into ``y < 0``.  With the contact radius
-``p = sqrt(y)`` (stage 1) or ``p = sqrt(y_e)`` (stage 2) and the new time ``dtau = 2 p dsigma``
-both stages become *polynomial* systems, regular at both ends::
-
-    stage 1:  dp/dsigma = u,            du/dsigma = -2 g1 p^4 - 3 g2 p^2 u,   dtau/dsigma = 2 p
-    stage 2:  dp/dsigma = -u - g2 p^3,  du/dsigma = 2 g1 p^4,                 dtau/dsigma = 2 p
-
-starting from ``p = 0, u = 1`` (stage 1) and ``p = sqrt(y_m), u = 0`` (stage 2).  They are
-integrated by the Taylor-series method: the Taylor coefficients of a polynomial right-hand side
-follow exactly from Cauchy-product recurrences, so there are no method coefficients to get wrong,
-the order is high (``ORDER``) and each step carries its own polynomial dense output.  The step
-size follows Jorba & Zou (Exp. Math. 14, 2005) from the last five coefficients of every
-component (five, because with g2 = 0 the series are lacunary with period 5), each relative to
-its own size in the step, so that even ``u ~ 1e-10`` at large viscosity keeps full relative
-accuracy.  Both events are roots of a step's Taylor polynomial (``u(sigma) = 0`` and
-``p(sigma) = 0``, each monotone in its stage), found by safeguarded Newton iteration on that
-polynomial, so the solver lands *on* each event rather than interpolating across it.
-
-Many points at once
--------------------
-:func:`solve_impact` runs this method on ``NL`` points in lockstep, one per SIMD lane
-(:mod:`viscoimpact.simd` emits the row arithmetic as LLVM vector instructions): both stages are
-written as one polynomial system with per-lane coefficients, every lane keeps its own point,
-stage, state and expansion scale, and a lane whose point is done takes the next one, so no
-lane waits for another.  The step rule is the same Jorba-Zou rule (sizes refined once, its
-logarithms to ~1e-3, well inside its safety factor), the events the same polynomial roots.  A
-point's result does not depend on the batch it is solved in: every lane performs the same
-floating-point operations.  :func:`trajectory` (and :mod:`viscoimpact.kelvin_voigt`) use the
-scalar kernels (``_stage``).  Every loop is bounded: a point that finds no step size or takes
-more than ``MAX_STEPS`` steps in a stage raises RuntimeError.
-
-Limits: ``g2 = 0`` is Hertz's elastic impact (``K = 1``); ``g1 = 0`` has no elastic force: the
-particle creeps to rest and never rebounds (``K = 0``, ``tau_m = tau_i = inf``,
-``y_m = g2^{-2/3}`` from the first integral ``u = 1 - g2 y^{3/2}``, ``beta = inf``).
+They read :mod:`viscoimpact.model.constants` at compile time.  numba's cache follows the
+edits of this file only: after changing a constant there, remove the ``__pycache__`` beside
+it (the native object of :mod:`viscoimpact.model.native` hashes both files and is rebuilt by
+itself).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
-from numba import get_num_threads, literally, njit, prange
+from numba import literally, njit, prange
 
-from .simd import vhorner, vstep, vtaylor
-
-#: Taylor order of the integrator (fewest operations per solve at double precision, measured).
-ORDER = 24
-#: Default local relative tolerance of a Taylor step (the global error it yields is measured
-#: against an independent 30-digit reference in the tests: <= 1e-12 relative in K and tau_i).
-DEFAULT_RTOL = 1e-15
-#: Largest s = g2/g1^{3/5} accepted (K ~ s^{-10/3} < 1e-100 beyond; Eq. 12 is exact there).
-S_MAX = 1e30
-#: Bound on the number of Taylor steps per stage: no input can hang the solver.
-MAX_STEPS = 20000
-
-#: how the solver works, for the provenance attributes of the results
-SOLVER = (
-    f"viscoimpact.solve_impact: Taylor series of order {ORDER} in the contact radius "
-    "p = sqrt(y) and time dtau = 2 p dsigma (polynomial right-hand sides), Jorba-Zou step "
-    "control per component, 16 points in SIMD lanes, events u = 0 and y_e = 0 as roots of the "
-    "step polynomial"
+from ..simd import vhorner, vstep, vtaylor
+from .constants import (
+    _CHUNK,
+    _MAX_RETRIES,
+    _MAXSTEPS,
+    _NOSTEP,
+    _OK,
+    _SMALL_BATCH,
+    LANE_FLOATS,
+    LANE_INTS,
+    NL,
+    NL_SMALL,
 )
-
-_OK, _MAXSTEPS, _BADROOT, _NOSTEP = 0, 1, 2, 3
-_STATUS = {
-    _OK: "ok",
-    _MAXSTEPS: f"more than MAX_STEPS = {MAX_STEPS} steps in a stage",
-    _BADROOT: "no event root",
-    _NOSTEP: "no step size: the Taylor series overflow at every scale tried",
-}
 
 
 @njit(cache=True)
@@ -352,15 +291,6 @@ def _solve_one(g1, g2, eps, n, max_steps, xs, ws, rec):
 # polynomial.  Every lane does the same floating-point operations whatever its neighbours,
 # so a point's result does not depend on the batch (tests/test_solver_lanes.py checks it).
 
-#: lanes of the SIMD kernel for large batches, and for batches smaller than _SMALL_BATCH
-NL, NL_SMALL = 16, 4
-_SMALL_BATCH = 2 * NL
-#: points per parallel chunk (at least; each chunk has its own lanes)
-_CHUNK = 256
-#: consecutive rescalings of H without a step before a point is given up (_NOSTEP)
-_MAX_RETRIES = 60
-
-
 @njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _horner3(P, U, T, n, ln, h):
     """Lane ln's P, U, T polynomials at h (three interleaved Horner chains)."""
@@ -410,29 +340,48 @@ def _root_lane(C, n, ln, h):
 def _lanes(g1s, g2s, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, nl):
     """Solve points g1s[i] > 0, g2s[i] >= 0 in ``nl`` SIMD lanes; outputs as _solve_one's."""
     literally(nl)
+    _lanes_ws(g1s, g2s, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, nl,
+              np.empty((n + 1, nl)), np.empty((n + 1, nl)), np.empty((n + 1, nl)),
+              np.empty((n + 1, nl)), np.empty((n + 1, nl)), np.empty((6, nl)),
+              np.empty((4, nl)), np.empty(LANE_FLOATS * nl), np.empty(LANE_INTS * nl, np.int64))
+
+
+@njit(cache=True, error_model="numpy")
+def _lanes_ws(g1s, g2s, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, nl,
+              P, U, T, A, W, S, V, lf, li):
+    """:func:`_lanes` in work space the caller gives: the Taylor series ``P, U, T, A, W``
+    (``(n + 1, nl)``), ``S`` (6, nl), ``V`` (4, nl), per-lane state ``lf``, ``li`` (nl times
+    LANE_FLOATS, LANE_INTS).  It allocates nothing, so it also runs where numba's runtime is
+    absent (:mod:`viscoimpact.native`)."""
+    literally(nl)
     m = g1s.size
-    P = np.zeros((n + 1, nl))
-    U = np.zeros((n + 1, nl))
-    T = np.zeros((n + 1, nl))
-    A = np.zeros((n + 1, nl))
-    W = np.zeros((n + 1, nl))
-    S = np.zeros((6, nl))  # rows simd.S_PH .. simd.S_T, then:
-    V = np.zeros((4, nl))  # h, p(h), u(h), tau(h)
+    for X in (P, U, T, A, W):
+        X[:] = 0.0
+    S[:] = 0.0
+    V[:] = 0.0
+    lf[:] = 0.0
     # per lane: point, stage, state, scale, parameters, results of stage 1, counters
-    idx = np.full(nl, -1, np.int64)
-    stage = np.ones(nl, np.int64)
-    p = np.zeros(nl)
-    u = np.zeros(nl)
-    tau = np.zeros(nl)
-    H = np.ones(nl)
-    g1 = np.ones(nl)
-    g2 = np.zeros(nl)
-    wu1 = np.zeros(nl)
-    tm = np.zeros(nl)
-    pm = np.zeros(nl)
-    nstep = np.zeros(nl, np.int64)
-    nst = np.zeros(nl, np.int64)  # steps in the current stage
-    retry = np.zeros(nl, np.int64)
+    p = lf[0:nl]
+    u = lf[nl:2 * nl]
+    tau = lf[2 * nl:3 * nl]
+    H = lf[3 * nl:4 * nl]
+    g1 = lf[4 * nl:5 * nl]
+    g2 = lf[5 * nl:6 * nl]
+    wu1 = lf[6 * nl:7 * nl]
+    tm = lf[7 * nl:8 * nl]
+    pm = lf[8 * nl:9 * nl]
+    H[:] = 1.0
+    g1[:] = 1.0
+    idx = li[0:nl]
+    stage = li[nl:2 * nl]
+    nstep = li[2 * nl:3 * nl]
+    nst = li[3 * nl:4 * nl]  # steps in the current stage
+    retry = li[4 * nl:5 * nl]
+    idx[:] = -1
+    stage[:] = 1
+    nstep[:] = 0
+    nst[:] = 0
+    retry[:] = 0
     shift = math.log2(eps) / (n + 1) - 0.7 / (n - 1) / math.log(2.0)
     nxt = 0
     active = 0
@@ -574,153 +523,3 @@ def _solve_batch(g1, g2, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, sta
         else:
             _lanes(g1[a:b], g2[a:b], eps, n, max_steps, tau_m[a:b], y_m[a:b], tau_i[a:b],
                    u_end[a:b], steps[a:b], status[a:b], NL)
-
-
-@dataclass(frozen=True)
-class ImpactResult:
-    """Solution of Eqs. (8)-(9) for broadcast (g1, g2); all fields are numpy arrays or floats.
-
-    ``tau_m``, ``y_m``: time and displacement at the end of stage 1 (u = 0);
-    ``tau_i``: dimensionless impact duration (y_e = 0); ``u_e``: rebound speed;
-    ``K = u_e**2``: restitution coefficient (kinetic-energy ratio); ``beta = g2/(g1 tau_i)``;
-    ``s = g2/g1**(3/5)``: the single parameter K depends on; ``steps``: Taylor steps taken.
-    """
-
-    g1: np.ndarray
-    g2: np.ndarray
-    s: np.ndarray
-    tau_m: np.ndarray
-    y_m: np.ndarray
-    tau_i: np.ndarray
-    u_e: np.ndarray
-    K: np.ndarray
-    beta: np.ndarray
-    steps: np.ndarray
-
-
-def _check_array(name: str, x) -> np.ndarray:
-    try:
-        a = np.asarray(x, dtype=float)
-    except (TypeError, ValueError) as err:
-        raise ValueError(f"{name} must be a real number or array of reals; got {x!r}") from err
-    bad = ~np.isfinite(a) | (a < 0)
-    if np.any(bad):
-        idx = np.flatnonzero(bad.ravel())[0]
-        where = "" if a.ndim == 0 else f" (at flat index {idx})"
-        raise ValueError(
-            f"{name} must be finite and >= 0; got {a.ravel()[idx]!r}{where}"
-        )
-    return a
-
-
-def solve_impact(g1, g2, rtol: float = DEFAULT_RTOL) -> ImpactResult:
-    """Solve the two-stage impact, Eqs. (8)-(9), for ``g1 = G_i/G_0``, ``g2 = eta_i/(G_0 t_0)``.
-
-    ``g1`` and ``g2`` are floats or arrays, broadcast together.  ``rtol`` is the local relative
-    tolerance of a Taylor step (see the module docstring); the default gives a global relative
-    error below 1e-12 in K and tau_i for s = g2/g1^{3/5} in [1e-6, 1e6] (tested against an
-    independent 30-digit reference).  Returns an :class:`ImpactResult`; scalars in give 0-d
-    arrays out.  Raises ValueError for NaN, infinite or negative input, naming the argument.
-    """
-    a1 = _check_array("g1", g1)
-    a2 = _check_array("g2", g2)
-    if not (isinstance(rtol, float | int) and 1e-16 <= float(rtol) < 1e-2):
-        raise ValueError(f"rtol must be a number in [1e-16, 1e-2); got {rtol!r}")
-    b1, b2 = np.broadcast_arrays(a1, a2)
-    both0 = (b1 == 0) & (b2 == 0)
-    if np.any(both0):
-        raise ValueError("g1 and g2 are both zero: no contact force, the particle never stops")
-    with np.errstate(divide="ignore", over="ignore"):
-        big = (b1 > 0) & (b2 > S_MAX * b1**0.6)
-    if np.any(big):
-        j = np.flatnonzero(big.ravel())[0]
-        raise ValueError(
-            f"s = g2/g1^(3/5) must not exceed {S_MAX:g} (K < 1e-100: use Eq. 12); got g1="
-            f"{b1.ravel()[j]!r}, g2={b2.ravel()[j]!r}"
-        )
-    shape = b1.shape
-    f1 = np.ascontiguousarray(b1, dtype=float).ravel()
-    f2 = np.ascontiguousarray(b2, dtype=float).ravel()
-    m = f1.size
-    tau_m = np.empty(m)
-    y_m = np.empty(m)
-    tau_i = np.empty(m)
-    u_end = np.empty(m)
-    steps = np.zeros(m, dtype=np.int64)
-    status = np.zeros(m, dtype=np.int64)
-    live = f1 > 0
-    idx = np.flatnonzero(live)
-    if idx.size:
-        out = [np.empty(idx.size) for _ in range(4)]
-        st = np.zeros(idx.size, dtype=np.int64)
-        stat = np.zeros(idx.size, dtype=np.int64)
-        _solve_batch(f1[idx], f2[idx], float(rtol), ORDER, MAX_STEPS, *out, st, stat,
-                     get_num_threads())
-        tau_m[idx], y_m[idx], tau_i[idx], u_end[idx] = out
-        steps[idx] = st
-        status[idx] = stat
-    dead = ~live  # g1 = 0: purely viscous, stage 1 never ends (u decays to 0 only as tau -> inf)
-    tau_m[dead] = np.inf
-    tau_i[dead] = np.inf
-    u_end[dead] = 0.0
-    with np.errstate(divide="ignore"):
-        y_m[dead] = f2[dead] ** (-2.0 / 3.0)
-    if np.any(status != _OK):
-        j = int(np.flatnonzero(status != _OK)[0])
-        raise RuntimeError(
-            f"solve_impact did not converge for g1={f1[j]!r}, g2={f2[j]!r} "
-            f"({_STATUS[int(status[j])]} after {int(steps[j])} steps)"
-        )
-    K = u_end * u_end
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s = np.where(f1 > 0, f2 / np.where(f1 > 0, f1, 1.0) ** 0.6, np.inf)
-        beta = np.where(f1 > 0, f2 / (np.where(f1 > 0, f1, 1.0) * tau_i), np.inf)
-
-    def r(x):
-        return x.reshape(shape)
-
-    return ImpactResult(
-        g1=r(f1), g2=r(f2), s=r(s), tau_m=r(tau_m), y_m=r(y_m), tau_i=r(tau_i),
-        u_e=r(u_end), K=r(K), beta=r(beta), steps=r(steps),
-    )
-
-
-def trajectory(g1: float, g2: float, nodes: int = 12, rtol: float = DEFAULT_RTOL) -> dict:
-    """The solution of Eqs. (8)-(9) along the path, at ``nodes`` Gauss-Legendre points per step.
-
-    Returns arrays over the samples: ``sigma`` (regularised time, dtau = 2 p dsigma) and the
-    Gauss ``weight`` in sigma (so ``sum(weight * f)`` integrates f dsigma over the impact to
-    the order of the steps), ``tau``, ``x`` = p (contact radius a/a0 = sqrt(y), or sqrt(y_e) in
-    stage 2), ``u``, ``y`` (displacement: y = p^2 in stage 1, y = y_e + (g2/g1) u in stage 2,
-    Eq. 9), ``stage`` (1 or 2); plus the scalars of :func:`solve_impact`.
-    """
-    g1 = float(_check_array("g1", g1))
-    g2 = float(_check_array("g2", g2))
-    if g1 == 0:
-        raise ValueError("g1 = 0: stage 1 never ends (no rebound), there is no finite trajectory")
-    if not isinstance(nodes, int) or nodes < 1:
-        raise ValueError(f"nodes must be a positive integer; got {nodes!r}")
-    r = solve_impact(g1, g2, rtol=rtol)
-    x, w = np.polynomial.legendre.leggauss(nodes)
-    xs, ws = 0.5 * (x + 1.0), 0.5 * w
-    # the samples come from the scalar integrator (_stage): count its steps, then record them
-    none = np.empty((0, 6))
-    first = _solve_one(g1, g2, float(rtol), ORDER, MAX_STEPS, xs, ws, none)
-    if first[5] != _OK:
-        raise RuntimeError(f"trajectory did not converge for g1={g1!r}, g2={g2!r} "
-                           f"({_STATUS[int(first[5])]} after {int(first[4])} steps)")
-    rec = np.empty((int(first[4]) * nodes, 6))
-    out = _solve_one(g1, g2, float(rtol), ORDER, MAX_STEPS, xs, ws, rec)
-    rec = rec[: out[6]]
-    stage = rec[:, 5].astype(np.int8)
-    p, u = rec[:, 3], rec[:, 4]
-    # stage-2 sigma restarts at 0: continue it from the end of stage 1
-    s1 = stage == 1
-    sigma = rec[:, 0].copy()
-    sigma[~s1] += sigma[s1][-1] + 0.5 * rec[s1, 1][-1] if np.any(s1) else 0.0
-    y = np.where(s1, p * p, p * p + g2 / g1 * u)
-    return {
-        "sigma": sigma, "weight": rec[:, 1], "tau": rec[:, 2], "x": p, "u": u, "y": y,
-        "stage": stage, "tau_m": float(r.tau_m), "y_m": float(r.y_m),
-        "tau_i": float(r.tau_i), "K": float(r.K),
-    }
