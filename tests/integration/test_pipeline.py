@@ -216,7 +216,8 @@ def test_data_file_change_reruns(pipeline):
      ("replication/table", ["replication"], ["fig3_compute", "fig4_compute", "fig3_plot"]),
      ("replication/captions", ["fig1_plot", "fig2_plot", "fig3_plot", "fig4_plot", "approx7_plot"],
       ["fig1_compute", "fig2_compute", "fig3_compute", "fig4_compute", "approx7_compute"]),
-     ("model", ["fig2_compute", "fig2_plot"], []),
+     ("model/kernels", ["fig2_compute", "fig2_plot"], []),
+     ("model/native", ["fig2_compute", "fig1_compute"], []),
      ("universal", ["fig2_compute", "fig3_compute", "fig4_compute"], ["fig1_compute", "fig1_plot"]),
      ("replication/fig2", ["fig2_compute", "fig2_plot"], ["fig3_compute", "fig1_compute"])],
 )
