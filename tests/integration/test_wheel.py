@@ -99,3 +99,26 @@ def test_invert_the_shipped_example_from_outside_the_repository(installed):
     # the spectrum the synthetic impacts were generated from, within 3 standard errors
     assert abs(attrs["T_s"] - TRUE_T) < 3 * attrs["T_s_stderr"]
     assert abs(attrs["q"] - TRUE_Q) < 3 * attrs["q_stderr"]
+
+
+NATIVE_CHECK = r"""
+import json, sys
+import numpy as np
+from viscoimpact import solve_impact
+from viscoimpact.model import native
+r = solve_impact(np.array([1.0, 0.3, 2.0]), np.array([0.5, 20.0, 1e-3]))
+st = native.status()
+print(json.dumps({"K": [float(k) for k in r.K], "numba": "numba" in sys.modules,
+                  "kernel": st["kernel"], "path": st["path"], "built": st["built"]}))
+"""
+
+
+def test_the_installed_solver_loads_its_native_kernel_without_numba(installed):
+    """The first process of the installed package finds or builds the native object; the
+    next one loads it and solves without importing numba, with the same K."""
+    py, root, _ = installed
+    first, second = (json.loads(_run([py, "-c", NATIVE_CHECK], cwd=root).stdout.splitlines()[-1])
+                     for _ in range(2))
+    assert first["kernel"] == second["kernel"] == "native", (first, second)
+    assert not second["built"] and not second["numba"] and second["path"] == first["path"]
+    assert second["K"] == first["K"]
