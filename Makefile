@@ -54,10 +54,10 @@ test-all: $(STAMP)
 	$(BIN)/ruff check src tests workflow
 	$(BIN)/python -m pytest
 
-# the inner loop (< 1 min): ruff and the unit tests without those marked slow
+# the inner loop (< 1 min): ruff and the unit tests without those marked slow, on every core
 test-unit: $(STAMP)
 	$(BIN)/ruff check src tests workflow
-	$(BIN)/python -m pytest tests/unit -m "not slow" -q
+	$(BIN)/python -m pytest tests/unit -m "not slow" -q -n auto
 
 # the pipeline on a one-node Slurm cluster brought up on this machine (root: installs slurm-wlm
 # and munge if missing), against a local run; not part of `make test`

@@ -3,6 +3,7 @@ the fastest rtol that meets the target and states its ratio to Radau; the chart 
 PNG and PDF with reproducible bytes.  (The benchmark itself: test_hereditary_fast.py, slow.)"""
 
 import numpy as np
+import pytest
 import xarray as xr
 
 from viscoimpact.bench.hereditary import hereditary_summary, hereditary_table
@@ -40,6 +41,7 @@ def test_summary_picks_fastest_setting_meeting_the_target():
     assert len(hereditary_table(_dataset()).splitlines()) == 1 + 3 * 3
 
 
+@pytest.mark.slow  # chart twice, ~10 s: make test, not make test-unit
 def test_chart_is_written_reproducibly(tmp_path):
     ds = _dataset()
     paths = plot_hereditary_work_precision(ds, tmp_path / "a" / "her")

@@ -10,6 +10,9 @@ from mpmath import mp, mpf
 from viscoimpact.bench import peers as bp
 from viscoimpact.reference import reference_impact
 
+# the peers' JIT compiles (heyoka, numbalsoda) take ~30 s: make test, not make test-unit
+pytestmark = pytest.mark.slow
+
 #: (g1, s): the range of the comparison, g1 away from 1 (the peers integrate the unscaled system)
 POINTS = [(1.0, 1e-6), (0.5, 1e-3), (2.0, 0.3), (30.0, 10.0), (1e-2, 1e3), (1.0, 1e6)]
 #: max relative error in K and tau_i per peer at TIGHTEST (measured: heyoka ~1e-14, DOP853

@@ -192,6 +192,7 @@ def test_version_and_help(capsys):
                 assert f"{units[key]}" in action.help, (name, opt, action.help)
 
 
+@pytest.mark.slow  # a fresh process: make test, not make test-unit
 def test_python_dash_m(tmp_path):
     env = {**os.environ, "PYTHONPATH": str(REPO / "src")}
     proc = subprocess.run(
@@ -254,6 +255,7 @@ def test_invert_writes_the_workflows_files(capsys, tmp_path):
     assert "T = " in out and "wrote" in out
 
 
+@pytest.mark.slow  # a full inversion, ~9 s: make test, not make test-unit
 def test_invert_without_bootstrap(capsys, tmp_path):
     # --model approx7 (no solver call): this file is the full model's, so (7) is flagged
     rc, _, err = run(capsys, "invert", str(BR_CSV), "--poisson", "0.5", "--out",

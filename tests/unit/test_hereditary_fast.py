@@ -108,6 +108,7 @@ def test_slow_mode_is_elastic():
     assert 9 < errs[0][1] / errs[1][1] < 11
 
 
+@pytest.mark.slow  # Radau references: make test, not make test-unit
 def test_one_mode_against_radau_and_brute_force():
     """Intermediate lambda ~ t_i/5 (approximation (7) poor): the Radau solver at rtol 1e-10
     (measured 3e-11) and the brute-force solution of Eqs. (1)-(6) as printed (creep function,

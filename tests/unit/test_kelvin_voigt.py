@@ -64,6 +64,7 @@ def test_solver_against_reference(references):
     assert not bad, "\n".join(lines)
 
 
+@pytest.mark.slow  # the 20-digit reference fixture: make test, not make test-unit
 def test_reference_invariants(references):
     """The reference's first integral and unloading energy balance hold to ~1e-24."""
     for (_end, g1, _s), ref in references.items():

@@ -131,6 +131,7 @@ def test_round_trip_with_noise_within_three_standard_errors(truth, tmp_path):
     assert abs(inv.C - TRUE["C"]) < 3 * inv.C_stderr
 
 
+@pytest.mark.slow  # many synthetic fits, ~4 s: make test, not make test-unit
 def test_standard_errors_cover_the_truth(truth):
     # 300 noise realisations: the 95 % interval (Student t, n - 2 dof) must hold the true value
     # about 95 % of the time; too small errors would give far fewer

@@ -82,6 +82,7 @@ def test_a_fresh_process_solves_without_numba():
     assert out["K"] == [float(k) for k in K]
 
 
+@pytest.mark.slow  # a process importing numba: make test, not make test-unit
 def test_turned_off_numba_serves():
     out = _fresh(FRESH, VISCOIMPACT_NATIVE="0")
     assert out["kernel"] == "numba" and "VISCOIMPACT_NATIVE" in out["reason"]
@@ -108,6 +109,7 @@ def test_stale_or_damaged_object_is_refused(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == [path.name]
 
 
+@pytest.mark.slow  # a numba build, ~3 s: make test, not make test-unit
 def test_damaged_object_is_rebuilt(tmp_path, monkeypatch):
     """A garbled object where the loader looks is built again, stored, and gives numba's
     bits."""

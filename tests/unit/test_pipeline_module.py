@@ -161,6 +161,7 @@ def test_measurement_defaults_come_from_the_schema():
     assert {"bootstrap_resamples", "seed", "grid_points"} <= set(d)
 
 
+@pytest.mark.slow  # a Snakemake run held alive, ~30 s: make test, not make test-unit
 def test_stale_lock_is_cleared_only_without_a_live_run(tmp_path):
     locks = tmp_path / ".snakemake" / "locks"
     locks.mkdir(parents=True)

@@ -2,6 +2,7 @@
 
 import matplotlib
 import numpy as np
+import pytest
 import xarray as xr
 
 from viscoimpact.plots import fig2 as plotting
@@ -23,6 +24,7 @@ def test_backend_is_agg():
     assert matplotlib.get_backend().lower() == "agg"
 
 
+@pytest.mark.slow  # Fig. 2 twice, ~7 s: make test, not make test-unit
 def test_plot_fig2_writes_png_and_pdf_reproducibly(tmp_path):
     ds = _dataset()
     paths = plotting.plot_fig2(ds, tmp_path / "a" / "fig2")
