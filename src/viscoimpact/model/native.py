@@ -168,7 +168,7 @@ def _read(path: Path, key: str) -> tuple[dict, bytes]:
 
 
 class Kernel:
-    """The loaded object: the lane kernels as ctypes functions, and the engine that owns them."""
+    """The loaded object: the lane kernel as a ctypes function, and the engine that owns it."""
 
     def __init__(self, llvm, symbol: str, obj: bytes):
         import ctypes
@@ -196,8 +196,8 @@ class Kernel:
         work = [w + 8 * o for o in (0, r, 2 * r, 3 * r, 4 * r, 5 * r, 5 * r + 6 * nl,
                                     5 * r + 10 * nl)]
         self.fn(g1.ctypes.data + 8 * a, g2.ctypes.data + 8 * a, b - a, eps, n, max_steps,
-                     *(o.ctypes.data + 8 * a for o in outs), steps.ctypes.data + 8 * a,
-                     status.ctypes.data + 8 * a, *work, li.ctypes.data, nl)
+                *(o.ctypes.data + 8 * a for o in outs), steps.ctypes.data + 8 * a,
+                status.ctypes.data + 8 * a, *work, li.ctypes.data, nl)
 
     def solve(self, g1, g2, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps,
               status) -> bool:
