@@ -67,17 +67,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .constants import (  # noqa: F401 - the solver's constants, public here as before
-    _BADROOT,
-    _CHUNK,
-    _MAX_RETRIES,
     _MAXSTEPS,
-    _NOSTEP,
     _OK,
-    _SMALL_BATCH,
     _STATUS,
     DEFAULT_RTOL,
-    LANE_FLOATS,
-    LANE_INTS,
     MAX_STEPS,
     NL,
     NL_SMALL,

@@ -102,7 +102,7 @@ def _build() -> tuple[str, bytes]:
     """Compile the cfunc with numba (lane count NL or NL_SMALL chosen by its last argument);
     its symbol and object code."""
     import llvmlite.binding as llvm
-    from numba import carray, cfunc, types
+    from numba import carray, cfunc, literally, njit, types
 
     from .kernels import _lanes_ws
 
@@ -111,25 +111,26 @@ def _build() -> tuple[str, bytes]:
                      i64p, f64p, f64p, f64p, f64p, f64p, f64p, f64p, f64p, i64p, i64)
     big, small = NL, NL_SMALL
 
+    @njit(error_model="numpy")
+    def lanes(g1, g2, m, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, P, U, T,
+              A, W, S, V, lf, li, nl):
+        literally(nl)
+        _lanes_ws(carray(g1, (m,)), carray(g2, (m,)), eps, n, max_steps, carray(tau_m, (m,)),
+                  carray(y_m, (m,)), carray(tau_i, (m,)), carray(u_end, (m,)),
+                  carray(steps, (m,)), carray(status, (m,)), nl, carray(P, (n + 1, nl)),
+                  carray(U, (n + 1, nl)), carray(T, (n + 1, nl)), carray(A, (n + 1, nl)),
+                  carray(W, (n + 1, nl)), carray(S, (6, nl)), carray(V, (4, nl)),
+                  carray(lf, (LANE_FLOATS * nl,)), carray(li, (LANE_INTS * nl,)))
+
     def run(g1, g2, m, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, P, U, T,
             A, W, S, V, lf, li, nl):
+        # the lane count must be a compile-time literal: one call per count
         if nl == big:
-            _lanes_ws(
-                carray(g1, (m,)), carray(g2, (m,)), eps, n, max_steps, carray(tau_m, (m,)),
-                carray(y_m, (m,)), carray(tau_i, (m,)), carray(u_end, (m,)),
-                carray(steps, (m,)), carray(status, (m,)), big, carray(P, (n + 1, big)),
-                carray(U, (n + 1, big)), carray(T, (n + 1, big)), carray(A, (n + 1, big)),
-                carray(W, (n + 1, big)), carray(S, (6, big)), carray(V, (4, big)),
-                carray(lf, (LANE_FLOATS * big,)), carray(li, (LANE_INTS * big,)))
+            lanes(g1, g2, m, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, P, U,
+                  T, A, W, S, V, lf, li, big)
         else:
-            _lanes_ws(
-                carray(g1, (m,)), carray(g2, (m,)), eps, n, max_steps, carray(tau_m, (m,)),
-                carray(y_m, (m,)), carray(tau_i, (m,)), carray(u_end, (m,)),
-                carray(steps, (m,)), carray(status, (m,)), small, carray(P, (n + 1, small)),
-                carray(U, (n + 1, small)), carray(T, (n + 1, small)),
-                carray(A, (n + 1, small)), carray(W, (n + 1, small)), carray(S, (6, small)),
-                carray(V, (4, small)), carray(lf, (LANE_FLOATS * small,)),
-                carray(li, (LANE_INTS * small,)))
+            lanes(g1, g2, m, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, P, U,
+                  T, A, W, S, V, lf, li, small)
 
     cf = cfunc(sig, error_model="numpy")(run)
     lib = cf._library
@@ -259,7 +260,6 @@ def _decide() -> None:
     if os.environ.get("VISCOIMPACT_NATIVE", "1").strip() in ("0", "no", "false", "off"):
         _state["reason"] = "turned off by VISCOIMPACT_NATIVE"
         return
-    t0 = time.perf_counter()
     import llvmlite.binding as llvm
 
     llvm.initialize_native_target()
@@ -288,7 +288,6 @@ def _decide() -> None:
     else:
         _state["reason"] += " (no writable directory: not stored)"
     _state.update(kernel=kern, built=True)
-    _state["seconds"] = time.perf_counter() - t0
 
 
 def kernel() -> Kernel | None:
@@ -301,7 +300,6 @@ def kernel() -> Kernel | None:
                     _decide()
                 except Exception as err:
                     _state.update(kernel=None, reason=f"numba's kernel serves: {err!r}")
-                if _state["seconds"] is None:
-                    _state["seconds"] = time.perf_counter() - t0
+                _state["seconds"] = time.perf_counter() - t0
                 _state["decided"] = True
     return _state["kernel"]
