@@ -28,6 +28,11 @@ API = {
     "solve_hereditary_fast_batch": "hereditary_fast",
     # the ladder one level up: (7) + the universal curve, or the full hereditary model
     "restitution": "ladder", "Restitution": "ladder", "Eq10Law": "ladder",
+    # your own material (issue 22): DMA master curves, relaxation curves, Prony series, Abaqus
+    # cards, laws -> restitution through the ladder; the loss-tangent rule
+    "read_material": "material_files", "restitution_from_file": "material_files",
+    "MaterialData": "material_files", "dynamic_moduli": "loss_tangent",
+    "tan_delta": "loss_tangent",
     # your own impact data
     "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
     # the independent high-precision reference of Eqs. (8)-(9)

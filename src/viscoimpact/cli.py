@@ -171,6 +171,7 @@ def build_parser() -> argparse.ArgumentParser:
     fmt.add_argument("--json", action="store_const", const="json", dest="format",
                      help="print JSON (inputs and one record per speed, SI units)")
     imp.set_defaults(format="table", run=_impact, subparser=imp)
+    _material_options(imp)
 
     inv = sub.add_parser(
         "invert",
@@ -376,6 +377,11 @@ def _csv(rows: list[dict]) -> str:
 
 
 def _impact(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    if args.material is not None:
+        return _impact_material(parser, args)
+    for opt, v in (("--modulus", args.modulus), ("--viscosity", args.viscosity)):
+        if v is None:
+            parser.error(f"the following arguments are required: {opt} (or --material FILE)")
     speeds = _speeds(parser, args)
     from .model import S_MAX
     from .scales import similarity_parameter
@@ -399,6 +405,104 @@ def _impact(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
         sys.stdout.write(_csv(rows))
     else:
         sys.stdout.write(_table(inputs, rows))
+    return 0
+
+
+# --- impact --material: a real material from a file (issue 22) --------------------------------
+
+#: formats of --material-format (viscoimpact.material_files.FORMATS; spelled out so that
+#: --help does not import the library)
+MATERIAL_FORMATS = ("master", "relaxation", "prony", "abaqus", "law")
+#: output columns of ``impact --material``: key (CSV/JSON), table header with units
+MATERIAL_COLUMNS = (
+    ("speed_m_s", "U0 [m/s]"),
+    ("e", "e [-]"),
+    ("K", "K [-]"),
+    ("t_i_s", "t_i [s]"),
+    ("energy_lost_J", "lost [J]"),
+    ("tan_delta", "tan d(w_i) [-]"),
+    ("omega_i_rad_s", "w_i [rad/s]"),
+    ("level", "rung"),
+    ("bound", "rel. bound"),
+    ("K_7", "K of (7)"),
+)
+
+
+def _material_options(imp: argparse.ArgumentParser) -> None:
+    """--material FILE and its options on ``impact``; --modulus and --viscosity become
+    required only without it."""
+    g = imp.add_argument_group("a material from a file (instead of --modulus, --viscosity)")
+    g.add_argument("--material", type=Path, metavar="FILE",
+                   help=("material file: a DMA master curve, a relaxation curve, a Prony "
+                         "series (pyvisco CSV), an Abaqus *VISCOELASTIC card or a law YAML "
+                         "(docs/your-material.md); K, t_i through the ladder (7) -> "
+                         "loss-tangent rule -> full hereditary model within --tolerance"))
+    g.add_argument("--material-format", choices=MATERIAL_FORMATS, metavar="FORMAT",
+                   help=f"format of --material, one of {', '.join(MATERIAL_FORMATS)} "
+                        "(default: from its suffix and names row)")
+    g.add_argument("--modulus-unit", choices=("Pa", "kPa", "MPa", "GPa"), default="Pa",
+                   help="unit of the moduli of an Abaqus card (default Pa)")
+    for action in imp._actions:
+        if action.dest in ("modulus", "viscosity"):
+            action.required = False
+
+
+def _impact_material(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    for opt, v in (("--modulus", args.modulus), ("--viscosity", args.viscosity)):
+        if v is not None:
+            parser.error(f"argument {opt}: not with --material (the file carries the moduli)")
+    speeds = _speeds(parser, args)
+    from .material_files import MaterialFileError, impacts_of, read_material
+
+    R = 0.5 * args.diameter
+    mass = args.mass if args.mass is not None else 4.0 / 3.0 * math.pi * args.density * R**3
+    tol = 1e-2 if args.tolerance is None else args.tolerance
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            mat = read_material(args.material, args.material_format, nu=args.poisson,
+                                modulus_unit=args.modulus_unit)
+        except MaterialFileError as err:
+            parser.error(f"argument --material: {err}")
+        rows = impacts_of(mat, mass, R, speeds, args.poisson, tol)
+    for w in caught:
+        print(f"{PROG} impact: warning: {w.message}", file=sys.stderr)
+    inputs = {
+        "diameter_m": args.diameter, "radius_m": R, "density_kg_m3": args.density,
+        "mass_kg": mass, "poisson_ratio": args.poisson, "tolerance": tol,
+        "material_file": str(args.material), "material_format": mat.format,
+        "modulus": mat.modulus, "time_range_s": mat.time_range, "fit": mat.fit,
+        "notes": list(mat.notes),
+        "solver": "viscoimpact.ladder.restitution (rungs: approx7, loss_tangent, full)",
+    }
+    if args.format == "json":
+        print(json.dumps({"version": __version__, "inputs": inputs, "impacts": rows}, indent=2))
+        return 0
+    if args.format == "csv":
+        import csv
+        import io
+
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: repr(v) if isinstance(v, float) else v for k, v in r.items()})
+        sys.stdout.write(buf.getvalue())
+        return 0
+    head = [f"# {PROG} {__version__}: ball of diameter {args.diameter:g} m, M = {mass:.6g} kg, "
+            f"nu = {args.poisson:g}, tolerance {tol:g}",
+            f"# material: {args.material} ({mat.format})"]
+    head += [f"#   {n}" for n in mat.notes]
+    if mat.time_range is not None:
+        head.append(f"#   data cover {mat.time_range[0]:.3g}-{mat.time_range[1]:.3g} s "
+                    f"({mat.decades:.3g} decades)")
+    cells = [[f"{r[k]:.6g}" if isinstance(r[k], float) else str(r[k])
+              for k, _ in MATERIAL_COLUMNS] for r in rows]
+    widths = [max(len(h), *(len(c[i]) for c in cells))
+              for i, (_, h) in enumerate(MATERIAL_COLUMNS)]
+    lines = ["  ".join(h.rjust(w) for (_, h), w in zip(MATERIAL_COLUMNS, widths, strict=True))]
+    lines += ["  ".join(c.rjust(w) for c, w in zip(row, widths, strict=True)) for row in cells]
+    sys.stdout.write("\n".join(head + lines) + "\n")
     return 0
 
 

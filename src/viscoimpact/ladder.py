@@ -140,6 +140,8 @@ class Restitution:
     beta_7: float
     t_7: float
     K_7: float
+    #: the estimated error of the loss-tangent rule for this scene (SAFETY_LT A_LT I^P_LT)
+    loss_tangent_bound: float = math.nan
 
 
 def _check_material(material):
@@ -251,9 +253,11 @@ def restitution(material, M: float, R: float, U0: float, nu: float,
     Returns
     -------
     Restitution
-        With the level that served and its bound: (7) if ``approx7_bound(I) + curve bound <=
-        tol`` (K from :func:`~viscoimpact.universal.k_to_tolerance` at beta of (7)), else the
-        full model (bound :data:`FULL_BOUND`).
+        With the level that served and its bound, the first rung of :data:`RUNGS` within
+        ``tol``: (7) if ``approx7_bound(I) + curve bound <= tol`` (K from
+        :func:`~viscoimpact.universal.k_to_tolerance` at beta of (7)), else the loss-tangent
+        rule if ``loss_tangent_bound(I) + curve bound <= tol``
+        (:mod:`viscoimpact.loss_tangent`), else the full model (bound :data:`FULL_BOUND`).
     """
     mat = _check_material(material)
     M = _check_scalar("M", M)
@@ -268,22 +272,70 @@ def restitution(material, M: float, R: float, U0: float, nu: float,
     a7 = impact_approx7(*approx7_moduli(mat), M, R, U0, nu)
     prony = prony_of(mat, a7["t_i"])
     ind = approx7_indicator(prony, a7["t_i"], a7["G_i"])
-    b7 = approx7_bound(ind)
-    energy0 = 0.5 * M * U0 * U0
-    if b7 < tol:
-        kt = k_to_tolerance(np.array([a7["beta"]]), min(tol - b7, 0.1 * tol))
-        K = float(kt["K"][0])
-        model = MODELS[int(kt["model"][0])]
-        # the curve's K within its bound of (7)'s K; t_i is (7)'s self-consistent one
-        return Restitution(K=K, e=math.sqrt(K), t_i=a7["t_i"], energy_lost=(1 - K) * energy0,
-                           level=f"approx7:{model}", bound=b7 + float(kt["bound"][0]),
-                           indicator=ind, approx7_bound=b7, beta_7=a7["beta"], t_7=a7["t_i"],
-                           K_7=a7["K"])
-    h = solve_hereditary_fast(prony, M, R, U0, nu, rtol=FULL_RTOL)
-    return Restitution(K=float(h.K), e=math.sqrt(h.K), t_i=float(h.t_i),
-                       energy_lost=(1 - float(h.K)) * energy0, level="full", bound=FULL_BOUND,
-                       indicator=ind, approx7_bound=b7, beta_7=a7["beta"], t_7=a7["t_i"],
-                       K_7=a7["K"])
+    scene = _Scene(M, R, U0, nu, tol, a7, prony, ind, approx7_bound(ind),
+                   loss_tangent_bound(ind), 0.5 * M * U0 * U0)
+    for _name, rung in RUNGS:
+        served = rung(scene)
+        if served is not None:
+            return served
+    raise AssertionError("the last rung (full) always serves")  # pragma: no cover
+
+
+@dataclass(frozen=True)
+class _Scene:
+    """What every rung sees: the inputs, (7)'s solution, the series the full model solves, the
+    indicator I and the bounds of (7) and of the loss-tangent rule."""
+
+    M: float
+    R: float
+    U0: float
+    nu: float
+    tol: float
+    a7: dict
+    prony: Prony
+    ind: float
+    b7: float
+    b_lt: float
+    energy0: float
+
+    def served(self, K: float, t_i: float, level: str, bound: float) -> Restitution:
+        a7 = self.a7
+        return Restitution(K=K, e=math.sqrt(K), t_i=t_i, energy_lost=(1 - K) * self.energy0,
+                           level=level, bound=bound, indicator=self.ind, approx7_bound=self.b7,
+                           beta_7=a7["beta"], t_7=a7["t_i"], K_7=a7["K"],
+                           loss_tangent_bound=self.b_lt)
+
+
+def _curve_rung(sc: _Scene, bound: float, beta: float, t_i: float, level: str):
+    """K from the universal curve at ``beta`` if ``bound`` leaves room within the tolerance."""
+    if not bound < sc.tol:
+        return None
+    kt = k_to_tolerance(np.array([beta]), min(sc.tol - bound, 0.1 * sc.tol))
+    K = float(kt["K"][0])
+    # the curve's K within its bound of the rule's K; t_i is the rule's self-consistent one
+    return sc.served(K, t_i, f"{level}:{MODELS[int(kt['model'][0])]}",
+                     bound + float(kt["bound"][0]))
+
+
+def _rung_approx7(sc: _Scene):
+    return _curve_rung(sc, sc.b7, sc.a7["beta"], sc.a7["t_i"], "approx7")
+
+
+def _rung_loss_tangent(sc: _Scene):
+    if not sc.b_lt < sc.tol:
+        return None
+    lt = impact_loss_tangent(sc.prony, sc.M, sc.R, sc.U0, sc.nu, t_guess=sc.a7["t_i"])
+    return _curve_rung(sc, sc.b_lt, lt["beta"], lt["t_i"], "loss_tangent")
+
+
+def _rung_full(sc: _Scene):
+    h = solve_hereditary_fast(sc.prony, sc.M, sc.R, sc.U0, sc.nu, rtol=FULL_RTOL)
+    return sc.served(float(h.K), float(h.t_i), "full", FULL_BOUND)
+
+
+#: the ladder's rungs, cheapest first: each serves the scene within its tolerance or passes
+#: (returns None); the last always serves
+RUNGS = [("approx7", _rung_approx7), ("loss_tangent", _rung_loss_tangent), ("full", _rung_full)]
 
 
 def calibration_set(log=None) -> dict[str, np.ndarray]:
@@ -343,3 +395,100 @@ def calibrate(cal: dict[str, np.ndarray], floor: float = 1e-6,
             "safety": float(np.max(np.minimum(err[ok], cap) / fit[ok])),
             "ratio_median": float(np.median(ratio)), "ratio_min": float(ratio.min()),
             "ratio_max": float(ratio.max()), "n": int(m.sum()), "n_all": int(ok.sum())}
+
+
+# --- the loss-tangent rung (issue 22; viscoimpact.loss_tangent) --------------------------------
+
+#: the error of the loss-tangent rule, max(|K_lt/K_full - 1|, |t_lt/t_full - 1|) ~ A_LT I^P_LT
+#: in the indicator I of (7): least squares in logs over the 90 of the 96 scenes of
+#: loss_tangent_calibration_set() (with the pyvisco material of ../shared/data/dma) with
+#: 1e-6 < error < 0.3 (calibrate(): A 0.0585, P 0.7687).  A weight of its own for slow modes,
+#: x^2 (27 + S x)/(1 + x)^4 with S = 0.05-0.5, widened the rung's band by 2 scenes of 96 at
+#: tol 1e-2: the indicator of (7) is kept
+A_LT, P_LT = 0.0585, 0.7687
+#: the served bound is SAFETY_LT A_LT I^P_LT: the largest ratio min(error, 0.3)/(A_LT I^P_LT)
+#: over the 96 scenes (8.181), rounded up
+SAFETY_LT = 8.2
+#: the rule's accuracy over the calibration set, beside (7)'s (loss_tangent_calibration_set())
+LOSS_TANGENT_ACCURACY = (
+    "largest error in K or t_i against the full model, the rule (C_OMEGA = 3.425) / (7): "
+    "one-mode solids 0.254 / 0.999, BR (Eq. 10) 0.606 / 0.687, the pyvisco master curve "
+    "(2-50 mm steel balls, 0.1-1 m/s) 0.085 / 0.740, two-peak spectra 0.091 / 0.842; "
+    "error / (A_LT I^P_LT) in [0.081, 8.18], median 1.20")
+
+
+def loss_tangent_bound(indicator: float) -> float:
+    """The error bound of the loss-tangent rule from the indicator I: SAFETY_LT A_LT I^P_LT."""
+    return SAFETY_LT * A_LT * float(indicator) ** P_LT if indicator > 0 else 0.0
+
+
+def impact_loss_tangent(prony: Prony, M: float, R: float, U0: float, nu: float,
+                        c_omega: float | None = None, t_guess: float | None = None) -> dict:
+    """The loss-tangent rule (:mod:`viscoimpact.loss_tangent`): approximation (7)'s
+    self-consistent impact with G_i = G'(c/t_i), eta_i = G''(c/t_i) t_i/c, c = ``c_omega``
+    (default :data:`viscoimpact.loss_tangent.C_OMEGA`); the bracket is 1e-4..1e4 times
+    ``t_guess`` (s) if given.  Returns impact_approx7's dict."""
+    from .loss_tangent import C_OMEGA, loss_tangent_moduli
+
+    c = C_OMEGA if c_omega is None else float(c_omega)
+    bracket = (1e-12, 1e6) if t_guess is None else (1e-4 * t_guess, 1e4 * t_guess)
+    return impact_approx7(*loss_tangent_moduli(prony, c), M, R, U0, nu, bracket=bracket)
+
+
+def two_peak_prony(ginf: float, g1: float, g2: float, lam1: float, lam2: float,
+                   width: float = 0.5, per_decade: int = 8) -> Prony:
+    """A two-peak spectrum: log-normal peaks of weights ``g1``, ``g2`` (x ginf) at ``lam1``,
+    ``lam2`` (s), ``width`` decades (sd), discretised at ``per_decade`` over +-3 widths."""
+    lam, G = [], []
+    for g, lc in ((g1, lam1), (g2, lam2)):
+        x = np.arange(-3 * width, 3 * width + 1e-12, 1.0 / per_decade)
+        w = np.exp(-0.5 * (x / width) ** 2)
+        lam.append(lc * 10.0 ** x)
+        G.append(g * ginf * w / w.sum())
+    lam, G = np.concatenate(lam), np.concatenate(G)
+    order = np.argsort(lam)
+    return Prony(ginf, G[order], lam[order])
+
+
+def _loss_tangent_cases(extra=(), families=(0, 2, 3, 4)) -> list[tuple]:
+    from .scales import scales, sphere_mass
+
+    M, R, U0, nu, ginf = 0.0343, 0.0127, 0.3, 0.5, 4.0e5
+    t0 = float(scales(ginf, R, U0, nu, M=M).t0)
+    cases = [(0, Prony(ginf, [g1 * ginf], [lam * t0]), M, R, U0, nu, lam * t0)
+             for g1 in (0.1, 0.3, 1.0, 3.0, 10.0) for lam in np.logspace(-3, 3, 13)]
+    cases += [(4, two_peak_prony(ginf, 1.0, 3.0, r * t0, 100 * r * t0), M, R, U0, nu, r * t0)
+              for r in np.logspace(-4, 2, 13)]
+    br = Eq10Law(T=1.517e-3, q=0.362, C=0.87 * 1.4e6 / 3)
+    for d in (0.0064, 0.0127, 0.0254, 0.0508):
+        for v in (0.03, 0.2, 1.7):
+            cases.append((2, br, float(sphere_mass(d / 2, 7.8e3)), d / 2, v, nu, br.T))
+    cases += [(*c, math.nan) for c in extra]
+    return [c for c in cases if c[0] in families]
+
+
+def loss_tangent_calibration_set(extra=(), c_omega: float | None = None, log=None,
+                                 families=(0, 2, 3, 4)) -> dict[str, np.ndarray]:
+    """Scenes of the loss-tangent rung, each solved by (7), the rule and the full model
+    (rtol 1e-8): the one-mode solids and the BR balls of :func:`calibration_set`, two-peak
+    spectra (:func:`two_peak_prony`: weights 1 and 3 x G_inf, peaks 2 decades apart, the
+    impact swept across both), and ``extra``: (family code, Prony, M, R, U0, nu) tuples (the
+    pyvisco material when present: family 3).  Returns arrays ``family`` (0 one mode, 2 BR,
+    3 extra, 4 two peaks), ``indicator``, ``err_lt``, ``err7``, ``x`` (t_i/lambda; t_i/T for BR),
+    ``K_full``, ``K_lt``, ``K_7``."""
+    cases = _loss_tangent_cases(extra, families)
+    rows = []
+    for n, (fam, mat, Mb, Rb, Ub, nub, lam) in enumerate(cases):
+        a7 = impact_approx7(*approx7_moduli(mat), Mb, Rb, Ub, nub)
+        prony = prony_of(mat, a7["t_i"])
+        ind = approx7_indicator(prony, a7["t_i"], a7["G_i"])
+        lt = impact_loss_tangent(prony, Mb, Rb, Ub, nub, c_omega, t_guess=a7["t_i"])
+        h = solve_hereditary_fast(prony, Mb, Rb, Ub, nub, rtol=FULL_RTOL)
+        e_lt = max(abs(lt["K"] / h.K - 1), abs(lt["t_i"] / h.t_i - 1))
+        e7 = max(abs(a7["K"] / h.K - 1), abs(a7["t_i"] / h.t_i - 1))
+        rows.append((fam, ind, e_lt, e7, h.t_i / lam, h.K, lt["K"], a7["K"]))
+        if log is not None and (n + 1) % 40 == 0:
+            log.info("loss-tangent calibration: %d/%d scenes", n + 1, len(cases))
+    a = np.array(rows)
+    names = ("family", "indicator", "err_lt", "err7", "x", "K_full", "K_lt", "K_7")
+    return {k: a[:, i] for i, k in enumerate(names)}

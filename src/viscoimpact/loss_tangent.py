@@ -14,7 +14,7 @@ G'' = eta_i omega) the rule *is* Eqs. (8)-(9) whatever C_OMEGA; for small beta E
 ``K = 1 - c11 beta``, becomes Willert's ``K = 1 - (c11/C_OMEGA) tan delta(omega_i)``.  The
 half-sine force pulse of a Hertz impact of duration t_i has its fundamental at omega = pi/t_i:
 C_OMEGA = pi is the a-priori choice; the value used is calibrated on one-mode solids against the
-full model (:func:`viscoimpact.ladder.loss_tangent_calibration`).
+full model (:func:`viscoimpact.ladder.loss_tangent_calibration_set`).
 
 Unlike (7), which makes each mode either a spring or a dashpot, the rule keeps the first-order
 loss of modes slower than the impact (G'' ~ G_k/(omega lambda_k)) and the stiffening of faster
@@ -27,9 +27,12 @@ import numpy as np
 
 from .hereditary import Prony
 
-#: omega_i t_i: the impact's angular frequency times its duration (a half-sine pulse: pi);
-#: calibrated on the one-mode solids of viscoimpact.ladder.loss_tangent_calibration
-C_OMEGA = float(np.pi)
+#: omega_i t_i: the impact's angular frequency times its duration.  A half-sine pulse: pi;
+#: calibrated: the minimax of the rule's error over the 65 one-mode solids of
+#: viscoimpact.ladder.loss_tangent_calibration_set (grid step 0.025 in 3.3-3.5): 0.254 at
+#: 3.425, against 0.312 at pi (the largest errors, at lambda ~ t_i, fall as c grows to 3.425,
+#: then those of slow modes rise)
+C_OMEGA = 3.425
 
 
 def dynamic_moduli(prony: Prony, omega) -> tuple[np.ndarray, np.ndarray]:

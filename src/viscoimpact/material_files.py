@@ -111,9 +111,10 @@ class MaterialData:
             if wlo <= w <= whi:
                 return None
             off = math.log10(wlo / w) if w < wlo else math.log10(w / whi)
-            return (f"{self.source}: the impact (t_i = {t_i:.3g} s, omega_i = pi/t_i = {w:.3g} "
-                    f"rad/s) lies {off:.2g} decades outside the master curve's frequencies "
-                    f"({wlo:.3g}-{whi:.3g} rad/s): the Prony fit extrapolates there")
+            return (f"{self.source}: the impact (t_i = {t_i:.3g} s, omega_i = "
+                    f"{C_OMEGA:.4g}/t_i = {w:.3g} rad/s) lies {off:.2g} decades outside the "
+                    f"master curve's frequencies ({wlo:.3g}-{whi:.3g} rad/s): the Prony fit "
+                    "extrapolates there")
         if lo <= t_i <= hi:
             return None
         off = math.log10(lo / t_i) if t_i < lo else math.log10(t_i / hi)
@@ -164,7 +165,7 @@ def _read_table(path: Path) -> tuple[list[str], list[str], dict[str, np.ndarray]
             try:
                 vals.append(float(c))
             except ValueError:
-                raise _err(path, f"not a number: {c[:40]!r}", line=n,
+                raise _err(path, "not a number", line=n,
                            column=f"{j + 1} ({names[j]})") from None
         data.append(vals)
         lines.append(n)
@@ -207,7 +208,7 @@ def _check_axis(path, names, cols, lines, name, what):
 def _modulus_unit(path, names, units, name, line=2) -> float:
     u = units[names.index(name)]
     if u not in MODULUS_UNITS:
-        raise _err(path, f"unit {u!r} of {name} not understood; one of "
+        raise _err(path, f"unit {u[:12]!r} of {name} not understood; one of "
                    f"{', '.join(MODULUS_UNITS)}", line, _col_label(names, name))
     return MODULUS_UNITS[u]
 
@@ -248,7 +249,7 @@ def _kind(path, names, stem_options) -> tuple[str, str]:
             if f"{m}_{s}" in names:
                 return m, f"{m}_{s}"
     want = " or ".join(f"E_{s}/G_{s}" for s in stem_options)
-    raise _err(path, f"no column {want} in the names row {names}", line=1)
+    raise _err(path, f"no column {want} in the names row", line=1)
 
 
 def _to_shear(kind: str, nu: float | None, path) -> float:
@@ -330,10 +331,10 @@ def _read_master(path, nu, per_decade):
     elif "omega" in names:
         xname, xunit, factor = "omega", "rad/s", 1.0
     else:
-        raise _err(path, f"no frequency column f (Hz) or omega (rad/s) in {names}", line=1)
+        raise _err(path, "no frequency column f (Hz) or omega (rad/s) in the names row", line=1)
     u = units[names.index(xname)]
     if u != xunit:
-        raise _err(path, f"unit {u!r} of {xname} not understood; {xname} is in {xunit}",
+        raise _err(path, f"unit {u[:12]!r} of {xname} not understood; {xname} is in {xunit}",
                    2, _col_label(names, xname))
     kind, stor = _kind(path, names, ("stor",))
     loss = f"{kind}_loss"
@@ -364,9 +365,9 @@ def _read_master(path, nu, per_decade):
 def _read_relaxation(path, nu, per_decade):
     names, units, cols, lines = _read_table(path)
     if "t" not in names:
-        raise _err(path, f"no time column t (s) in {names}", line=1)
+        raise _err(path, "no time column t (s) in the names row", line=1)
     if units[names.index("t")] != "s":
-        raise _err(path, f"unit {units[names.index('t')]!r} of t not understood; t is in s",
+        raise _err(path, f"unit {units[names.index('t')][:12]!r} of t not understood; t is in s",
                    2, _col_label(names, "t"))
     if "T" in names and "Set" in names:
         raise _err(path, "columns T and Set: raw relaxation tests, not a master curve (shift "
@@ -388,9 +389,9 @@ def _read_relaxation(path, nu, per_decade):
 def _read_prony(path, nu):
     names, units, cols, lines = _read_table(path)
     if "tau_i" not in names:
-        raise _err(path, f"no column tau_i (s) in {names}", line=1)
+        raise _err(path, "no column tau_i (s) in the names row", line=1)
     if units[names.index("tau_i")] != "s":
-        raise _err(path, f"unit {units[names.index('tau_i')]!r} of tau_i not understood; "
+        raise _err(path, f"unit {units[names.index('tau_i')][:12]!r} of tau_i not understood; "
                    "tau_i is in s", 2, _col_label(names, "tau_i"))
     kind = "G" if any(n.startswith("G_") for n in names) else "E"
     tau = cols["tau_i"]
@@ -450,7 +451,7 @@ def _read_prony(path, nu):
         else:
             raise _err(path, f"{ei} needs {e0} or {einf}", line=1)
     else:
-        raise _err(path, f"no column alpha_i or {ei} in {names}", line=1)
+        raise _err(path, f"no column alpha_i or {ei} in the names row", line=1)
     order = np.argsort(tau)
     return MaterialData(Prony(float(ginf * s), Gk[order] * s, tau[order]), str(path), "prony",
                         kind, nu, None, None, {},
@@ -511,7 +512,7 @@ def _read_abaqus(path, nu, modulus_unit):
             try:
                 out.append(float(p))
             except ValueError:
-                raise _err(path, f"{what}: not a number {p[:40]!r}", n, j + 1) from None
+                raise _err(path, f"{what}: not a number", n, j + 1) from None
         return out
 
     if not erows:
@@ -596,7 +597,7 @@ def _read_law(path, nu):
         try:
             x = float(v.value)
         except (ValueError, TypeError):
-            raise _err(path, f"{key} must be a number; got {str(v.value)[:40]!r}", line,
+            raise _err(path, f"{key} must be a number", line,
                        col) from None
         lo_ok = x >= 0 if key == "eta_Pa_s" else x > 0
         if not (math.isfinite(x) and lo_ok and (key != "q" or x < 1)):
@@ -638,8 +639,8 @@ def detect_format(path: Path) -> str:
         return "relaxation"
     if head.lstrip().startswith("*"):
         return "abaqus"
-    raise _err(path, f"format not recognised from the names row {sorted(names)} (give "
-               f"format: one of {', '.join(FORMATS)})", line=1)
+    raise _err(path, "format not recognised from the names row (give the format: one of "
+               f"{', '.join(FORMATS)})", line=1)
 
 
 def read_material(path, format: str | None = None, *, nu: float | None = None,
