@@ -143,6 +143,7 @@ def _read_table(path: Path) -> tuple[list[str], list[str], dict[str, np.ndarray]
         raise _err(path, f"not a UTF-8 text file ({err.reason} at byte {err.start})") from None
     rows = [(n + 1, r) for n, r in enumerate(csv.reader(text.splitlines()))]
     rows = [(n, [c.strip() for c in r]) for n, r in rows if any(c.strip() for c in r)]
+    rows = [(n, r) for n, r in rows if not r[0].startswith("#")]  # comment lines
     if len(rows) < 3:
         raise _err(path, "needs a row of names, a row of units and at least one row of numbers")
     names, units = rows[0][1], rows[1][1]
@@ -292,14 +293,9 @@ def fit_prony(tau_grid: np.ndarray, *, omega=None, G_stor=None, G_loss=None, t=N
         b = np.asarray(G_relax, float)
     Aw = A / b[:, None]
     x, _ = nnls(Aw, np.ones_like(b), maxiter=50 * A.shape[1])
-    r = Aw @ x - 1.0
     keep = x[1:] > 0
-    n = r.size // 2 if omega is not None else r.size
-    info = {"residual": float(np.sqrt(np.mean(r * r))), "max_residual": float(np.abs(r).max()),
-            "residual_stor": float(np.sqrt(np.mean(r[:n] ** 2))),
-            "residual_loss": float(np.sqrt(np.mean(r[n:] ** 2))) if omega is not None else 0.0,
-            "modes": int(keep.sum()), "grid": int(tau.size), "slowest_as_equilibrium": False}
     g_inf, G, lam = float(x[0]), x[1:][keep], tau[keep]
+    merged = False
     if not g_inf > 0:
         if G.size < 2:
             raise MaterialFileError(
@@ -307,18 +303,41 @@ def fit_prony(tau_grid: np.ndarray, *, omega=None, G_stor=None, G_loss=None, t=N
                 "the longest times of the data); the impact model needs a solid")
         # no plateau within the data: the slowest mode (elastic on any impact's time scale)
         # carries the equilibrium modulus
-        g_inf, G, lam = float(G[-1]), G[:-1], lam[:-1]
-        info["slowest_as_equilibrium"] = True
-        info["modes"] -= 1
-    return Prony(g_inf, G, lam), info
+        g_inf, G, lam, merged = float(G[-1]), G[:-1], lam[:-1], True
+    prony = Prony(g_inf, G, lam)
+    if omega is not None:
+        gp, gpp = dynamic_moduli(prony, omega)
+        r1, r2 = gp / np.asarray(G_stor) - 1, gpp / np.asarray(G_loss) - 1
+    else:
+        r1, r2 = prony.modulus(t) / np.asarray(G_relax) - 1, np.zeros(0)
+    r = np.concatenate([r1, r2])
+    info = {"residual": float(np.sqrt(np.mean(r * r))), "max_residual": float(np.abs(r).max()),
+            "residual_stor": float(np.sqrt(np.mean(r1 * r1))),
+            "residual_loss": float(np.sqrt(np.mean(r2 * r2))) if r2.size else 0.0,
+            "modes": int(G.size), "grid": int(tau.size), "slowest_as_equilibrium": merged}
+    return prony, info
 
 
-def _tau_grid(t_lo: float, t_hi: float, per_decade: int) -> np.ndarray:
-    n = max(2, int(math.ceil(math.log10(t_hi / t_lo) * per_decade)) + 1)
-    return np.logspace(math.log10(t_lo), math.log10(t_hi), n)
+#: decades by which the grid of relaxation times extends beyond the data's on each side: the
+#: modes just outside shape the curve at its ends (the synthetic BR master curve: rms relative
+#: residual 5.5e-2 without, 1.2e-4 with 1 decade, 1.0e-7, its rounding, with 2)
+EXTEND_MASTER, EXTEND_RELAXATION = 2, 1
+
+
+def _tau_grid(t_lo: float, t_hi: float, per_decade: int, extend: int = 0) -> np.ndarray:
+    lo, hi = math.log10(t_lo) - extend, math.log10(t_hi) + extend
+    n = max(2, int(math.ceil((hi - lo) * per_decade)) + 1)
+    return np.logspace(lo, hi, n)
 
 
 # --- the readers ----------------------------------------------------------------------------
+
+
+def _merged_note(info) -> tuple[str, ...]:
+    if not info["slowest_as_equilibrium"]:
+        return ()
+    return ("no plateau at the longest times: the fit's slowest mode is taken as the "
+            "equilibrium modulus (elastic on any impact's time scale)",)
 
 
 def _read_master(path, nu, per_decade):
@@ -350,16 +369,17 @@ def _read_master(path, nu, per_decade):
                          positive=True) * s
     omega = f * factor
     t_lo, t_hi = 1.0 / omega[-1], 1.0 / omega[0]
-    prony, info = fit_prony(_tau_grid(t_lo, t_hi, per_decade), omega=omega, G_stor=Gp,
-                            G_loss=Gpp)
+    prony, info = fit_prony(_tau_grid(t_lo, t_hi, per_decade, EXTEND_MASTER), omega=omega,
+                            G_stor=Gp, G_loss=Gpp)
     info["per_decade"] = per_decade
     return MaterialData(prony, str(path), "master", kind, nu, (t_lo, t_hi), info,
                         {"omega": omega, "G_stor": Gp, "G_loss": Gpp},
                         (f"{kind}' and {kind}'' from columns {stor}, {loss}"
                          + (f", shear G = E/(2(1+nu)) with nu = {nu:g}" if kind == "E" else ""),
-                         f"Prony fit: NNLS on {info['grid']} relaxation times "
-                         f"{t_lo:.3g}-{t_hi:.3g} s, {info['modes']} modes kept, rms relative "
-                         f"residual {info['residual']:.3g}"))
+                         f"Prony fit: NNLS on {info['grid']} relaxation times over the data's "
+                         f"{t_lo:.3g}-{t_hi:.3g} s and {EXTEND_MASTER} decades beyond, "
+                         f"{info['modes']} modes kept, rms relative residual "
+                         f"{info['residual']:.3g}", *_merged_note(info)))
 
 
 def _read_relaxation(path, nu, per_decade):
@@ -376,14 +396,16 @@ def _read_relaxation(path, nu, per_decade):
     t = _check_axis(path, names, cols, lines, "t", "time")
     G = _check_modulus(path, names, cols, lines, rel, _modulus_unit(path, names, units, rel),
                        units[names.index(rel)], positive=True) * _to_shear(kind, nu, path)
-    prony, info = fit_prony(_tau_grid(t[0], t[-1], per_decade), t=t, G_relax=G)
+    prony, info = fit_prony(_tau_grid(t[0], t[-1], per_decade, EXTEND_RELAXATION), t=t,
+                            G_relax=G)
     info["per_decade"] = per_decade
     return MaterialData(prony, str(path), "relaxation", kind, nu, (float(t[0]), float(t[-1])),
                         info, {"t": t, "G_relax": G},
                         (f"{kind}(t) from column {rel}"
                          + (f", shear G = E/(2(1+nu)) with nu = {nu:g}" if kind == "E" else ""),
                          f"Prony fit: NNLS on {info['grid']} relaxation times, {info['modes']} "
-                         f"modes kept, rms relative residual {info['residual']:.3g}"))
+                         f"modes kept, rms relative residual {info['residual']:.3g}",
+                         *_merged_note(info)))
 
 
 def _read_prony(path, nu):
@@ -627,7 +649,7 @@ def detect_format(path: Path) -> str:
         return "law"
     try:
         with path.open(encoding="utf-8-sig") as fh:
-            head = fh.readline()
+            head = next((ln for ln in fh if ln.strip() and not ln.startswith("#")), "")
     except UnicodeDecodeError:
         raise _err(path, "not a UTF-8 text file") from None
     names = {c.strip() for c in head.split(",")}
@@ -758,3 +780,66 @@ def impacts_of(mat: MaterialData, M: float, R: float, U0, nu: float,
         if msg:
             warnings.warn(MaterialFileWarning(msg), stacklevel=2)
     return rows
+
+
+# --- the shipped synthetic master curve ------------------------------------------------------
+
+#: the shipped synthetic master curve (package data): the BR law of Eq. (10) without its
+#: Newtonian part, as G'(omega), G''(omega)
+SYNTHETIC_MASTER = "br_eq10_master_synthetic.csv"
+#: the law behind it: the paper's BR (T, q, C = 0.87 G_e, G_e = 1.4e6/3 Pa), C T dropped
+SYNTHETIC_LAW = Eq10Law(T=1.517e-3, q=0.362, C=0.87 * 1.4e6 / 3, dashpot=False)
+
+
+def eq10_dynamic_moduli(law: Eq10Law, omega) -> tuple[np.ndarray, np.ndarray]:
+    """G'(omega), G''(omega) (Pa) of an Eq. (10) law from its spectrum H by quadrature in
+    ln lambda: G' = C + int H w^2/(1 + w^2) dln lambda, G'' = omega C T [dashpot] +
+    int H w/(1 + w^2) dln lambda, w = omega lambda (independent of any Prony series)."""
+    from scipy.integrate import quad
+
+    from .spectrum import spectrum
+
+    out_p, out_pp = [], []
+    for w in np.atleast_1d(np.asarray(omega, float)):
+        x0 = -math.log(w)  # ln lambda at the Debye peak
+
+        def h(x):
+            return float(spectrum(math.exp(x), law.T, law.q, law.C))
+
+        kw = {"limit": 500, "epsabs": 0.0, "epsrel": 1e-11}
+        gp = sum(quad(lambda x, x0=x0: h(x) / (1 + math.exp(2 * (x0 - x))), a, b, **kw)[0]
+                 for a, b in ((x0 - 60, x0), (x0, x0 + 60)))
+        gpp = sum(quad(lambda x, x0=x0: h(x) / (2 * math.cosh(x - x0)), a, b, **kw)[0]
+                  for a, b in ((x0 - 60, x0), (x0, x0 + 60)))
+        out_p.append(law.C + gp)
+        out_pp.append(gpp + (w * law.C * law.T if law.dashpot else 0.0))
+    return np.array(out_p), np.array(out_pp)
+
+
+def synthetic_master_text(law: Eq10Law = SYNTHETIC_LAW, f_min: float = 1e-2,
+                          f_max: float = 1e7, per_decade: int = 10) -> str:
+    """The shipped synthetic master curve: pyvisco's two-row header, f (Hz), G_stor and G_loss
+    (Pa, 7 significant digits) of ``law`` (:func:`eq10_dynamic_moduli`), with ``#`` lines
+    saying what it is."""
+    n = int(round(math.log10(f_max / f_min) * per_decade)) + 1
+    f = np.array([float(f"{x:.6g}") for x in np.logspace(math.log10(f_min),
+                                                           math.log10(f_max), n)])
+    gp, gpp = eq10_dynamic_moduli(law, 2 * math.pi * f)
+    lines = [
+        "# SYNTHETIC master curve (not a measurement): the BR law of Eq. (10) of the paper, "
+        f"T = {law.T:g} s, q = {law.q:g}, C = {law.C:.7g} Pa, Newtonian part C T "
+        f"{'kept' if law.dashpot else 'dropped'}",
+        "# as shear G'(omega), G''(omega) by quadrature of its spectrum "
+        "(viscoimpact.material_files.eq10_dynamic_moduli)",
+        "f,G_stor,G_loss", "Hz,Pa,Pa"]
+    lines += [f"{a:.6g},{b:.7g},{c:.7g}" for a, b, c in zip(f, gp, gpp, strict=True)]
+    return "\n".join(lines) + "\n"
+
+
+def regenerate_synthetic_master() -> Path:
+    """Rewrite the shipped synthetic master curve (package data)."""
+    from .materials import shipped_data
+
+    path = shipped_data(SYNTHETIC_MASTER)
+    path.write_text(synthetic_master_text(), encoding="utf-8")
+    return path

@@ -189,3 +189,46 @@ def test_nothing_solved_before_the_error(tmp_path, monkeypatch):
     path = _write(tmp_path / "bad.csv", _master_text([1.0, 0.5, 2.0], EP, EPP))
     with pytest.raises(MaterialFileError), warnings.catch_warnings():
         mf.restitution_from_file(path, 0.005, [0.1], 0.5, rho=7800)
+
+
+# --- the shipped synthetic master curve: master curve -> Prony -> restitution ------------------
+
+
+def test_synthetic_master_is_the_eq10_law():
+    from viscoimpact.material_files import SYNTHETIC_MASTER, synthetic_master_text
+    from viscoimpact.materials import shipped_data
+
+    assert shipped_data(SYNTHETIC_MASTER).read_text(encoding="utf-8") == synthetic_master_text()
+
+
+def test_eq10_dynamic_moduli_against_its_prony_series():
+    # the quadrature of H against the law's own Prony series (8 per decade, a second route)
+    from viscoimpact.material_files import SYNTHETIC_LAW, eq10_dynamic_moduli
+
+    w = np.array([10.0, 1e3, 1e5])
+    gp, gpp = eq10_dynamic_moduli(SYNTHETIC_LAW, w)
+    p = SYNTHETIC_LAW.prony(1e-12, 1e6, per_decade=8)
+    gp2, gpp2 = dynamic_moduli(p, w)
+    np.testing.assert_allclose(gp, gp2, rtol=1e-4)
+    np.testing.assert_allclose(gpp, gpp2, rtol=1e-3)
+
+
+@pytest.mark.parametrize("d, u", [(0.002, 0.03), (0.01, 0.3), (0.05, 3.0)])
+def test_master_curve_round_trip_reproduces_the_full_model(d, u):
+    """The shipped master curve, fitted by NNLS, against the full model on the law itself."""
+    from viscoimpact.hereditary_fast import solve_hereditary_fast
+    from viscoimpact.ladder import approx7_moduli, impact_approx7, prony_of
+    from viscoimpact.material_files import SYNTHETIC_LAW, SYNTHETIC_MASTER
+    from viscoimpact.materials import shipped_data
+    from viscoimpact.scales import sphere_mass
+
+    m = read_material(shipped_data(SYNTHETIC_MASTER), nu=0.5)
+    assert m.fit["residual"] < 1e-6  # the file's 7-digit rounding
+    M = float(sphere_mass(d / 2, 7800))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the dynamic head at 3 m/s
+        t7 = impact_approx7(*approx7_moduli(SYNTHETIC_LAW), M, d / 2, u, 0.5)["t_i"]
+    law = solve_hereditary_fast(prony_of(SYNTHETIC_LAW, t7), M, d / 2, u, 0.5, rtol=1e-8)
+    fit = solve_hereditary_fast(m.law, M, d / 2, u, 0.5, rtol=1e-8)
+    assert fit.K == pytest.approx(law.K, rel=2e-5)  # FULL_BOUND 1e-5 of the law's series
+    assert fit.t_i == pytest.approx(law.t_i, rel=1e-5)
