@@ -120,6 +120,22 @@ br_full:
   # relative difference within which a fitted T, q, C/G_e "agrees" with the paper's (table)
   tolerance: 0.1
 
+material:
+  # Beyond the paper (issue 22): steel balls on a material from a DMA master curve (pyvisco's
+  # CSV; docs/your-material.md).  Default: the SYNTHETIC master curve of the BR law of Eq. (10)
+  # shipped in the package (not a measurement); e.g. ../shared/data/dma/freq_user_master.csv
+  # for pyvisco's real example (tensile E, MPa)
+  file: viscoimpact:br_eq10_master_synthetic.csv
+  poisson_ratio: 0.5
+  diameters_mm: [2.0, 10.0, 50.0]
+  speed_min: 0.03
+  speed_max: 3.0
+  n_speeds: 8
+  # relative error in K and t_i allowed to the ladder: which rung serves
+  tolerance: 1.0e-2
+  # recompute the loss-tangent rung's calibration set for panel (f) (~5 s)
+  calibration: true
+
 bench:
   # Speed against accuracy (`make bench`, not part of `make results`).  Every method of
   # viscoimpact.bench at every setting on the same points, against the 30-digit reference.

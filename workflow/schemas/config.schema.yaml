@@ -17,6 +17,7 @@ required:
   - models
   - hereditary
   - br_full
+  - material
   - bench
 properties:
   fig1: {$ref: "fig1.schema.yaml"}
@@ -29,4 +30,5 @@ properties:
   models: {$ref: "models.schema.yaml"}
   hereditary: {$ref: "hereditary.schema.yaml"}
   br_full: {$ref: "br_full.schema.yaml"}
+  material: {$ref: "material.schema.yaml"}
   bench: {$ref: "bench.schema.yaml"}
