@@ -8,3 +8,4 @@ fig4: {t_min: 5.0e-4, t_max: 5.0e-2, n_t: 9, tolerance: 1.0e-2}
 models: {n_s: 9, laws_n_speeds: 5}
 hereditary: {diameters: [0.0254], n_speeds: 2, one_mode_g1: [1.0], one_mode_n_lam: 3}
 br_full: {n_speeds: 2, n_t: 9, rtol: 1.0e-5}
+material: {n_speeds: 3, calibration: false}

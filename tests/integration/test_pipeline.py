@@ -34,7 +34,9 @@ OUTPUTS = ["results/fig2/k_beta.nc", "results/fig2/asymptote_validity.csv",
            "results/models/approx7.png", "results/models/approx7_adequacy.nc",
            "results/models/approx7_adequacy.png", "results/models/br_full.nc",
            "results/models/br_full_params.csv", "results/models/br_full.png",
-           "results/models/br_full.pdf", "results/models/br_full_numbers.rst"]
+           "results/models/br_full.pdf", "results/models/br_full_numbers.rst",
+           "results/models/material.nc", "results/models/material.png",
+           "results/models/material.pdf", "results/models/material_numbers.rst"]
 VARIABLES = ["K", "s", "tau_i", "tau_m", "y_m", "K_small_beta", "K_large_beta"]
 CSV_COLUMNS = ["asymptote", "beta_min", "beta_max", "K_min", "K_max", "tolerance",
                "paper_claim", "rel_err_at_paper_bound", "confirmed"]
@@ -228,3 +230,15 @@ def test_source_change_reruns(pipeline, module, expected, not_expected):
         assert f"rule {rule}:" in out, (module, rule)
     for rule in not_expected:
         assert f"rule {rule}:" not in out, (module, rule)
+
+
+def test_material_outputs(pipeline):
+    """The material stage on the shipped synthetic master curve: its fit reproduces the curve
+    (7-digit rounding), the full model at every ball and speed, the rung served."""
+    ds = read_netcdf(pipeline["work"] / "results/models/material.nc")
+    assert ds.sizes["speed"] == SMALL["material"]["n_speeds"] and ds.sizes["diameter"] == 3
+    assert ds.attrs["fit_residual"] < 1e-6 and "cal_err_lt" not in ds
+    assert np.all((ds["K_full"] > 0) & (ds["K_full"] < 1))
+    assert set(np.unique(ds["level"].values.astype(str))) <= {"full"} | {
+        f"{r}:{m}" for r in ("approx7", "loss_tangent")
+        for m in ("eq11", "eq12", "interpolant", "solver")}

@@ -5,6 +5,10 @@
 MATERIAL_KEYS = ("file", "poisson_ratio", "diameters_mm", "speed_min", "speed_max",
                  "n_speeds", "tolerance", "calibration")
 MATERIAL_MATERIALS_KEYS = ("density_steel",)
+if not config["material"]["speed_min"] < config["material"]["speed_max"]:
+    raise WorkflowError(
+        f"config material.speed_max ({config['material']['speed_max']!r} m/s) must exceed "
+        f"material.speed_min ({config['material']['speed_min']!r} m/s)")
 
 
 rule material_compute:
