@@ -54,3 +54,18 @@ rule material_plot:
 
 
 ALL.extend([*rules.material_compute.output, *rules.material_plot.output])
+
+
+rule bench_material:
+    """Issue 22's targets (not in rule all): a restitution from a 25-mode Prony series at
+    <= 1e-6 in K and t_i, and `viscoimpact impact --material` for 10 speeds in a fresh
+    process (viscoimpact.bench.material)."""
+    input:
+        src=pkg_deps("bench.material", "material_files", "cli"),
+    output:
+        "results/bench/material.json",
+    threads: all_cores()
+    log:
+        "logs/bench_material.log",
+    script:
+        "../scripts/bench_material.py"
