@@ -193,16 +193,16 @@ def _check_axis(path, names, cols, lines, name, what):
     bad = np.flatnonzero(~np.isfinite(x) | (x <= 0))
     if bad.size:
         k = int(bad[0])
-        raise _err(path, f"{what} must be finite and > 0; got {x[k]!r}", lines[k], col)
+        raise _err(path, f"{what} must be finite and > 0; got {float(x[k])!r}", lines[k], col)
     d = np.diff(x)
     if np.any(d == 0):
         k = int(np.flatnonzero(d == 0)[0]) + 1
-        raise _err(path, f"{what} {x[k]!r} duplicated (also on line {lines[k - 1]})",
+        raise _err(path, f"{what} {float(x[k])!r} duplicated (also on line {lines[k - 1]})",
                    lines[k], col)
     if np.any(d < 0):
         k = int(np.flatnonzero(d < 0)[0]) + 1
-        raise _err(path, f"{what} must increase down the column; {x[k]!r} follows "
-                   f"{x[k - 1]!r}", lines[k], col)
+        raise _err(path, f"{what} must increase down the column; {float(x[k])!r} follows "
+                   f"{float(x[k - 1])!r}", lines[k], col)
     return x
 
 
@@ -221,7 +221,7 @@ def _check_modulus(path, names, cols, lines, name, unit_factor, unit, positive=F
     if bad.size:
         k = int(bad[0])
         need = "> 0" if positive else ">= 0"
-        raise _err(path, f"{name} must be finite and {need}; got {x[k]!r}", lines[k], col)
+        raise _err(path, f"{name} must be finite and {need}; got {float(x[k])!r}", lines[k], col)
     _plausible(path, name, col, x, unit_factor, unit)
     return x * unit_factor
 
@@ -420,12 +420,12 @@ def _read_prony(path, nu):
     tcol = _col_label(names, "tau_i")
     bad = np.flatnonzero(~np.isfinite(tau) | (tau <= 0))
     if bad.size:
-        raise _err(path, f"tau_i must be finite and > 0; got {tau[int(bad[0])]!r}",
+        raise _err(path, f"tau_i must be finite and > 0; got {float(tau[int(bad[0])])!r}",
                    lines[int(bad[0])], tcol)
     _, first = np.unique(tau, return_index=True)
     if first.size != tau.size:
         k = int(np.setdiff1d(np.arange(tau.size), first)[0])
-        raise _err(path, f"tau_i {tau[k]!r} duplicated", lines[k], tcol)
+        raise _err(path, f"tau_i {float(tau[k])!r} duplicated", lines[k], tcol)
     s = _to_shear(kind, nu, path)
     e0, ei, einf = f"{kind}_0", f"{kind}_i", f"{kind}_inf"
 
@@ -445,7 +445,7 @@ def _read_prony(path, nu):
         acol = _col_label(names, "alpha_i")
         bad = np.flatnonzero(~np.isfinite(a) | (a < 0))
         if bad.size:
-            raise _err(path, f"alpha_i must be finite and >= 0; got {a[int(bad[0])]!r}",
+            raise _err(path, f"alpha_i must be finite and >= 0; got {float(a[int(bad[0])])!r}",
                        lines[int(bad[0])], acol)
         if a.sum() > 1 + 1e-9:
             raise _err(path, f"the alpha_i sum to {a.sum():.9g} > 1: a negative equilibrium "

@@ -232,3 +232,51 @@ def test_master_curve_round_trip_reproduces_the_full_model(d, u):
     fit = solve_hereditary_fast(m.law, M, d / 2, u, 0.5, rtol=1e-8)
     assert fit.K == pytest.approx(law.K, rel=2e-5)  # FULL_BOUND 1e-5 of the law's series
     assert fit.t_i == pytest.approx(law.t_i, rel=1e-5)
+
+
+def test_impact_outside_the_data_warns_with_numbers(tmp_path):
+    # a master curve over 1e3-1e5 Hz; a 50 mm ball at 0.1 m/s rings near 1e2 rad/s
+    import viscoimpact.material_files as mf
+
+    p = Prony(1e6, [2e6], [1e-4])
+    f = np.logspace(3, 5, 21)
+    gp, gpp = dynamic_moduli(p, 2 * np.pi * f)
+    path = _write(tmp_path / "m.csv", _master_text(f, gp, gpp, ("f", "G_stor", "G_loss"),
+                                                   ("Hz", "Pa", "Pa")))
+    with pytest.warns(MaterialFileWarning) as rec:
+        rows = mf.restitution_from_file(path, 0.025, [0.1], 0.5, rho=7800)
+    msg = str(rec[0].message)
+    t_i = rows[0]["t_i_s"]
+    lo = 2 * np.pi * f[0]
+    off = np.log10(lo / (mf.C_OMEGA / t_i))
+    assert f"t_i = {t_i:.3g} s" in msg and f"{off:.2g} decades outside" in msg
+    assert f"{lo:.3g}-" in msg
+
+
+def test_pyvisco_alpha_sum_one_takes_the_slowest_term(tmp_path):
+    tau = [1e-3, 1e-1, 1e9]
+    alpha = [0.5, 0.3, 0.2]  # sums to 1: pyvisco's rescaled output
+    text = "i,tau_i,alpha_i,E_0,E_i\n-,s,-,MPa,MPa\n" + "".join(
+        f"{k + 1},{tau[k]},{alpha[k]},3.0,{3.0 * alpha[k]}\n" for k in range(3))
+    with pytest.warns(MaterialFileWarning, match=r"tau_i = 1e\+09 s"):
+        m = read_material(_write(tmp_path / "p.csv", text), nu=0.5)
+    assert m.law.g_inf == pytest.approx(0.2 * 3e6 / 3, rel=1e-12)
+    np.testing.assert_allclose(m.law.lam, [1e-3, 1e-1])
+
+
+@pytest.mark.parametrize("name, text, what", [
+    ("r.csv", "t,E_relax\ns,MPa\n1,5\n1,4\n", "line 4, column 1 (t): time 1.0 duplicated"),
+    ("r2.csv", "t,E_relax\nmin,MPa\n1,5\n2,4\n", "line 2, column 1 (t): unit 'min'"),
+    ("a.inp", "*VISCOELASTIC, TIME=PRONY\n0.1,0.1,1\n", "no *ELASTIC block"),
+    ("b.inp", "*ELASTIC\n1e6,0.5\n*VISCOELASTIC, TIME=FREQUENCY DATA\n",
+     "line 3: *VISCOELASTIC with TIME='FREQUENCY DATA'"),
+    ("c.inp", "*ELASTIC\n1e6,0.5\n*VISCOELASTIC, TIME=PRONY\n0.1,0.1,-1\n",
+     "line 4, column 3: tau_i must be finite and > 0"),
+    ("l.yaml", "law: eq10\nT_s: 1e-3\nq: 1.5\nC_Pa: 1e5\n", "line 3, column 4: q must"),
+    ("l2.yaml", "law: eq10\nT_s: 1e-3\nq: 0.3\nC_Pa: 1e5\nfoo: 1\n", "line 5: unknown key"),
+])
+def test_bad_other_formats(tmp_path, name, text, what):
+    path = _write(tmp_path / name, text)
+    with pytest.raises(MaterialFileError) as ei:
+        read_material(path, nu=0.5)
+    assert str(path) in str(ei.value) and what in str(ei.value)
