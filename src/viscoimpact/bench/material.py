@@ -55,9 +55,11 @@ def prony_25():
 def prony_speed(repeats: int = 5) -> dict:
     """CPU time per impact of solve_hereditary_fast on :func:`prony_25` at the loosest of
     :data:`RTOLS` within :data:`TARGET` of the Radau reference (solve_hereditary at rtol
-    1e-11, another method) over :data:`SCENES`."""
+    1e-11, another method) over :data:`SCENES`; and of :func:`viscoimpact.restitution` (the
+    ladder at tol 1e-2) on the same impacts."""
     from ..hereditary import solve_hereditary
     from ..hereditary_fast import solve_hereditary_fast
+    from ..ladder import restitution
     from ..scales import sphere_mass
 
     p = prony_25()
@@ -79,6 +81,18 @@ def prony_speed(repeats: int = 5) -> dict:
             cpu += best
             err = max(err, abs(h.K / r.K - 1), abs(h.t_i / r.t_i - 1))
         out["rtols"][f"{rtol:g}"] = {"max_rel_error": err, "cpu_s_per_impact": cpu / len(SCENES)}
+    # the ladder as served (restitution, tol 1e-2): (7)'s self-consistent t_i, then a rung
+    cpu, levels = 0.0, []
+    for (d, u), (M, _r) in zip(SCENES, ref, strict=True):
+        best = np.inf
+        for _ in range(repeats):
+            c = time.process_time()
+            served = restitution(p, M, d / 2, u, 0.5)
+            best = min(best, time.process_time() - c)
+        cpu += best
+        levels.append(served.level)
+    out["restitution_cpu_s_per_impact"] = cpu / len(SCENES)
+    out["restitution_levels"] = levels
     ok = [k for k, v in out["rtols"].items() if v["max_rel_error"] <= TARGET]
     out["served_rtol"] = ok[0] if ok else None
     out["cpu_s_per_impact"] = out["rtols"][ok[0]]["cpu_s_per_impact"] if ok else None
