@@ -329,6 +329,17 @@ def test_br_full_caption_numbers_come_from_the_results(pipeline, report):
                                [r.min(), r.max()], rtol=5e-3)
 
 
+def test_material_caption_numbers_come_from_the_results(pipeline, report):
+    results, _, _ = report
+    text = _text(results["results/models/material.png"]["caption"])
+    assert "SYNTHETIC" in text and "not computed (material.calibration: false)" in text
+    ds = read_netcdf(pipeline["work"] / "results/models/material.nc")
+    err = np.maximum(np.abs(ds["K_lt"] / ds["K_full"] - 1).values,
+                     np.abs(ds["t_lt"] / ds["t_full"] - 1).values)
+    assert _after(text, "the rule") == pytest.approx(100 * err.max(), rel=5e-2)
+    assert _after(text, "G =") == pytest.approx(float(ds.attrs["G_kv"]), rel=5e-3)
+
+
 #: the paper's numbers that the captions used to type (issue #6): they come from the results
 TYPED = ["1.517e-3", "0.362", "0.87", "1.4e6", "9.8 mm", "9.85", "8.09", "0.0439", "2.35",
          "0.146", "2.18", "0.0831", "1.444", "23-55", "0.6 m/s", "0.05 m/s", "0.03-1.7",

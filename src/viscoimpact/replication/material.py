@@ -201,4 +201,8 @@ def material_numbers(ds: xr.Dataset) -> str:
         values["cal_7"] = percent(float(ds["cal_err7"].max()), 2)
         values["cal_lt_median"] = percent(float(np.median(ds["cal_err_lt"])), 2)
         values["cal_7_median"] = percent(float(np.median(ds["cal_err7"])), 2)
+    else:  # material.calibration: false (panel f left out)
+        off = "not computed (material.calibration: false)"
+        values.update({k: off for k in ("cal_n", "cal_lt", "cal_7", "cal_lt_median",
+                                        "cal_7_median")})
     return substitutions(values)
