@@ -98,3 +98,24 @@ def test_willert_small_damping():
     c11 = float(eq11_coefficient())
     assert 1 - lt["K"] == pytest.approx(c11 * td / C_OMEGA, rel=0.02)
     assert math.isfinite(approx7_bound(0.1))
+
+
+@pytest.mark.slow
+def test_calibration_set_is_bounded_and_c_omega_is_the_minimax():
+    """The whole calibration set but the pyvisco material (one-mode solids, BR, two peaks):
+    the served bound covers every error against the full model (capped at 0.3), and C_OMEGA
+    beats its neighbours on the one-mode solids (the minimax it was chosen as)."""
+    from viscoimpact.ladder import loss_tangent_calibration_set
+
+    cal = loss_tangent_calibration_set(families=(0, 2, 4))
+    bound = np.array([loss_tangent_bound(i) for i in cal["indicator"]])
+    assert np.all(bound >= np.minimum(cal["err_lt"], 0.3))
+    one = cal["family"] == 0
+    best = cal["err_lt"][one].max()
+    for c in (C_OMEGA - 0.05, C_OMEGA + 0.05, math.pi):
+        other = loss_tangent_calibration_set(c_omega=c, families=(0,))
+        assert other["err_lt"].max() > best
+    # the rule beats (7) on every family's median
+    for f in (0, 2, 4):
+        s = cal["family"] == f
+        assert np.median(cal["err_lt"][s]) < np.median(cal["err7"][s])
