@@ -8,7 +8,12 @@ relative tolerance:
 1. **approximation (7)** (the paper's): G_i = G(t_i) elastic, eta_i = int_0^{t_i} H dlambda
    viscous, t_i self-consistent, then K(beta) from the cheapest of Eq. (11), Eq. (12), the
    universal-curve interpolant or the solver (:func:`viscoimpact.universal.k_to_tolerance`);
-2. **the full hereditary model**, Eqs. (1)-(6) (:func:`viscoimpact.solve_hereditary_fast`).
+2. **the loss-tangent rule** (:mod:`viscoimpact.loss_tangent`, after Willert 2020): (7) with
+   G_i = G'(omega_i), eta_i = G''(omega_i)/omega_i at omega_i = C_OMEGA/t_i, bounded by
+   :func:`loss_tangent_bound` (calibrated: :func:`loss_tangent_calibration_set`);
+3. **the full hereditary model**, Eqs. (1)-(6) (:func:`viscoimpact.solve_hereditary_fast`).
+
+The rungs are tried in the order of :data:`RUNGS`.
 
 Which one serves is decided by an **error indicator of (7)**.  (7) splits the spectrum at
 lambda = t_i: modes much faster than the impact act as a dashpot of viscosity G_k lambda_k
