@@ -181,11 +181,12 @@ def test_nu_and_abaqus_checks(tmp_path):
 def test_nothing_solved_before_the_error(tmp_path, monkeypatch):
     # a bad file never reaches the solver: restitution_from_file fails in the reader
     import viscoimpact.material_files as mf
+    import viscoimpact.material_files._impacts as impacts
 
     def boom(*a, **k):
         raise AssertionError("solved")
 
-    monkeypatch.setattr(mf, "restitution", boom)
+    monkeypatch.setattr(impacts, "restitution", boom)
     path = _write(tmp_path / "bad.csv", _master_text([1.0, 0.5, 2.0], EP, EPP))
     with pytest.raises(MaterialFileError), warnings.catch_warnings():
         mf.restitution_from_file(path, 0.005, [0.1], 0.5, rho=7800)
