@@ -437,7 +437,30 @@ def impact_loss_tangent(prony: Prony, M: float, R: float, U0: float, nu: float,
 
     c = C_OMEGA if c_omega is None else float(c_omega)
     bracket = (1e-12, 1e6) if t_guess is None else (1e-4 * t_guess, 1e4 * t_guess)
-    return impact_approx7(*loss_tangent_moduli(prony, c), M, R, U0, nu, bracket=bracket)
+    return _self_consistent_universal(*loss_tangent_moduli(prony, c), M, R, U0, nu, bracket)
+
+
+def _self_consistent_universal(G_i, eta_i, M: float, R: float, U0: float, nu: float,
+                               bracket: tuple[float, float]) -> dict:
+    """impact_approx7's self-consistent t_i, with t_i and K of Eqs. (8)-(9) from the universal
+    curve's interpolants (<= 1e-11; the solver outside their range) instead of the solver at
+    every step: t_i = t0(G_i) tau_i(1, s), K = K(s), s = g2/g1^(3/5) (the scaling after
+    Eq. 9).  ~5x faster than impact_approx7 on a 25-mode series (bench.material)."""
+    from .scales import scales, similarity_parameter
+    from .universal import k_of_s, tau_i_of_s
+
+    def duration(t):
+        G, eta = G_i(t), eta_i(t)
+        sv = float(similarity_parameter(G, eta, R, U0, nu, M=M))
+        return float(scales(G, R, U0, nu, M=M).t0) * float(tau_i_of_s(sv)), G, eta, sv
+
+    def res(lt):
+        return math.log(duration(math.exp(lt))[0]) - lt
+
+    lt = brentq(res, math.log(bracket[0]), math.log(bracket[1]), xtol=1e-14, rtol=1e-14)
+    t_i, G, eta, sv = duration(math.exp(lt))
+    return {"t_i": t_i, "K": float(k_of_s(sv)), "beta": eta / (G * t_i), "s": sv,
+            "G_i": G, "eta_i": eta}
 
 
 def two_peak_prony(ginf: float, g1: float, g2: float, lam1: float, lam2: float,
