@@ -23,7 +23,10 @@ API = {
     # physical units: scales after Eq. (9), Eq. (14)
     "impact": "scales", "DimensionalImpact": "scales", "impact_duration": "scales",
     # beyond the paper: Kelvin-Voigt (DEM codes) and the full hereditary model, Eqs. (1)-(6)
-    "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary", "Prony": "hereditary",
+    # solve_hereditary: the fast solver (method="fast", also solve_hereditary_fast); Radau's
+    # reference as method="radau" or solve_hereditary_reference
+    "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary_fast",
+    "Prony": "hereditary", "solve_hereditary_reference": "hereditary",
     "prony_from_spectrum": "hereditary", "solve_hereditary_fast": "hereditary_fast",
     "solve_hereditary_fast_batch": "hereditary_fast",
     # the ladder one level up: (7) + the universal curve, or the full hereditary model

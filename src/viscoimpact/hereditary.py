@@ -36,6 +36,12 @@ where ``E_k = D_k + l_k u`` and ``D_k`` is the difference of the memories of ``c
 ``G = G_i + eta_i delta`` this is Eq. (9): ``x^2 = y + (g2/g1) (-u)``.  Stage 2 ends at
 ``x = 0`` (detachment, ``tau_i``); ``K = u^2``.
 
+Solvers.  ``viscoimpact.solve_hereditary`` (:func:`viscoimpact.hereditary_fast.solve_hereditary`)
+solves this problem with the compiled exponential collocation of
+:mod:`viscoimpact.hereditary_fast` by default (``method="fast"``, ~3 ms an impact); the Radau
+solver of this module is its independent reference, :func:`solve_hereditary_reference` or
+``method="radau"`` (0.5-3 s an impact).
+
 Numerics.  Both stages use the regularised time ``dtau = 2 x dsigma`` (as viscoimpact.model),
 which removes the square-root singularities at the start and at detachment, and are integrated
 by the stiff Radau IIA method of scipy (fast modes with ``lambda_k << t_i`` are stiff) with an
@@ -283,12 +289,17 @@ def _stage2(g_inf, g, lk, x_m, tau_m, f_m, spline, rtol, max_step, delta):
     return sol
 
 
-def solve_hereditary(prony: Prony, M: float, R: float, U0: float, nu: float,
-                     rtol: float = 1e-9, n_steps: int = 400) -> HereditaryResult:
-    """Full hereditary impact, Eqs. (1)-(6), of a rigid ball (mass M, radius R, speed U0) on a
-    viscoelastic half-space with relaxation modulus ``prony`` (or the polymer sphere on a rigid
-    barrier, paper after Eq. 6).  ``rtol``: Radau tolerance; ``n_steps``: the stage-1 steps are
-    at most 1/n_steps of the Hertz loading in sigma (the loading history's tabulation)."""
+def solve_hereditary_reference(prony: Prony, M: float, R: float, U0: float, nu: float,
+                               rtol: float = 1e-9, n_steps: int = 400) -> HereditaryResult:
+    """Full hereditary impact, Eqs. (1)-(6), by scipy's Radau IIA (module docstring): the
+    independent reference of the fast solver (``viscoimpact.solve_hereditary(...,
+    method="radau")``).
+
+    A rigid ball (mass ``M`` kg, radius ``R`` m, speed ``U0`` m/s) on a viscoelastic half-space
+    with relaxation modulus ``prony`` (Pa, s), Poisson ratio ``nu`` (or the polymer sphere on a
+    rigid barrier, paper after Eq. 6).  ``rtol``: Radau tolerance; ``n_steps``: the stage-1
+    steps are at most 1/n_steps of the Hertz loading in sigma (the loading history's
+    tabulation).  0.5-3 s an impact."""
     for name, v in (("M", M), ("R", R), ("U0", U0)):
         if not (np.isfinite(v) and v > 0):
             raise ValueError(f"{name} must be finite and > 0; got {v!r}")

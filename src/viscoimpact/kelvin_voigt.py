@@ -22,10 +22,11 @@ Numerics: the same regularisation and Taylor-series method as :mod:`viscoimpact.
 
     dp/dsigma = u,   du/dsigma = -2 g1 p^4 - 3 g2 p^2 u,   dtau/dsigma = 2 p,
 
-so loading to ``u = 0`` is :func:`viscoimpact.model.kernels._stage` itself, and unloading
-continues the same series (``kernels._coeffs_stage1``, Jorba-Zou steps ``kernels._step_size``)
-to the end event, which is again a root of a step polynomial (``kernels._root``): ``p = 0`` for
-``end="contact"`` and
+integrated on one lane of the solver's own kernels (``_phase``): the Taylor coefficients of
+:func:`viscoimpact.simd.vtaylor`, the Jorba-Zou step rule :func:`viscoimpact.simd.vstep`,
+Horner's rule and the Newton root of :mod:`viscoimpact.model.kernels`, with the lanes' rescaling
+of the expansion step.  Loading ends at ``u = 0``; unloading continues the same series to the
+end event, again a root of a step polynomial: ``p = 0`` for ``end="contact"`` and
 ``e = g1 p^2 + (3/2) g2 u = 0`` for ``end="force"``, with ``e`` integrated as a component of its
 own (``de/dsigma = 2 g1 p u - 3 g2 p^2 e``, in the step control too), which keeps the event time
 well conditioned when the impact is strongly damped.  After ``u = 0`` both ``u`` and ``p``
@@ -74,6 +75,7 @@ Closed forms from the literature (``end="force"``, the case they treat):
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -81,7 +83,9 @@ from numba import njit, prange
 from scipy.special import beta as _beta_fn
 
 from .model import _MAXSTEPS, _OK, DEFAULT_RTOL, MAX_STEPS, ORDER, _check_array
-from .model.kernels import _coeffs_stage1, _horner, _root, _stage, _step_size
+from .model.constants import _MAX_RETRIES, _NOSTEP
+from .model.kernels import _horner_lane, _root_lane
+from .simd import vstep, vtaylor
 
 #: The two ways a Kelvin-Voigt contact ends (see the module docstring).
 ENDS = ("force", "contact")
@@ -117,84 +121,118 @@ def _coeffs_force(e0, g1, g2, H, n, P, U, A, E):
     e is carried as a state of its own, de/dsigma = 2 g1 p u - 3 g2 p^2 e (from Eq. 8), not
     formed from p and u: near the end of a strongly damped impact e -> 0 while g1 p^2 and
     (3/2) g2 u stay large, and their difference would fix the event time only to
-    ~1e-16 y/|u| (1e-8 relative at s = 1e6).  ``A`` holds the coefficients of p^2 from
-    ``model.kernels._coeffs_stage1``.
+    ~1e-16 y/|u| (1e-8 relative at s = 1e6).  ``A`` holds the coefficients of p^2 (from
+    ``simd.vtaylor``); all series are one-lane columns ``(n + 1, 1)``.
     """
-    E[0] = e0
+    E[0, 0] = e0
     for k in range(n):
         b = 0.0
         c = 0.0
         for j in range(k + 1):
-            b += P[j] * U[k - j]
-            c += A[j] * E[k - j]
-        E[k + 1] = H * (2.0 * g1 * b - 3.0 * g2 * c) / (k + 1)
+            b += P[j, 0] * U[k - j, 0]
+            c += A[j, 0] * E[k - j, 0]
+        E[k + 1, 0] = H * (2.0 * g1 * b - 3.0 * g2 * c) / (k + 1)
 
 
-@njit(cache=True)
-def _unload(p, g1, g2, eps, n, max_steps, end, work):
-    """From u = 0 at p = p_m, continue Eq. (8) to the end event (end 0: force = 0, 1: p = 0).
+@njit(cache=True, error_model="numpy")
+def _phase(unload, p, g1, g2, eps, n, max_steps, end, work, S, V):
+    """Eq. (8) on one lane of the solver's kernels (:mod:`viscoimpact.model.kernels`):
+    loading from p = 0, u = 1 to u = 0 (``unload`` False), or unloading from u = 0 at p = p_m
+    to the end event (end 0: force = 0, 1: p = 0).
 
     Returns (p, u, dtau) at the event, the steps taken and the status.  The force g1 p^2 +
     (3/2) g2 u is even in p, so a step that crosses p = 0 could carry it from positive to
     positive: the root of p is located first and bounds the search for the force's.
     """
-    P, U, T, A, B, C, E = work[0], work[1], work[2], work[3], work[4], work[5], work[6]
-    u = 0.0
+    P, U, T, A, W, E = work[0], work[1], work[2], work[3], work[4], work[5]
+    u = 0.0 if unload else 1.0
     e = g1 * p * p
     tau = 0.0
-    # natural sigma scale at p = p_m, u = 0 (as model's stage 2); the loop below corrects it
-    H = (g1 * p**3) ** -0.5
-    if g2 > 0.0:
-        H = min(H, 1.0 / (g2 * p * p))
-    for steps in range(1, max_steps + 1):
-        for _ in range(40):
-            _coeffs_stage1(p, u, g1, g2, H, n, P, U, T, A, B, C)
-            h = _step_size(P, U, n, eps)
-            if end == 0:
-                _coeffs_force(e, g1, g2, H, n, P, U, A, E)
-                h = min(h, _step_size(E, U, n, eps))
-            if 0.05 <= h <= 20.0:
-                break
-            if h > 0.0 and np.isfinite(h):
-                H *= h
-            elif h > 0.0:
-                H *= 1e4
+    force = unload and end == 0
+    two = False
+    shift = math.log2(eps) / (n + 1) - 0.7 / (n - 1) / math.log(2.0)
+    # natural sigma scale: loading from p ~ sigma, unloading from the rates at p = p_m, u = 0
+    if unload:
+        H = (g1 * p**3) ** -0.5
+        if g2 > 0.0:
+            H = min(H, 1.0 / (g2 * p * p))
+    else:
+        H = min(g1**-0.2, g2 ** (-1.0 / 3.0)) if g2 > 0.0 else g1**-0.2
+    steps = 0
+    retry = 0
+    while True:
+        # the stage-1 system of solve_impact's lanes (model.kernels), in one lane
+        S[0, 0] = H
+        S[1, 0] = 0.0
+        S[2, 0] = -2.0
+        S[3, 0] = -3.0 * (g2 / g1)
+        S[4, 0] = g1 * H
+        S[5, 0] = 2.0 * H
+        P[0, 0] = p
+        U[0, 0] = u
+        T[0, 0] = 0.0
+        vtaylor(P, U, T, A, W, S, n, two, 1)
+        vstep(V, 0, P, U, n, shift, 1)
+        h = V[0, 0]
+        if force:
+            _coeffs_force(e, g1, g2, H, n, P, U, A, E)
+            vstep(V, 1, E, U, n, shift, 1)
+            h = min(h, V[1, 0])
+        ph = _horner_lane(P, n, 0, h)
+        uh = _horner_lane(U, n, 0, h)
+        if not (0.05 <= h <= 20.0 and np.isfinite(ph) and np.isfinite(uh)):
+            retry += 1  # H far from the step: rescale and redo the coefficients (as the lanes)
+            if h > 20.0:
+                H *= min(h, 1e4)
+            elif h < 0.05:
+                H *= max(h, 1e-4)
             else:
-                H *= 1e-4
-        while not (np.isfinite(_horner(P, n, h)) and np.isfinite(_horner(U, n, h))):
-            h *= 0.5
-        if _horner(P, n, h) <= 0.0:
-            h = _root(P, n, h)  # p = 0 in the step; the force, 1.5 g2 u < 0 there, also vanished
-            if end == 1:
-                return 0.0, _horner(U, n, h), tau + _horner(T, n, h), steps, _OK
-        if end == 0 and _horner(E, n, h) <= 0.0:
-            h = _root(E, n, h)
-            return _horner(P, n, h), _horner(U, n, h), tau + _horner(T, n, h), steps, _OK
-        p = _horner(P, n, h)
-        u = _horner(U, n, h)
-        if end == 0:
-            e = _horner(E, n, h)
-        tau += _horner(T, n, h)
+                H *= 0.5 * h
+            if retry > _MAX_RETRIES:
+                return p, u, tau, steps, _NOSTEP
+            continue
+        retry = 0
+        steps += 1
+        if not unload:
+            if uh <= 0.0:
+                h = _root_lane(U, n, 0, h)
+                return _horner_lane(P, n, 0, h), 0.0, tau + _horner_lane(T, n, 0, h), steps, _OK
+        else:
+            if ph <= 0.0:
+                # p = 0 in the step; the force, 1.5 g2 u < 0 there, also vanished
+                h = _root_lane(P, n, 0, h)
+                if end == 1:
+                    return (0.0, _horner_lane(U, n, 0, h), tau + _horner_lane(T, n, 0, h),
+                            steps, _OK)
+            if force and _horner_lane(E, n, 0, h) <= 0.0:
+                h = _root_lane(E, n, 0, h)
+                return (_horner_lane(P, n, 0, h), _horner_lane(U, n, 0, h),
+                        tau + _horner_lane(T, n, 0, h), steps, _OK)
+        if steps >= max_steps:
+            return p, u, tau, steps, _MAXSTEPS
+        p = ph
+        u = uh
+        if force:
+            e = _horner_lane(E, n, 0, h)
+        tau += _horner_lane(T, n, 0, h)
         H *= h
-    return p, u, tau, max_steps, _MAXSTEPS
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _solve_one_kv(g1, g2, eps, n, max_steps, end):
-    """Loading (model._stage, stage 1) then unloading for one g1 > 0, g2 >= 0.
+    """Loading (to u = 0) then unloading for one g1 > 0, g2 >= 0.
 
     Returns tau_m, p_m, tau_c, p_end, u_end, steps, status.
     """
-    work = np.empty((7, n + 1))
-    none = np.empty(0)
-    rec = np.empty((0, 6))
-    pm, _, _, tau_m, st1, stat, _ = _stage(1, 0.0, 1.0, g1, g2, eps, n, max_steps,
-                                           work[:6], none, none, rec, 0)
+    work = np.zeros((6, n + 1, 1))
+    S = np.zeros((6, 1))
+    V = np.zeros((4, 1))
+    pm, _, tau_m, st1, stat = _phase(False, 0.0, g1, g2, eps, n, max_steps, end, work, S, V)
     if stat != _OK:
         return tau_m, pm, np.nan, np.nan, np.nan, st1, stat
     if g2 == 0.0:
         end = 1  # Hertz: the force g1 p^3 vanishes only at p = 0 (a double root of g1 p^2)
-    pe, ue, dtau, st2, stat = _unload(pm, g1, g2, eps, n, max_steps, end, work)
+    pe, ue, dtau, st2, stat = _phase(True, pm, g1, g2, eps, n, max_steps, end, work, S, V)
     return tau_m, pm, tau_m + dtau, pe, ue, st1 + st2, stat
 
 

@@ -14,7 +14,7 @@ from reference_hereditary import richardson
 from scipy.integrate import quad
 
 from viscoimpact import solve_impact
-from viscoimpact.hereditary import Prony, solve_hereditary
+from viscoimpact.hereditary import Prony, solve_hereditary_reference
 from viscoimpact.replication.approx7 import br_material, br_prony, impact_approx7
 from viscoimpact.scales import HERTZ_TAU_I, impact, scales, sphere_mass
 from viscoimpact.spectrum import effective_viscosity, relaxation_modulus, spectrum
@@ -27,7 +27,7 @@ T0 = float(scales(GINF, R, U0, NU, M=M).t0)
 
 
 def test_elastic_spectrum_is_hertz():
-    r = solve_hereditary(Prony(GINF, [], []), M, R, U0, NU)
+    r = solve_hereditary_reference(Prony(GINF, [], []), M, R, U0, NU)
     assert abs(r.K - 1) < 1e-11
     assert abs(r.tau_i / HERTZ_TAU_I - 1) < 1e-11
     assert abs(r.h_end) < 1e-12 * r.h_m
@@ -38,7 +38,7 @@ def test_slow_mode_is_elastic():
     g1 = 2.0
     errs = []
     for lam in (1e3, 1e4):
-        r = solve_hereditary(Prony(GINF, [g1 * GINF], [lam * T0]), M, R, U0, NU)
+        r = solve_hereditary_reference(Prony(GINF, [g1 * GINF], [lam * T0]), M, R, U0, NU)
         errs.append((1 - r.K, r.tau_i * (1 + g1) ** 0.4 / HERTZ_TAU_I - 1))
     assert 0 < errs[1][0] < 2e-3 and abs(errs[1][1]) < 2e-3
     assert 8 < errs[0][0] / errs[1][0] < 12  # first order in t_i/lambda
@@ -51,7 +51,8 @@ def test_fast_mode_is_eqs_8_9():
     ref = solve_impact(1.0, eta / (GINF * T0))
     errs = []
     for lam in (1e-4, 1e-5):
-        r = solve_hereditary(Prony(GINF, [eta / (lam * T0)], [lam * T0]), M, R, U0, NU)
+        r = solve_hereditary_reference(Prony(GINF, [eta / (lam * T0)], [lam * T0]), M, R, U0,
+                                       NU)
         errs.append((r.K / float(ref.K) - 1, r.tau_i / float(ref.tau_i) - 1))
     assert abs(errs[1][0]) < 1e-5 and abs(errs[1][1]) < 1e-5
     assert 9 < errs[0][0] / errs[1][0] < 11 and 9 < errs[0][1] / errs[1][1] < 11
@@ -62,7 +63,7 @@ def test_against_brute_force(g1, lam):
     """Intermediate lambda ~ t_i/5, where (7) is poor: the independent brute-force solution of
     Eqs. (1)-(6) as printed (creep function, Stieltjes sums; Richardson-extrapolated)."""
     ref = richardson(g1, lam, n=1500)
-    r = solve_hereditary(Prony(GINF, [g1 * GINF], [lam * T0]), M, R, U0, NU)
+    r = solve_hereditary_reference(Prony(GINF, [g1 * GINF], [lam * T0]), M, R, U0, NU)
     assert abs(r.K / ref["K"] - 1) < 1e-4, (r.K, ref)
     assert abs(r.tau_i / ref["tau_i"] - 1) < 1e-5, (r.tau_i, ref)
     assert r.constraint < 1e-10  # Eq. (5) holds along stage 2
@@ -81,9 +82,9 @@ def test_convergence_in_step_and_tolerance(br):
     mat, prony = br
     Rb = 0.0127
     Mb = float(sphere_mass(Rb, mat["rho_steel"]))
-    fine = solve_hereditary(prony, Mb, Rb, 0.3, mat["nu"], rtol=1e-9, n_steps=200)
-    coarse = solve_hereditary(prony, Mb, Rb, 0.3, mat["nu"], rtol=1e-6, n_steps=50)
-    default = solve_hereditary(prony, Mb, Rb, 0.3, mat["nu"])
+    fine = solve_hereditary_reference(prony, Mb, Rb, 0.3, mat["nu"], rtol=1e-9, n_steps=200)
+    coarse = solve_hereditary_reference(prony, Mb, Rb, 0.3, mat["nu"], rtol=1e-6, n_steps=50)
+    default = solve_hereditary_reference(prony, Mb, Rb, 0.3, mat["nu"])
     assert abs(coarse.K / fine.K - 1) < 1e-7 and abs(coarse.t_i / fine.t_i - 1) < 1e-7
     assert abs(default.K / fine.K - 1) < 1e-8 and abs(default.t_i / fine.t_i - 1) < 1e-8
     assert 0 < fine.K < 1 and fine.h_end > 0  # the surface has not recovered at detachment
@@ -120,9 +121,9 @@ def test_approx7_is_the_papers_eq_10(br):
 
 def test_bad_input():
     with pytest.raises(ValueError, match="U0"):
-        solve_hereditary(Prony(GINF, [], []), M, R, -1.0, NU)
+        solve_hereditary_reference(Prony(GINF, [], []), M, R, -1.0, NU)
     with pytest.raises(ValueError, match="rtol"):
-        solve_hereditary(Prony(GINF, [], []), M, R, U0, NU, rtol=0.1)
+        solve_hereditary_reference(Prony(GINF, [], []), M, R, U0, NU, rtol=0.1)
     with pytest.raises(ValueError, match="g_inf"):
         Prony(0.0, [], [])
     with pytest.raises(ValueError, match="lam"):
@@ -142,7 +143,7 @@ def test_replication_rows():
     prony = br_prony(mat["C"], mat["T"], mat["q"], 1e-9, 1e3, 3, dashpot=True)
     Mb, Rb = float(sphere_mass(0.0127, mat["rho_steel"])), 0.0127
     for j, v in enumerate((0.03, 1.7)):
-        ref = solve_hereditary(prony, Mb, Rb, v, mat["nu"], rtol=1e-10, n_steps=200)
+        ref = solve_hereditary_reference(prony, Mb, Rb, v, mat["nu"], rtol=1e-10, n_steps=200)
         assert abs(float(br["K_full"][0, j]) / ref.K - 1) < 1e-7
         assert abs(float(br["t_full"][0, j]) / ref.t_i - 1) < 1e-7
     assert "solve_hereditary_fast" in br.attrs["solver"]

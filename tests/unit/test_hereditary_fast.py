@@ -11,7 +11,7 @@ import pytest
 from reference_hereditary import richardson
 
 from viscoimpact import solve_impact
-from viscoimpact.hereditary import Prony, solve_hereditary
+from viscoimpact.hereditary import Prony, solve_hereditary_reference
 from viscoimpact.hereditary_fast import solve_hereditary_fast, solve_hereditary_fast_batch
 from viscoimpact.replication.approx7 import br_material, br_prony
 from viscoimpact.scales import HERTZ_TAU_I, scales, sphere_mass
@@ -43,7 +43,8 @@ def br_reference(br):
     out = {}
     for d, v in BR_SCENES:
         Mb, Rb = ball(mat, d)
-        out[d, v] = solve_hereditary(prony, Mb, Rb, v, mat["nu"], rtol=1e-10, n_steps=400)
+        out[d, v] = solve_hereditary_reference(prony, Mb, Rb, v, mat["nu"], rtol=1e-10,
+                                               n_steps=400)
     return out
 
 
@@ -116,7 +117,7 @@ def test_one_mode_against_radau_and_brute_force():
     g1, lam = 2.0, 0.5
     p = Prony(GINF, [g1 * GINF], [lam * T0])
     r = solve_hereditary_fast(p, M, R, U0, NU, rtol=1e-10)
-    radau = solve_hereditary(p, M, R, U0, NU, rtol=1e-10)
+    radau = solve_hereditary_reference(p, M, R, U0, NU, rtol=1e-10)
     assert rel(r.K, radau.K) < 1e-9 and rel(r.tau_i, radau.tau_i) < 1e-9
     brute = richardson(g1, lam, n=1500)
     assert rel(r.K, brute["K"]) < 1e-4 and rel(r.tau_i, brute["tau_i"]) < 1e-5

@@ -12,7 +12,7 @@ import pytest
 
 import viscoimpact as vi
 from viscoimpact import ladder
-from viscoimpact.hereditary import Prony, solve_hereditary
+from viscoimpact.hereditary import Prony, solve_hereditary_reference
 from viscoimpact.scales import scales, sphere_mass
 
 M, R, U0, NU, GINF = 0.0343, 0.0127, 0.3, 0.5, 4.0e5  # a 2.54 cm steel ball on rubber
@@ -26,7 +26,7 @@ def test_fast_mode_is_served_by_approx7_within_its_bound():
     p = Prony(GINF, [1.0 * GINF], [1e-3 * T0])
     r = vi.restitution(p, M, R, U0, NU, tol=1e-2)
     assert r.level.startswith("approx7:") and r.bound < 1e-2
-    ref = solve_hereditary(p, M, R, U0, NU, rtol=1e-10, n_steps=200)
+    ref = solve_hereditary_reference(p, M, R, U0, NU, rtol=1e-10, n_steps=200)
     assert abs(r.K / ref.K - 1) <= r.bound and abs(r.t_i / ref.t_i - 1) <= r.bound
     assert r.e == pytest.approx(math.sqrt(r.K), rel=1e-15)
     assert r.energy_lost == pytest.approx((1 - r.K) * 0.5 * M * U0**2, rel=1e-14)
@@ -38,7 +38,7 @@ def test_mode_near_t_i_needs_the_full_model():
     p = Prony(GINF, [1.0 * GINF], [0.3 * T0])
     r = vi.restitution(p, M, R, U0, NU, tol=1e-2)
     assert r.level == "full" and r.approx7_bound > 1e-2
-    ref = solve_hereditary(p, M, R, U0, NU, rtol=1e-10, n_steps=200)
+    ref = solve_hereditary_reference(p, M, R, U0, NU, rtol=1e-10, n_steps=200)
     assert abs(r.K / ref.K - 1) <= r.bound and abs(r.t_i / ref.t_i - 1) <= r.bound
     assert abs(r.K_7 / ref.K - 1) <= r.approx7_bound  # the indicator's bound covers (7)
 
@@ -53,7 +53,7 @@ def test_br_at_the_papers_scene_is_served_by_the_full_model():
     assert r.level == "full" and r.approx7_bound >= 0.1
     assert 2 < r.K / r.K_7 < 4
     prony = BR.prony(ladder.SPAN_BELOW * r.t_7, ladder.SPAN_ABOVE * r.t_7)
-    ref = solve_hereditary(prony, Mb, 0.0127, 0.3, NU, rtol=1e-10, n_steps=200)
+    ref = solve_hereditary_reference(prony, Mb, 0.0127, 0.3, NU, rtol=1e-10, n_steps=200)
     assert abs(r.K / ref.K - 1) < 1e-6 and abs(r.t_i / ref.t_i - 1) < 1e-6
     # the Prony discretisation is within the stated FULL_BOUND: 8 modes per decade, wider span
     fine = BR.prony(1e-2 * ladder.SPAN_BELOW * r.t_7, 1e2 * ladder.SPAN_ABOVE * r.t_7, 8)

@@ -3,12 +3,12 @@
 For the butyl-rubber Prony series of :mod:`viscoimpact.approx7` built with several modes per
 decade, :func:`hereditary_work_precision` times :func:`viscoimpact.hereditary_fast.
 solve_hereditary_fast` at several tolerances (best of a few repeats) and
-:func:`viscoimpact.hereditary.solve_hereditary` at the settings the pipeline used before the
-fast solver (rtol 1e-8, n_steps 100), interleaved in one run so that both see the same machine,
-and compares both with a reference computed another way: the Radau solver at rtol 1e-11 on the
-same series.  Times are CPU seconds of the process per impact (one thread: the fast solver is
-serial numba, Radau is scipy on small matrices), less disturbed by other jobs on a shared
-machine than wall time, which is recorded too.
+:func:`viscoimpact.hereditary.solve_hereditary_reference` (Radau) at the settings the pipeline
+used before the fast solver (rtol 1e-8, n_steps 100), interleaved in one run so that both see
+the same machine, and compares both with a reference computed another way: the Radau solver at
+rtol 1e-11 on the same series.  Times are CPU seconds of the process per impact (one thread: the
+fast solver is serial numba, Radau is scipy on small matrices), less disturbed by other jobs on
+a shared machine than wall time, which is recorded too.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ import numpy as np
 import xarray as xr
 
 from .. import __version__
-from ..hereditary import solve_hereditary
+from ..hereditary import solve_hereditary_reference
 from ..hereditary_fast import solve_hereditary_fast
 from ..replication.approx7 import br_material, br_prony
 from ..scales import sphere_mass
@@ -73,7 +73,7 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
         n_modes[a] = prony.G.size
         for c, (M, R, U0) in enumerate(balls):
             w = time.perf_counter()
-            ref = solve_hereditary(prony, M, R, U0, nu, **RADAU_REFERENCE)
+            ref = solve_hereditary_reference(prony, M, R, U0, nu, **RADAU_REFERENCE)
             w = time.perf_counter() - w
             ref_K[a, c], ref_t[a, c] = ref.K, ref.t_i
             say(f"per_decade {pd}: reference {c + 1}/{ns} in {w:.1f} s")
@@ -90,7 +90,8 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
                         fast_K[a, b, c], fast_t[a, b, c], fast_steps[a, b, c] = r.K, r.t_i, r.steps
             if rep < radau_repeats:
                 c0, w0 = time.process_time(), time.perf_counter()
-                out = [solve_hereditary(prony, M, R, U0, nu, **RADAU_DEFAULT) for M, R, U0 in balls]
+                out = [solve_hereditary_reference(prony, M, R, U0, nu, **RADAU_DEFAULT)
+                       for M, R, U0 in balls]
                 rad_cpu[a] = min(rad_cpu[a], (time.process_time() - c0) / ns)
                 rad_wall[a] = min(rad_wall[a], (time.perf_counter() - w0) / ns)
                 for c, r in enumerate(out):
@@ -147,7 +148,7 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
     ds.attrs = {
         "title": "Fast hereditary solver: work against precision, Radau timed alongside",
         "equations": "full hereditary impact, Eqs. (1)-(6), BR Prony series (approx7.br_prony)",
-        "reference": f"viscoimpact.solve_hereditary (Radau) at {RADAU_REFERENCE}",
+        "reference": f"viscoimpact.solve_hereditary_reference (Radau) at {RADAU_REFERENCE}",
         "radau_settings": f"{RADAU_DEFAULT} (the pipeline's before the fast solver)",
         "timing": (f"CPU seconds of the process per impact, best of {repeats} (fast) and "
                    f"{radau_repeats} (Radau) interleaved repeats over {ns} scenes; one thread"),

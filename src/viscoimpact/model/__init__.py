@@ -45,8 +45,10 @@ stage, state and expansion scale, and a lane whose point is done takes the next 
 lane waits for another.  The step rule is the same Jorba-Zou rule (sizes refined once, its
 logarithms to ~1e-3, well inside its safety factor), the events the same polynomial roots.  A
 point's result does not depend on the batch it is solved in: every lane performs the same
-floating-point operations.  :func:`trajectory` (and :mod:`viscoimpact.kelvin_voigt`) use the
-scalar kernels (``_stage``).  Every loop is bounded: a point that finds no step size or takes
+floating-point operations, so :func:`trajectory` samples the very steps of
+:func:`solve_impact` (the same lanes on one point), and :mod:`viscoimpact.kelvin_voigt` builds
+its unloading from the same pieces on one lane (coefficients, step rule, Horner, roots).
+Every loop is bounded: a point that finds no step size or takes
 more than ``MAX_STEPS`` steps in a stage raises RuntimeError.
 
 Where the code runs: the kernels are numba functions (:mod:`viscoimpact.model.kernels`,
@@ -232,17 +234,18 @@ def trajectory(g1: float, g2: float, nodes: int = 12, rtol: float = DEFAULT_RTOL
     r = solve_impact(g1, g2, rtol=rtol)
     x, w = np.polynomial.legendre.leggauss(nodes)
     xs, ws = 0.5 * (x + 1.0), 0.5 * w
-    from .kernels import _solve_one
+    from .kernels import _solve_traced
 
-    # the samples come from the scalar integrator (_stage): count its steps, then record them
-    none = np.empty((0, 6))
-    first = _solve_one(g1, g2, float(rtol), ORDER, MAX_STEPS, xs, ws, none)
-    if first[5] != _OK:
+    # the lanes again on this one point, sampling each of the steps solve_impact took
+    rec = np.empty((int(r.steps) * nodes, 6))
+    out = np.empty((4, 1))
+    st = np.zeros(1, dtype=np.int64)
+    stat = np.zeros(1, dtype=np.int64)
+    nrec = _solve_traced(np.array([g1]), np.array([g2]), float(rtol), ORDER, MAX_STEPS, out,
+                         st, stat, xs, ws, rec)
+    if stat[0] != _OK or nrec != rec.shape[0]:  # pragma: no cover - solve_impact succeeded
         raise RuntimeError(f"trajectory did not converge for g1={g1!r}, g2={g2!r} "
-                           f"({_STATUS[int(first[5])]} after {int(first[4])} steps)")
-    rec = np.empty((int(first[4]) * nodes, 6))
-    out = _solve_one(g1, g2, float(rtol), ORDER, MAX_STEPS, xs, ws, rec)
-    rec = rec[: out[6]]
+                           f"({_STATUS[int(stat[0])]} after {int(st[0])} steps)")
     stage = rec[:, 5].astype(np.int8)
     p, u = rec[:, 3], rec[:, 4]
     # stage-2 sigma restarts at 0: continue it from the end of stage 1

@@ -31,4 +31,4 @@ _MAX_RETRIES = 60
 
 
 #: per-lane float and integer state of ``kernels._lanes_ws`` (its ``lf``, ``li`` hold nl of each)
-LANE_FLOATS, LANE_INTS = 9, 5
+LANE_FLOATS, LANE_INTS = 10, 5

@@ -120,7 +120,8 @@ def _build() -> tuple[str, bytes]:
                   carray(steps, (m,)), carray(status, (m,)), nl, carray(P, (n + 1, nl)),
                   carray(U, (n + 1, nl)), carray(T, (n + 1, nl)), carray(A, (n + 1, nl)),
                   carray(W, (n + 1, nl)), carray(S, (6, nl)), carray(V, (4, nl)),
-                  carray(lf, (LANE_FLOATS * nl,)), carray(li, (LANE_INTS * nl,)))
+                  carray(lf, (LANE_FLOATS * nl,)), carray(li, (LANE_INTS * nl,)),
+                  carray(V, (0,)), carray(V, (0,)), carray(V, (0, 6)))  # no trajectory
 
     def run(g1, g2, m, eps, n, max_steps, tau_m, y_m, tau_i, u_end, steps, status, P, U, T,
             A, W, S, V, lf, li, nl):

@@ -39,8 +39,9 @@ from ..spectrum import effective_viscosity, relaxation_modulus, spectrum
 
 #: The full model is solved by the fast solver (exponential collocation, ~3 ms an impact for
 #: the 37-mode BR series at rtol 1e-8, error ~3e-10 in K and t_i against Radau at rtol 1e-11:
-#: results/bench/hereditary.nc); the Radau solver (viscoimpact.solve_hereditary, 0.5-3 s an
-#: impact) is the independent reference it is tested against (tests/unit/test_hereditary.py).
+#: results/bench/hereditary.nc); the Radau solver (viscoimpact.solve_hereditary_reference,
+#: 0.5-3 s an impact) is the independent reference it is tested against
+#: (tests/unit/test_hereditary.py).
 HEREDITARY_SOLVER = (
     "viscoimpact.solve_hereditary_fast: Eqs. (1)-(6) for a Prony series; Lobatto IIIA "
     "collocation (5 nodes) in tau for u, y (stage 1) and u, y, zeta = y_m - x^2 (stage 2, Ting's "
