@@ -236,3 +236,13 @@ def clone_run(pipeline: dict, dest: Path) -> Path:
     with their time stamps) at ``dest``, for tests that change or interrupt it."""
     shutil.copytree(pipeline["work"], dest, symlinks=True)
     return dest
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _solvers_compile_quietly():
+    """The one-line notice of a solver compiling on first use (viscoimpact._numba_cache.notice)
+    is tested in fresh processes (tests/unit/test_first_call.py); in the test processes it
+    would land in the captured stderr of whichever test happens to compile first."""
+    from viscoimpact import _numba_cache
+
+    _numba_cache._said.update(part for part, _ in _numba_cache.PARTS.values())

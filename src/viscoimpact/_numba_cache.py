@@ -75,3 +75,87 @@ def native_dirs() -> list[Path]:
 def writable_native_dir() -> Path | None:
     """The first of :func:`native_dirs` that can be written (None if none can)."""
     return next((d for d in native_dirs() if _can_write(d)), None)
+
+
+# --- the first call speaks (issue 24): a notice when a solver compiles ----------------------
+
+#: what compiles, by the module of the numba function, and its cold-cache compile time in
+#: seconds: measured by `viscoimpact compile` on the 2-core development machine while other
+#: jobs shared it (1-minute load ~10), so upper estimates; an idle machine takes 1/3-1/2
+PARTS = {
+    "viscoimpact.model.native": ("the impact solver's native kernel (Eqs. 8-9)", 10.0),
+    "viscoimpact.model.kernels": ("the impact solver's numba kernels (Eqs. 8-9)", 10.0),
+    "viscoimpact.simd": ("the impact solver's numba kernels (Eqs. 8-9)", 10.0),
+    "viscoimpact.kelvin_voigt": ("the Kelvin-Voigt solver", 12.0),
+    "viscoimpact.hereditary_fast": ("the full hereditary solver (Eqs. 1-6)", 48.0),
+}
+
+_said: set[str] = set()
+_compile = {"seconds": 0.0, "depth": 0, "t0": 0.0}
+
+
+def notice(module: str) -> None:
+    """Say once per process on stderr (a workflow job's log) that ``module``'s part compiles
+    now, with its expected time (nothing while an outer compilation is running: the kernels it
+    pulls in are part of it)."""
+    part = PARTS.get(module)
+    if part is None or _compile["depth"] or part[0] in _said:
+        return
+    _said.add(part[0])
+    sys.stderr.write(f"viscoimpact: compiling {part[0]} for this machine, once: up to "
+                     f"~{part[1]:.0f} s (`viscoimpact compile` builds every solver ahead)\n")
+    sys.stderr.flush()
+
+
+def compile_seconds() -> float:
+    """Seconds this process has spent compiling solvers so far (numba's compilations of the
+    package's kernels and the native object's build): what a progress estimate leaves out."""
+    import time
+
+    extra = time.perf_counter() - _compile["t0"] if _compile["depth"] else 0.0
+    return _compile["seconds"] + extra
+
+
+class _Timing:
+    """Count the time of an outermost compilation (numba nests them)."""
+
+    @staticmethod
+    def start() -> None:
+        import time
+
+        if _compile["depth"] == 0:
+            _compile["t0"] = time.perf_counter()
+        _compile["depth"] += 1
+
+    @staticmethod
+    def end() -> None:
+        import time
+
+        _compile["depth"] -= 1
+        if _compile["depth"] == 0:
+            _compile["seconds"] += time.perf_counter() - _compile["t0"]
+
+
+_listening: list = []
+
+
+def listen() -> None:
+    """Announce (:func:`notice`) and time numba's compilations of the package's kernels: a
+    listener on numba's ``numba:compile`` event, which fires on a cache miss only.  Called by
+    each module that defines numba kernels, after importing numba; idempotent."""
+    if _listening:
+        return
+    from numba.core import event
+
+    class Listener(event.Listener):
+        def on_start(self, ev):
+            disp = (ev.data or {}).get("dispatcher")
+            notice(getattr(getattr(disp, "py_func", None), "__module__", ""))
+            _Timing.start()
+
+        def on_end(self, ev):
+            _Timing.end()
+
+    listener = Listener()
+    event.register("numba:compile", listener)
+    _listening.append(listener)

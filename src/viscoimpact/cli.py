@@ -114,7 +114,8 @@ def _integer(what: str, lo: int, hi: int) -> Callable[[str], int]:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The ``viscoimpact`` argument parser (subcommands ``impact``, ``invert``, ``export``)."""
+    """The ``viscoimpact`` argument parser (subcommands ``impact``, ``invert``, ``export``,
+    ``compile``)."""
     p = argparse.ArgumentParser(
         prog=PROG,
         description=("Impact of a ball on a viscoelastic polymer after 'Collision of polymer "
@@ -264,7 +265,25 @@ def build_parser() -> argparse.ArgumentParser:
     exp.add_argument("--out", required=True, type=Path, metavar="DIR",
                      help="directory for the files (created if missing)")
     exp.set_defaults(run=_export, subparser=exp)
+
+    comp = sub.add_parser(
+        "compile",
+        help="compile every solver once for this machine (make venv runs it)",
+        description=("Compile the numba kernels of every solver (the impact solver and its "
+                     "native object, Kelvin-Voigt, the full hereditary model, the universal "
+                     "curve) into the cache, so that later processes start fast and silent "
+                     "(viscoimpact.warmup.compile_all)."),
+    )
+    comp.set_defaults(run=_compile, subparser=comp)
     return p
+
+
+def _compile(_parser: argparse.ArgumentParser, _args: argparse.Namespace) -> int:
+    from .warmup import compile_all
+
+    times = compile_all()
+    print(f"compiled in {sum(times.values()):.1f} s")
+    return 0
 
 
 # --- impact ----------------------------------------------------------------------------------

@@ -55,8 +55,11 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from . import _numba_cache
 from .hereditary import HereditaryResult, Prony, solve_hereditary_reference
 from .scales import scales as _scales
+
+_numba_cache.listen()  # a notice on stderr when these kernels compile
 
 #: collocation nodes per step (Lobatto, both ends included): order 2 NODES - 2
 NODES = 5

@@ -297,7 +297,10 @@ def progress(
     items (by default about 20 lines over the whole run), after the last one, and whenever
     ``interval`` seconds passed since the previous line, so that a long job's log shows how far
     it got.  ``log`` is the logger of :func:`script_log` (lines at INFO) or any callable taking
-    a string.  ``total`` defaults to ``len(iterable)`` where it has one.
+    a string.  ``total`` defaults to ``len(iterable)`` where it has one.  The time left is
+    estimated from the items' own rate: the seconds a solver spends compiling on its first use
+    (:func:`viscoimpact._numba_cache.compile_seconds`) are shown, ``elapsed ... (... compiling)``,
+    and left out of the estimate.
     """
     if total is None and hasattr(iterable, "__len__"):
         total = len(iterable)  # type: ignore[arg-type]
@@ -310,15 +313,22 @@ def progress(
 
 
 def _progress(items, write, every, total, desc, interval):
+    from ._numba_cache import compile_seconds
+
     t0 = last = time.monotonic()
+    c0 = compile_seconds()
 
     def line(i: int) -> str:
         elapsed = time.monotonic() - t0
         if not total:
             return f"{desc}: {i} done, elapsed {_duration(elapsed)}"
-        left = elapsed / i * max(total - i, 0)
-        return (f"{desc}: {i}/{total} ({100 * i / total:.0f} %), elapsed {_duration(elapsed)}, "
-                f"about {_duration(left)} left")
+        # the rate of the items themselves: a solver compiling on first use (once a process,
+        # seconds) is not a cost of the items still to come
+        compiling = compile_seconds() - c0
+        left = max(elapsed - compiling, 0.0) / i * max(total - i, 0)
+        spent = f" ({_duration(compiling)} compiling)" if compiling >= 0.1 else ""
+        return (f"{desc}: {i}/{total} ({100 * i / total:.0f} %), elapsed {_duration(elapsed)}"
+                f"{spent}, about {_duration(left)} left")
 
     i, logged = 0, True
     for i, item in enumerate(items, start=1):

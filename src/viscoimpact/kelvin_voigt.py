@@ -82,10 +82,13 @@ import numpy as np
 from numba import njit, prange
 from scipy.special import beta as _beta_fn
 
+from . import _numba_cache
 from .model import _MAXSTEPS, _OK, DEFAULT_RTOL, MAX_STEPS, ORDER, _check_array
 from .model.constants import _MAX_RETRIES, _NOSTEP
 from .model.kernels import _horner_lane, _root_lane
 from .simd import vstep, vtaylor
+
+_numba_cache.listen()  # a notice on stderr when these kernels compile
 
 #: The two ways a Kelvin-Voigt contact ends (see the module docstring).
 ENDS = ("force", "contact")

@@ -51,3 +51,36 @@ def test_write_text_is_exact_and_leaves_no_temporary(tmp_path):
     path = write_text("a\nb é\n", tmp_path / "sub" / "x.rst")
     assert path.read_bytes() == "a\nb é\n".encode()
     assert [p.name for p in path.parent.iterdir()] == ["x.rst"]
+
+
+def test_compilation_is_left_out_of_the_estimate():
+    """A solver compiling during the first item (issue 24: "1/6, about 2:42 left", then done
+    in 0.05 s): the seconds it compiles are shown and not extrapolated to the other items."""
+    from numba import njit
+
+    from viscoimpact import _numba_cache
+
+    _numba_cache.listen()
+
+    @njit  # not cached: compiles in this process, on its first call
+    def poly(x):
+        s = 0.0
+        for k in range(20):
+            s = s * x + k
+        return s
+
+    def item(i):
+        if i == 0:
+            poly(0.5)
+        return i
+
+    lines = []
+    list(progress((item(i) for i in range(6)), lines.append, total=6, every=1, desc="solve"))
+    first = re.match(r"^solve: 1/6 \(17 %\), elapsed ([\d.]+) s \(([\d.]+) s compiling\), "
+                     r"about ([\d.]+) s left$", lines[0])
+    assert first, lines[0]
+    elapsed, compiling, left = (float(x) for x in first.groups())
+    assert compiling >= 0.1 and compiling <= elapsed + 0.05
+    # the items themselves take microseconds: the estimate is the rest, not 5 x the compile
+    assert left <= 5 * (elapsed - compiling) + 0.05 < 5 * elapsed
+    assert all(LINE.match(x) for x in lines)

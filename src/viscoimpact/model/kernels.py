@@ -19,6 +19,7 @@ import math
 import numpy as np
 from numba import literally, njit, prange
 
+from .._numba_cache import listen
 from ..simd import vhorner, vstep, vtaylor
 from .constants import (
     _CHUNK,
@@ -32,6 +33,8 @@ from .constants import (
     NL,
     NL_SMALL,
 )
+
+listen()  # a notice on stderr when these kernels compile (not when numba's cache serves)
 
 
 # --- the Taylor method in SIMD lanes ----------------------------------------------------------

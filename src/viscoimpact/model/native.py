@@ -279,7 +279,12 @@ def _decide() -> None:
                 _state["reason"] = f"{path} unusable ({err}); rebuilt"
         else:
             _state["reason"] = "no object yet; built"
-    symbol, obj = _build()
+    _numba_cache.notice(__name__)
+    _numba_cache._Timing.start()
+    try:
+        symbol, obj = _build()
+    finally:
+        _numba_cache._Timing.end()
     kern = Kernel(llvm, symbol, obj)
     d = _numba_cache.writable_native_dir()
     if d is not None:

@@ -1,0 +1,69 @@
+"""The first call speaks (issue 24): a process that compiles a solver says so once on stderr,
+with the expected time; a warm one says nothing; after ``viscoimpact compile`` a fresh process
+compiles nothing at all (numba's compile events counted in the child, the native object loaded,
+not built)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+import viscoimpact
+
+SRC = os.path.dirname(os.path.dirname(os.path.abspath(viscoimpact.__file__)))
+NOTICE = "viscoimpact: compiling "
+
+IMPACT = """
+import json
+from viscoimpact import solve_impact
+from viscoimpact import _numba_cache
+from viscoimpact.model import native
+solve_impact(1.0, 0.3)
+print(json.dumps({"compiling": _numba_cache.compile_seconds(), **native.status()}))
+"""
+
+EVERYTHING = """
+import json
+import viscoimpact as vi
+from viscoimpact import _numba_cache
+from viscoimpact.model import native
+vi.solve_impact([1.0, 2.0], [0.3, 0.1])
+vi.trajectory(1.0, 0.3)
+vi.solve_kelvin_voigt(1.0, 0.3)
+vi.solve_kelvin_voigt(1.0, 0.3, end="contact")
+vi.solve_hereditary(vi.Prony(4e5, [8e5], [1e-4]), 0.0343, 0.0127, 0.3, 0.5)
+vi.k_of_s(0.3)
+print(json.dumps({"compiling": _numba_cache.compile_seconds(), **native.status()}))
+"""
+
+
+def _run(args, cache):
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache),
+           "PYTHONPATH": SRC + os.pathsep + os.environ.get("PYTHONPATH", "")}
+    env.pop("VISCOIMPACT_NATIVE", None)
+    return subprocess.run([sys.executable, *args], capture_output=True, text=True, env=env,
+                          timeout=1200, check=True)
+
+
+@pytest.mark.slow  # builds the kernels from nothing twice (~1-2 min): make test
+def test_first_call_speaks_once_warm_is_silent_compile_prepares_all(tmp_path):
+    cold = _run(["-c", IMPACT], tmp_path / "a")
+    notices = [x for x in cold.stderr.splitlines() if x.startswith(NOTICE)]
+    assert len(notices) == 1, cold.stderr
+    assert "native kernel" in notices[0] and "once: up to ~" in notices[0]
+    assert json.loads(cold.stdout)["built"] is True
+    warm = _run(["-c", IMPACT], tmp_path / "a")
+    assert NOTICE not in warm.stderr, warm.stderr
+    out = json.loads(warm.stdout)
+    assert out["reason"] == "loaded" and out["compiling"] == 0.0
+
+    comp = _run(["-m", "viscoimpact", "compile"], tmp_path / "b")
+    assert "compiled in" in comp.stdout
+    after = _run(["-c", EVERYTHING], tmp_path / "b")
+    assert NOTICE not in after.stderr, after.stderr
+    out = json.loads(after.stdout)
+    assert out["reason"] == "loaded" and out["compiling"] == 0.0, out
