@@ -81,13 +81,13 @@ def writable_native_dir() -> Path | None:
 
 #: what compiles, by the module of the numba function, and its cold-cache compile time in
 #: seconds: measured by `viscoimpact compile` on the 2-core development machine while other
-#: jobs shared it (1-minute load ~10), so upper estimates; an idle machine takes 1/3-1/2
+#: jobs shared it (1-minute load 10-13), so upper estimates; an idle machine takes 1/3-1/2
 PARTS = {
-    "viscoimpact.model.native": ("the impact solver's native kernel (Eqs. 8-9)", 10.0),
-    "viscoimpact.model.kernels": ("the impact solver's numba kernels (Eqs. 8-9)", 10.0),
-    "viscoimpact.simd": ("the impact solver's numba kernels (Eqs. 8-9)", 10.0),
-    "viscoimpact.kelvin_voigt": ("the Kelvin-Voigt solver", 12.0),
-    "viscoimpact.hereditary_fast": ("the full hereditary solver (Eqs. 1-6)", 48.0),
+    "viscoimpact.model.native": ("the impact solver's native kernel (Eqs. 8-9)", 15.0),
+    "viscoimpact.model.kernels": ("the impact solver's numba kernels (Eqs. 8-9)", 20.0),
+    "viscoimpact.simd": ("the impact solver's numba kernels (Eqs. 8-9)", 20.0),
+    "viscoimpact.kelvin_voigt": ("the Kelvin-Voigt solver", 20.0),
+    "viscoimpact.hereditary_fast": ("the full hereditary solver (Eqs. 1-6)", 50.0),
 }
 
 _said: set[str] = set()
