@@ -217,7 +217,8 @@ def solve_impact(g1, g2, rtol: float = DEFAULT_RTOL) -> ImpactResult:
 
 
 def trajectory(g1: float, g2: float, nodes: int = 12, rtol: float = DEFAULT_RTOL) -> dict:
-    """The solution of Eqs. (8)-(9) along the path, at ``nodes`` Gauss-Legendre points per step.
+    """The solution of Eqs. (8)-(9) along the path, at ``nodes`` Gauss-Legendre points per step
+    of :func:`solve_impact`'s own solution of (g1, g2) (the same lane kernel on one point).
 
     Returns arrays over the samples: ``sigma`` (regularised time, dtau = 2 p dsigma) and the
     Gauss ``weight`` in sigma (so ``sum(weight * f)`` integrates f dsigma over the impact to
