@@ -25,7 +25,7 @@ API = {
     # beyond the paper: Kelvin-Voigt (DEM codes) and the full hereditary model, Eqs. (1)-(6)
     # solve_hereditary: the fast solver (method="fast", also solve_hereditary_fast); Radau's
     # reference as method="radau" or solve_hereditary_reference
-    "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary_fast",
+    "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary_methods",
     "Prony": "hereditary", "solve_hereditary_reference": "hereditary",
     "prony_from_spectrum": "hereditary", "solve_hereditary_fast": "hereditary_fast",
     "solve_hereditary_fast_batch": "hereditary_fast",

@@ -36,7 +36,7 @@ where ``E_k = D_k + l_k u`` and ``D_k`` is the difference of the memories of ``c
 ``G = G_i + eta_i delta`` this is Eq. (9): ``x^2 = y + (g2/g1) (-u)``.  Stage 2 ends at
 ``x = 0`` (detachment, ``tau_i``); ``K = u^2``.
 
-Solvers.  ``viscoimpact.solve_hereditary`` (:func:`viscoimpact.hereditary_fast.solve_hereditary`)
+Solvers.  ``viscoimpact.solve_hereditary`` (:mod:`viscoimpact.hereditary_methods`)
 solves this problem with the compiled exponential collocation of
 :mod:`viscoimpact.hereditary_fast` by default (``method="fast"``, ~3 ms an impact); the Radau
 solver of this module is its independent reference, :func:`solve_hereditary_reference` or

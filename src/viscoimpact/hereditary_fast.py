@@ -56,7 +56,7 @@ import numpy as np
 from numba import njit
 
 from . import _numba_cache
-from .hereditary import HereditaryResult, Prony, solve_hereditary_reference
+from .hereditary import HereditaryResult, Prony
 from .scales import scales as _scales
 
 _numba_cache.listen()  # a notice on stderr when these kernels compile
@@ -837,8 +837,7 @@ def solve_hereditary_fast(prony: Prony, M: float, R: float, U0: float, nu: float
                           rtol: float = 1e-8) -> HereditaryResult:
     """Full hereditary impact, Eqs. (1)-(6), by exponential collocation (module docstring).
 
-    The problem of :func:`viscoimpact.hereditary.solve_hereditary_reference`: a rigid ball of
-    mass ``M``
+    The problem of :func:`viscoimpact.hereditary.solve_hereditary_reference`: a ball of mass M
     (kg) and radius ``R`` (m) at speed ``U0`` (m/s) on a viscoelastic half-space of Poisson
     ratio ``nu`` and relaxation modulus ``prony`` (Pa, s; an empty series is Hertz's elastic
     impact).  ``rtol``: local error tolerance of a step on the dimensionless u and y (in
@@ -917,57 +916,3 @@ def solve_hereditary_fast_batch(prony: Prony, M, R, U0, nu: float,
         constraint=(cmax / y_m).reshape(shape), steps=steps.astype(int).reshape(shape),
         t0=t0.reshape(shape), tau_i=tau_i.reshape(shape),
     )
-
-
-# --- the public name (issue 21): the fast solver by default, Radau's reference on request ---
-
-#: the solvers behind :func:`solve_hereditary` (``method``): the exponential collocation of
-#: this module and the Radau reference of :mod:`viscoimpact.hereditary`
-METHODS = ("fast", "radau")
-#: default local tolerance of each method (the fast one takes [1e-12, 1e-2], Radau
-#: [1e-13, 1e-3))
-DEFAULT_RTOL = {"fast": 1e-8, "radau": 1e-9}
-
-
-def solve_hereditary(prony: Prony, M: float, R: float, U0: float, nu: float,
-                     rtol: float | None = None, n_steps: int | None = None, *,
-                     method: str = "fast") -> HereditaryResult:
-    """Full hereditary impact, Eqs. (1)-(6), of a rigid ball on a viscoelastic half-space.
-
-    Parameters
-    ----------
-    prony : Prony
-        Shear relaxation modulus G(t) (Pa, s); an empty series is Hertz's elastic impact.
-    M, R, U0 : float
-        Ball mass (kg), radius (m) and impact speed (m/s), scalars (many balls at once:
-        :func:`solve_hereditary_fast_batch`).
-    nu : float
-        Poisson ratio of the solid, in [0, 1).
-    rtol : float, optional
-        Local tolerance of the method (default ``DEFAULT_RTOL[method]``: 1e-8 fast, 1e-9
-        Radau; accepted [1e-12, 1e-2] fast, [1e-13, 1e-3) Radau).
-    n_steps : int, optional
-        Radau only: its stage-1 steps are at most 1/n_steps of the Hertz loading in sigma
-        (default 400); the fast solver chooses its steps itself and refuses it.
-    method : {"fast", "radau"}
-        ``"fast"`` (default): exponential collocation compiled with numba, ~3 ms an impact
-        (:func:`solve_hereditary_fast`, also public under that name); ``"radau"``: scipy's
-        Radau IIA, 0.5-3 s an impact, the tests' independent reference
-        (:func:`viscoimpact.hereditary.solve_hereditary_reference`).
-
-    Returns
-    -------
-    HereditaryResult
-        t_i, t_m (s), h_m, a_m, h_end (m), K, u_end, constraint, steps, t0 (s), tau_i.
-    """
-    if method == "fast":
-        if n_steps is not None:
-            raise ValueError("n_steps is an option of method='radau' only (the fast solver "
-                             f"controls its steps by rtol); got n_steps={n_steps!r}")
-        return solve_hereditary_fast(prony, M, R, U0, nu,
-                                     rtol=DEFAULT_RTOL["fast"] if rtol is None else rtol)
-    if method == "radau":
-        return solve_hereditary_reference(
-            prony, M, R, U0, nu, rtol=DEFAULT_RTOL["radau"] if rtol is None else rtol,
-            n_steps=400 if n_steps is None else n_steps)
-    raise ValueError(f"method must be one of {METHODS}; got {method!r}")

@@ -9,7 +9,8 @@ import pytest
 
 import viscoimpact
 from viscoimpact.hereditary import Prony, solve_hereditary_reference
-from viscoimpact.hereditary_fast import solve_hereditary, solve_hereditary_fast
+from viscoimpact.hereditary_fast import solve_hereditary_fast
+from viscoimpact.hereditary_methods import solve_hereditary
 from viscoimpact.scales import HERTZ_TAU_I, scales
 
 M, R, U0, NU, GINF = 0.0343, 0.0127, 0.3, 0.5, 4.0e5  # a 2.54 cm steel ball on rubber
