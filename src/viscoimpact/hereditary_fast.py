@@ -1,8 +1,9 @@
 """A fast solver of the full hereditary impact, Eqs. (1)-(6), for a Prony series.
 
-Same problem and dimensionless variables as :func:`viscoimpact.hereditary.solve_hereditary`
-(``G0 = G_inf``, ``g(tau) = 1 + sum_k g_k exp(-tau/l_k)``, ``du/dtau = -f``, ``dy/dtau = u``,
-``x`` the contact radius), but a different formulation and method, compiled with numba.
+Same problem and dimensionless variables as the Radau reference
+:func:`viscoimpact.hereditary.solve_hereditary_reference` (``G0 = G_inf``, ``g(tau) = 1 + sum_k
+g_k exp(-tau/l_k)``, ``du/dtau = -f``, ``dy/dtau = u``, ``x`` the contact radius), but a
+different formulation and method, compiled with numba.
 
 Formulation.  Time ``tau`` is the independent variable of both stages.
 
@@ -54,8 +55,11 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from . import _numba_cache
 from .hereditary import HereditaryResult, Prony
 from .scales import scales as _scales
+
+_numba_cache.listen()  # a notice on stderr when these kernels compile
 
 #: collocation nodes per step (Lobatto, both ends included): order 2 NODES - 2
 NODES = 5
@@ -833,7 +837,7 @@ def solve_hereditary_fast(prony: Prony, M: float, R: float, U0: float, nu: float
                           rtol: float = 1e-8) -> HereditaryResult:
     """Full hereditary impact, Eqs. (1)-(6), by exponential collocation (module docstring).
 
-    The problem of :func:`viscoimpact.hereditary.solve_hereditary`: a rigid ball of mass ``M``
+    The problem of :func:`viscoimpact.hereditary.solve_hereditary_reference`: a ball of mass M
     (kg) and radius ``R`` (m) at speed ``U0`` (m/s) on a viscoelastic half-space of Poisson
     ratio ``nu`` and relaxation modulus ``prony`` (Pa, s; an empty series is Hertz's elastic
     impact).  ``rtol``: local error tolerance of a step on the dimensionless u and y (in
