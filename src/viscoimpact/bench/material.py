@@ -54,10 +54,10 @@ def prony_25():
 
 def prony_speed(repeats: int = 5) -> dict:
     """CPU time per impact of solve_hereditary_fast on :func:`prony_25` at the loosest of
-    :data:`RTOLS` within :data:`TARGET` of the Radau reference (solve_hereditary at rtol
+    :data:`RTOLS` within :data:`TARGET` of the Radau reference (solve_hereditary_reference at rtol
     1e-11, another method) over :data:`SCENES`; and of :func:`viscoimpact.restitution` (the
     ladder at tol 1e-2) on the same impacts."""
-    from ..hereditary import solve_hereditary
+    from ..hereditary import solve_hereditary_reference
     from ..hereditary_fast import solve_hereditary_fast
     from ..ladder import restitution
     from ..scales import sphere_mass
@@ -66,7 +66,8 @@ def prony_speed(repeats: int = 5) -> dict:
     ref = []
     for d, u in SCENES:
         M = float(sphere_mass(d / 2, 7800.0))
-        ref.append((M, solve_hereditary(p, M, d / 2, u, 0.5, rtol=1e-11, n_steps=200)))
+        ref.append((M, solve_hereditary_reference(p, M, d / 2, u, 0.5, rtol=1e-11,
+                                                  n_steps=200)))
     for d, u in SCENES[:1]:  # compile outside the timing
         solve_hereditary_fast(p, ref[0][0], d / 2, u, 0.5, rtol=RTOLS[0])
     out = {"modes": int(p.G.size), "rtols": {}}
