@@ -42,32 +42,44 @@ MAX_SPEEDS = 100000
 
 
 def _number(text: str) -> float:
+    """A real, finite, ASCII decimal number (viscoimpact.checks.parse_number)."""
+    from .checks import parse_number
+
     try:
-        x = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(x):
-        raise argparse.ArgumentTypeError(f"must be finite; got {text!r}")
+        return parse_number(text, "the value")
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+def _in_range(what: str, text: str, x: float, kind: str | None) -> float:
+    if kind is not None:
+        from .checks import physical
+
+        try:
+            physical(what, x, kind)
+        except ValueError as err:
+            raise argparse.ArgumentTypeError(f"{err}; got {text!r}") from None
     return x
 
 
-def _positive(what: str) -> Callable[[str], float]:
+def _positive(what: str, kind: str | None = None) -> Callable[[str], float]:
+    """A number > 0; inside ``checks.PHYSICAL_RANGES[kind]`` if ``kind`` is given."""
     def parse(text: str) -> float:
         x = _number(text)
         if not x > 0:
             raise argparse.ArgumentTypeError(f"{what} must be > 0; got {text!r}")
-        return x
+        return _in_range(what, text, x, kind)
 
     parse.__name__ = what  # argparse's "invalid <name> value" if it ever reports it
     return parse
 
 
-def _non_negative(what: str) -> Callable[[str], float]:
+def _non_negative(what: str, kind: str | None = None) -> Callable[[str], float]:
     def parse(text: str) -> float:
         x = _number(text)
         if not x >= 0:
             raise argparse.ArgumentTypeError(f"{what} must be >= 0; got {text!r}")
-        return x
+        return _in_range(what, text, x, kind)
 
     parse.__name__ = what
     return parse
@@ -98,8 +110,10 @@ def _tolerance(text: str) -> float:
 
 def _integer(what: str, lo: int, hi: int) -> Callable[[str], int]:
     def parse(text: str) -> int:
+        from .checks import parse_integer
+
         try:
-            n = int(text)
+            n = parse_integer(text, what)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{what} must be an integer; got {text!r}") from None
         if not lo <= n <= hi:
@@ -137,24 +151,25 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=("example: viscoimpact impact --diameter 0.01 --density 7800 --speed 1 "
                 "--modulus 1e6 --viscosity 50 --poisson 0.5"),
     )
-    imp.add_argument("--diameter", required=True, type=_positive("ball diameter"),
+    imp.add_argument("--diameter", required=True, type=_positive("ball diameter", "length"),
                      metavar="D", help="ball diameter, m (R = D/2 is the radius of curvature)")
     ball = imp.add_mutually_exclusive_group(required=True)
-    ball.add_argument("--density", type=_positive("ball density"), metavar="RHO",
+    ball.add_argument("--density", type=_positive("ball density", "density"), metavar="RHO",
                       help="density of the (homogeneous) ball, kg/m^3")
-    ball.add_argument("--mass", type=_positive("ball mass"), metavar="M",
+    ball.add_argument("--mass", type=_positive("ball mass", "mass"), metavar="M",
                       help="mass of the ball, kg (instead of --density)")
     speed = imp.add_mutually_exclusive_group(required=True)
-    speed.add_argument("--speed", nargs="+", type=_positive("impact speed"), metavar="U0",
+    speed.add_argument("--speed", nargs="+", type=_positive("impact speed", "speed"), metavar="U0",
                        help="impact speed(s), m/s")
-    speed.add_argument("--speed-range", nargs=2, type=_positive("impact speed"),
+    speed.add_argument("--speed-range", nargs=2, type=_positive("impact speed", "speed"),
                        metavar=("UMIN", "UMAX"),
                        help="impact speeds from UMIN to UMAX, m/s, log-spaced (see --n)")
     imp.add_argument("--n", type=_integer("number of speeds", 2, MAX_SPEEDS), metavar="N",
                      help="number of speeds of --speed-range (default 6)")
-    imp.add_argument("--modulus", required=True, type=_positive("shear modulus"), metavar="G",
+    imp.add_argument("--modulus", required=True, type=_positive("shear modulus", "modulus"),
+                     metavar="G",
                      help="effective shear modulus G_i of the polymer, Pa")
-    imp.add_argument("--viscosity", required=True, type=_non_negative("viscosity"),
+    imp.add_argument("--viscosity", required=True, type=_non_negative("viscosity", "viscosity"),
                      metavar="ETA",
                      help="effective viscosity eta_i of the polymer, Pa s (0: elastic, Hertz)")
     imp.add_argument("--poisson", required=True, type=_poisson, metavar="NU",
@@ -205,12 +220,13 @@ def build_parser() -> argparse.ArgumentParser:
     inv.add_argument("--law", choices=("spectrum", "constant"), default="spectrum",
                      help=("material law of the restitution-only fit (rows without contact "
                            "times): spectrum = Eq. (10), constant = constant G_i, eta_i"))
-    inv.add_argument("--modulus", type=_positive("modulus"), metavar="PA",
+    inv.add_argument("--modulus", type=_positive("modulus", "modulus"), metavar="PA",
                      help=("a known modulus, Pa: G_i (constant) or the relaxed C (spectrum); "
                            "selects the restitution-only fit"))
     inv.add_argument("--modulus-kind", choices=("shear", "young"), default="shear",
                      help="--modulus is a shear (default) or Young's modulus")
-    inv.add_argument("--gravity", type=_positive("gravity"), default=9.80665, metavar="G",
+    inv.add_argument("--gravity", type=_positive("gravity", "acceleration"), default=9.80665,
+                     metavar="G",
                      help="g for drop heights and bounce intervals, m/s^2 (default 9.80665)")
     inv.add_argument("--model", choices=("approx7", "full", "auto"), default="auto",
                      help=("fit through approximation (7), the full hereditary model, or auto "
@@ -238,24 +254,26 @@ def build_parser() -> argparse.ArgumentParser:
     mat.add_argument("--material", choices=EXPORT_MATERIALS,
                      help=("one of the paper's materials (data/materials.yaml): BR with "
                            "Eq. (10)'s moduli, NR, PMMA, PS"))
-    mat.add_argument("--modulus", type=_positive("shear modulus"), metavar="G",
+    mat.add_argument("--modulus", type=_positive("shear modulus", "modulus"), metavar="G",
                      help="effective shear modulus G_i of a user material, Pa (with --viscosity)")
     mat.add_argument("--fitted", type=Path, metavar="NC",
                      help=("a material fitted by 'viscoimpact invert' or the measurements rules:"
                            " its spectrum.nc (T, q, C of Eq. 10 in its attributes)"))
-    exp.add_argument("--viscosity", type=_non_negative("viscosity"), metavar="ETA",
+    exp.add_argument("--viscosity", type=_non_negative("viscosity", "viscosity"), metavar="ETA",
                      help="effective viscosity eta_i of the user material, Pa s")
     exp.add_argument("--poisson", type=_poisson, metavar="NU",
                      help=("Poisson ratio of the polymer, dimensionless, in [0, 0.5]; "
                            "required with --modulus or --fitted, "
                            "default 0.5 for the paper's materials"))
-    exp.add_argument("--diameter", required=True, type=_positive("ball diameter"), metavar="D",
+    exp.add_argument("--diameter", required=True, type=_positive("ball diameter", "length"),
+                     metavar="D",
                      help="ball diameter, m (R = D/2)")
-    exp.add_argument("--density", required=True, type=_positive("ball density"), metavar="RHO",
+    exp.add_argument("--density", required=True, type=_positive("ball density", "density"),
+                     metavar="RHO",
                      help="ball density, kg/m^3 (a steel ball on rubber: 7800)")
-    exp.add_argument("--speed-ref", required=True, type=_positive("reference speed"),
+    exp.add_argument("--speed-ref", required=True, type=_positive("reference speed", "speed"),
                      metavar="U", help="speed at which the laws are matched to the model, m/s")
-    exp.add_argument("--speed-range", nargs=2, type=_positive("impact speed"),
+    exp.add_argument("--speed-range", nargs=2, type=_positive("impact speed", "speed"),
                      metavar=("UMIN", "UMAX"),
                      help=("speeds of restitution_table.csv and of the Kelvin-Voigt fit, m/s, "
                            "15 log-spaced (default: U/5 to 5 U)"))

@@ -18,14 +18,16 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
+
+from .checks import parse_number
+from .files import excerpt, load_yaml_guarded, read_guarded_text, shipped_path
 
 
 def shipped_data(name: str = "") -> Path:
     """Path of the data file ``name`` shipped inside the package (``viscoimpact/data/``, package
     data read through :mod:`importlib.resources`, so an installed wheel has it too)."""
-    root = resources.files("viscoimpact").joinpath("data")
-    return Path(str(root.joinpath(*name.split("/")) if name else root))
+    root = Path(str(resources.files("viscoimpact").joinpath("data")))
+    return shipped_path(root, name) if name else root
 
 
 #: the package's data folder (materials.yaml, the E_d table, paper_numbers.yaml, examples/)
@@ -61,13 +63,14 @@ def _check_value(where: str, v: Any) -> None:
         return
     raise MaterialsError(
         f"{where}: 'value' must be a finite number, a non-empty list of numbers or a mapping "
-        f"of numbers; got {v!r} (YAML reads 1.2e3 as a string: write 1.2e+3)"
+        f"of numbers; got {excerpt(repr(v))} (YAML reads 1.2e3 as a string: write 1.2e+3)"
     )
 
 
 def _check_entry(where: str, e: Any, text_key: str) -> None:
     if not isinstance(e, dict):
-        raise MaterialsError(f"{where}: expected a mapping with value/unit/{text_key}; got {e!r}")
+        raise MaterialsError(f"{where}: expected a mapping with value/unit/{text_key}; got "
+                             f"{excerpt(repr(e))}")
     for k in ("value", "unit", text_key):
         if k not in e:
             raise MaterialsError(f"{where}: missing key '{k}'")
@@ -119,8 +122,7 @@ def validate_materials(data: Any, path: str | Path = "<materials>") -> dict:
 def load_materials(path: str | Path | None = None) -> dict:
     """Read and validate materials.yaml (default: the shipped one, :data:`MATERIALS_YAML`)."""
     p = Path(path) if path is not None else MATERIALS_YAML
-    with open(p, encoding="utf-8") as fh:
-        data = yaml.safe_load(fh)
+    data = load_yaml_guarded(p, "materials YAML file", error=MaterialsError)
     return validate_materials(data, p)
 
 
@@ -160,9 +162,10 @@ class EdTable:
 
 def _positive(path: Path, line: int, col: str, text: str) -> float:
     try:
-        x = float(text)
+        x = parse_number(text)
     except ValueError:
-        raise MaterialsError(f"{path}:{line}: column '{col}': not a number: {text!r}") from None
+        raise MaterialsError(f"{path}:{line}: column '{col}': not a number: {excerpt(text)}"
+                             ) from None
     if not (math.isfinite(x) and x > 0):
         raise MaterialsError(f"{path}:{line}: column '{col}': must be finite and > 0; got {x!r}")
     return x
@@ -173,8 +176,9 @@ def read_ed_csv(path: str | Path | None = None) -> EdTable:
     reconstructed`` (any order; lines starting with '#' are comments).  Real measurements use
     the same schema with ``reconstructed = false``."""
     p = Path(path) if path is not None else OKUDA_CHOI_CSV
-    with open(p, encoding="utf-8", newline="") as fh:
-        numbered = [(i, ln) for i, ln in enumerate(fh, start=1) if not ln.lstrip().startswith("#")]
+    lines = read_guarded_text(p, "E_d table (CSV)", error=MaterialsError).splitlines(True)
+    numbered = [(i, ln) for i, ln in enumerate(lines, start=1)
+                if not ln.lstrip().startswith("#")]
     numbered = [(i, ln) for i, ln in numbered if ln.strip()]
     if not numbered:
         raise MaterialsError(f"{p}: empty file (no header)")
@@ -183,6 +187,10 @@ def read_ed_csv(path: str | Path | None = None) -> EdTable:
     hline = numbered[0][0]
     missing = [c for c in ED_COLUMNS if c not in header]
     extra = [c for c in header if c not in ED_COLUMNS]
+    if len(missing) == len(ED_COLUMNS):  # not an E_d table at all: quote nothing of it
+        raise MaterialsError(f"{p}:{hline}: not an E_d table: its first line has none of the "
+                             f"columns {', '.join(ED_COLUMNS)}")
+    extra = [excerpt(c) for c in extra[:3]] + (["..."] if len(extra) > 3 else [])
     if missing or extra or len(set(header)) != len(header):
         raise MaterialsError(
             f"{p}:{hline}: header must have columns {', '.join(ED_COLUMNS)} once each; "

@@ -25,12 +25,14 @@ warning beyond the small-strain bound ``rho U0^2 / (2 G_i) <= SMALL_STRAIN_BOUND
 
 from __future__ import annotations
 
+import math
 import warnings
 from dataclasses import dataclass, fields
 
 import numpy as np
 from scipy.special import beta as _B
 
+from .checks import bounded
 from .model import S_MAX, solve_impact
 
 #: tau_i(1, 0) = (4/5)^{3/5} B(2/5, 1/2), Hertz's elastic impact (text before Eq. 11)
@@ -141,29 +143,29 @@ def _argument(name: str, value, *, low: float, strict: bool, high: float | None 
               ) -> np.ndarray:
     """``value`` as a float array after checking it is real, finite and in range; ValueError
     naming ``name`` and the offending value otherwise (before any work is done)."""
-    what = _ARGUMENTS[name]
-    if isinstance(value, str | bytes | bool | np.bool_) or value is None:
-        raise ValueError(f"{name} ({what}) must be a real number or an array of real numbers; "
-                         f"got {value!r}")
-    try:
-        a = np.asarray(value)
-    except (TypeError, ValueError) as err:
-        raise ValueError(f"{name} ({what}) must be a real number or an array of real numbers; "
-                         f"got {value!r}") from err
-    if a.dtype.kind not in "iuf":
-        raise ValueError(f"{name} ({what}) must be a real number or an array of real numbers; "
-                         f"got {value!r}")
-    a = a.astype(float)
-    ok = np.isfinite(a) & ((a > low) if strict else (a >= low))
-    if high is not None:
-        ok &= a <= high
-    if not np.all(ok):
-        j = int(np.flatnonzero(~ok.ravel())[0])
-        where = "" if a.ndim == 0 else f" at index {tuple(map(int, np.unravel_index(j, a.shape)))}"
-        rng = (f"in [{low:g}, {high:g}]" if high is not None
-               else f"finite and {'>' if strict else '>='} {low:g}")
-        raise ValueError(f"{name} ({what}) must be {rng}; got {float(a.ravel()[j])!r}{where}")
-    return a
+    return bounded(name, value, low, math.inf if high is None else high, low_open=strict,
+                   what=_ARGUMENTS[name])
+
+
+def _check_scales(args: dict, shape: tuple, sc: Scales, g1, g2, s) -> None:
+    """The scales of Eqs. (8)-(9) and g1, g2 normal floats: ValueError naming the arguments
+    in the user's terms where the non-dimensionalisation overflows or underflows (a speed of
+    1e-300 m/s, a density of 1e290 kg/m^3), instead of an error about g1, g2 or a result of
+    1e111 s."""
+    tiny = np.finfo(float).tiny
+    for label, v in (("s", s), ("t0", sc.t0), ("h0", sc.h0), ("g1", g1), ("g2", g2)):
+        a = np.broadcast_to(np.asarray(v, float), shape)
+        bad = ~np.isfinite(a) | ((a != 0) & (np.abs(a) < tiny))
+        if label in ("t0", "h0"):
+            bad |= a == 0
+        if np.any(bad):
+            j = int(np.flatnonzero(bad.ravel())[0])
+            vals = ", ".join(f"{k} = {float(np.broadcast_to(x, shape).ravel()[j])!r}"
+                             for k, x in args.items())
+            raise ValueError(
+                f"these values are out of the floating-point range of the solver (its scale "
+                f"{label} = {float(a.ravel()[j])!r}): {vals}; the physical range of each "
+                "quantity is in viscoimpact.checks.PHYSICAL_RANGES")
 
 
 def _shaped(x, shape: tuple[int, ...], scalar: bool):
@@ -299,8 +301,13 @@ def impact(G_i, eta_i, R, U0, nu, *, rho=None, M=None, G0=None) -> DimensionalIm
     scalar = shape == ()
     G_i, eta_i, R, U0, nu = (args[k] for k in ("G_i", "eta_i", "R", "U0", "nu"))
     rho, M, G0 = args.get("rho"), args.get("M"), args.get("G0")
-    s = np.broadcast_to(similarity_parameter(G_i, eta_i, R, U0, nu, rho=rho, M=M), shape)
-    ok = np.isfinite(s) & (s <= S_MAX)
+    with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
+        s = np.broadcast_to(similarity_parameter(G_i, eta_i, R, U0, nu, rho=rho, M=M), shape)
+        if G0 is None:
+            G0 = paper_modulus_scale(G_i, eta_i, R, U0, nu, rho=rho, M=M)
+        sc = scales(G0, R, U0, nu, rho=rho, M=M)
+        g1, g2 = dimensionless_moduli(G_i, eta_i, sc)
+    ok = ~np.isfinite(s) | (s <= S_MAX)  # a non-finite s is an overflow: _check_scales
     if not np.all(ok):
         j = int(np.flatnonzero(~ok.ravel())[0])
         vals = ", ".join(f"{k} = {float(np.broadcast_to(a, shape).ravel()[j])!r}"
@@ -310,6 +317,7 @@ def impact(G_i, eta_i, R, U0, nu, *, rho=None, M=None, G0=None) -> DimensionalIm
             f"U0^(1/5) [2/(pi kappa (1-nu) rho)]^(2/5)/(R G_i^(3/5)) = {s.ravel()[j]:.3g} "
             f"exceeds {S_MAX:g} (K < 1e-100; Eq. 12 is exact there), at {vals}"
         )
+    _check_scales(args, shape, sc, g1, g2, s)
     rho_eff = rho if M is None else 3.0 * M / (4.0 * np.pi * R**3)
     head = dynamic_head(rho_eff, U0, G_i)
     small = head <= SMALL_STRAIN_BOUND
@@ -323,10 +331,6 @@ def impact(G_i, eta_i, R, U0, nu, *, rho=None, M=None, G0=None) -> DimensionalIm
             f"rho U0^2 <= G(t_i) and was confirmed only up to 0.02-0.03; t_i and K are "
             f"outside its small-strain range", UserWarning, stacklevel=2,
         )
-    if G0 is None:
-        G0 = paper_modulus_scale(G_i, eta_i, R, U0, nu, rho=rho, M=M)
-    sc = scales(G0, R, U0, nu, rho=rho, M=M)
-    g1, g2 = dimensionless_moduli(G_i, eta_i, sc)
     r = solve_impact(g1, g2)
     beta = np.asarray(eta_i, float) / (np.asarray(G_i, float) * sc.t0 * r.tau_i)
     if scalar:

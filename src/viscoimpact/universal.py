@@ -21,7 +21,7 @@ from numpy.polynomial import chebyshev as C
 from scipy.optimize import brentq
 
 from .asymptotics import k_large_beta, k_small_beta
-from .checks import real_array
+from .checks import bounded, real_array, real_scalar
 from .model import DEFAULT_RTOL, S_MAX, solve_impact
 
 S_RANGE = (1e-6, 1e6)
@@ -116,10 +116,7 @@ def _interpolants() -> dict[str, _Piecewise]:
 
 
 def _s_array(s) -> np.ndarray:
-    a = real_array("s", s)
-    if np.any(~np.isfinite(a) | (a < 0)):
-        raise ValueError("s must be finite and >= 0")
-    return a
+    return bounded("s", s, 0.0)
 
 
 def _inside(a: np.ndarray) -> np.ndarray:
@@ -155,9 +152,7 @@ def beta_range() -> tuple[float, float]:
 
 def s_of_beta(beta) -> np.ndarray:
     """s with beta(s) = s/tau_i(1, s) = beta (interpolant; Newton on the solver outside)."""
-    b = real_array("beta", beta)
-    if np.any(~np.isfinite(b) | (b <= 0)):
-        raise ValueError("beta must be finite and > 0")
+    b = bounded("beta", beta, 0.0, low_open=True)
     lo, hi = beta_range()
     out = np.empty(b.shape)
     inside = (b >= lo) & (b <= hi)
@@ -300,10 +295,7 @@ def k_of_beta_exact(beta, rtol: float = DEFAULT_RTOL) -> np.ndarray:
 
 def beta_of_k_exact(k: float, rtol: float = DEFAULT_RTOL) -> float:
     """beta at which the universal curve has restitution coefficient ``k`` (0 < k < 1)."""
-    k = real_array("k", k)
-    if k.ndim != 0 or not 0 < k < 1:
-        raise ValueError(f"k must be a number in (0, 1); got {k!r}")
-    k = float(k)
+    k = real_scalar("k", k, 0.0, 1.0, low_open=True, high_open=True)
 
     def f(ls):
         return float(solve_impact(1.0, np.exp(ls), rtol=rtol).K) - k
@@ -338,8 +330,7 @@ def validity_edges(tolerance: float, rtol: float = DEFAULT_RTOL) -> tuple[float,
     then located to 1e-12 by root-finding on the solver; ``inf`` where (12) misses the tolerance
     over the whole scan, ``0`` where (11) does.
     """
-    if real_array("tolerance", tolerance).ndim != 0 or not 0 < tolerance < 1:
-        raise ValueError(f"tolerance must be a number in (0, 1); got {tolerance!r}")
+    tolerance = real_scalar("tolerance", tolerance, 0.0, 1.0, low_open=True, high_open=True)
     k = solve_impact(1.0, s_of_beta_exact(_SCAN, rtol), rtol=rtol).K
     with np.errstate(invalid="ignore"):
         e_small = np.abs(k_small_beta(_SCAN) - k) / k
@@ -413,11 +404,8 @@ def k_to_tolerance(beta, tol: float, rtol: float = DEFAULT_RTOL) -> dict[str, np
     the rest when ``tol >= INTERP_RTOL``, the solver otherwise or outside the interpolant.
     Returns ``K``, ``model`` (codes into ``MODELS``) and ``bound`` (relative error bound).
     """
-    if real_array("tol", tol).ndim != 0 or not 0 < tol < 1:
-        raise ValueError(f"tol must be a number in (0, 1); got {tol!r}")
-    b = real_array("beta", beta)
-    if np.any(~np.isfinite(b) | (b <= 0)):
-        raise ValueError("beta must be finite and > 0")
+    tol = real_scalar("tol", tol, 0.0, 1.0, low_open=True, high_open=True)
+    b = bounded("beta", beta, 0.0, low_open=True)
     b_small, b_large = _edges(float(tol), float(rtol))
     lo, hi = beta_range()
     model = np.full(b.shape, 3, dtype=np.int8)

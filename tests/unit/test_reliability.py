@@ -290,7 +290,7 @@ def test_pipeline_cache_survives_a_restart_and_the_checker_version(tmp_path, mon
     pipeline.checked_measurements(cfg, repo, cache=cache)
     pipeline.checked_measurements(cfg, repo, cache=cache)
     assert len(calls) == 1 and cache.is_file()
-    monkeypatch.setattr(pipeline, "_checker_stamp", lambda: "another version of the checks")
+    monkeypatch.setattr(pipeline.checked, "_checker_stamp", lambda: "another version of the checks")
     pipeline.checked_measurements(cfg, repo, cache=cache)
     assert len(calls) == 2
 

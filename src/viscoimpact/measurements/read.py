@@ -6,9 +6,7 @@ import csv
 import hashlib
 import io
 import math
-import os
 import re
-import stat
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -233,42 +231,13 @@ def _ratio(path: Path, line: int, col: str, text: str) -> float:
     return x
 
 
-_FILE_KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
-               (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
-               (stat.S_ISSOCK, "a socket"))
-_PSEUDO_FS = ("/proc", "/sys", "/dev")
-
-
 def read_bytes(path: str | Path) -> bytes:
     """The bytes of an impact file, after checking that it is a regular file (not a
     directory, FIFO, device or kernel pseudo-file such as /proc/self/environ) within
     MAX_BYTES; MeasurementsError naming the file otherwise."""
-    p = Path(path)
-    try:
-        st = os.stat(p)
-    except FileNotFoundError:
-        raise MeasurementsError(f"{p}: no such file") from None
-    except OSError as err:
-        raise MeasurementsError(f"{p}: cannot read it: {err.strerror}") from None
-    if not stat.S_ISREG(st.st_mode):
-        kind = next((k for test, k in _FILE_KINDS if test(st.st_mode)), "not a regular file")
-        raise MeasurementsError(f"{p}: {kind}, not a regular file: give a CSV file")
-    real = os.path.realpath(p)
-    if any(real == d or real.startswith(d + "/") for d in _PSEUDO_FS):
-        raise MeasurementsError(f"{p}: a kernel pseudo-file ({real}), not a data file")
-    if st.st_size > MAX_BYTES:
-        raise MeasurementsError(
-            f"{p}: {st.st_size} bytes, above the limit of {MAX_BYTES} bytes "
-            f"(viscoimpact.measurements.read.MAX_BYTES) for an impact file"
-        )
-    try:
-        with open(p, "rb") as fh:
-            data = fh.read(MAX_BYTES + 1)
-    except OSError as err:
-        raise MeasurementsError(f"{p}: cannot read it: {err.strerror}") from None
-    if len(data) > MAX_BYTES:
-        raise MeasurementsError(f"{p}: above the limit of {MAX_BYTES} bytes for an impact file")
-    return data
+    from ..files import read_guarded
+
+    return read_guarded(path, "CSV file", MAX_BYTES, MeasurementsError)
 
 
 def _rows(path: Path, data: bytes) -> list[tuple[int, list[str]]]:

@@ -66,6 +66,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..checks import bounded
 from .constants import (  # noqa: F401 - the solver's constants, public here as before
     _MAXSTEPS,
     _OK,
@@ -111,19 +112,14 @@ class ImpactResult:
     steps: np.ndarray
 
 
+#: how far above 1 rounding may push the rebound speed u_e (then clipped to 1: K <= 1)
+U_E_ROUNDING = 1e-12
+
+
 def _check_array(name: str, x) -> np.ndarray:
-    try:
-        a = np.asarray(x, dtype=float)
-    except (TypeError, ValueError) as err:
-        raise ValueError(f"{name} must be a real number or array of reals; got {x!r}") from err
-    bad = ~np.isfinite(a) | (a < 0)
-    if np.any(bad):
-        idx = np.flatnonzero(bad.ravel())[0]
-        where = "" if a.ndim == 0 else f" (at flat index {idx})"
-        raise ValueError(
-            f"{name} must be finite and >= 0; got {a.ravel()[idx]!r}{where}"
-        )
-    return a
+    """``x`` as a float array: real (no complex, datetime, string, bool, masked), finite and
+    >= 0 (:func:`viscoimpact.checks.bounded`)."""
+    return bounded(name, x, 0.0, index="flat")
 
 
 def _run_batch(g1, g2, eps, tau_m, y_m, tau_i, u_end, steps, status) -> None:
@@ -200,6 +196,15 @@ def solve_impact(g1, g2, rtol: float = DEFAULT_RTOL) -> ImpactResult:
             f"solve_impact did not converge for g1={f1[j]!r}, g2={f2[j]!r} "
             f"({_STATUS[int(status[j])]} after {int(steps[j])} steps)"
         )
+    # the exact rebound speed is at most the impact speed (the contact force does work >= 0
+    # over the impact: K <= 1); at g1 near the top of the double range the Taylor sums round
+    # it a few ulp above 1 (u_e = 1 + 4e-16 at g1 = 1.8e308): clip that, refuse more
+    over = u_end > 1.0 + U_E_ROUNDING
+    if np.any(over):
+        j = int(np.flatnonzero(over)[0])
+        raise RuntimeError(f"solve_impact: rebound speed u_e = {u_end[j]!r} > 1 at g1={f1[j]!r}, "
+                           f"g2={f2[j]!r}: more than rounding (report this)")
+    np.minimum(u_end, 1.0, out=u_end)
     K = u_end * u_end
     with np.errstate(divide="ignore", invalid="ignore"):
         s = np.where(f1 > 0, f2 / np.where(f1 > 0, f1, 1.0) ** 0.6, np.inf)

@@ -37,7 +37,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import yaml
 
 from ..materials import MaterialsError, shipped_data
 
@@ -169,8 +168,9 @@ def _materials_value(data: dict, key: str, index: Any, path, nid) -> tuple[float
 def load_paper_numbers(path: str | Path, materials: dict) -> dict[str, PaperNumber]:
     """Read and validate paper_numbers.yaml; raise MaterialsError naming file and entry."""
     path = Path(path)
-    with open(path, encoding="utf-8") as fh:
-        raw = yaml.safe_load(fh)
+    from ..files import load_yaml_guarded
+
+    raw = load_yaml_guarded(path, "paper-numbers YAML file", error=MaterialsError)
     if not isinstance(raw, dict) or not raw:
         raise MaterialsError(f"{path}: expected a non-empty mapping of ids to entries")
     out: dict[str, PaperNumber] = {}
