@@ -6,7 +6,7 @@ read-only installed package and a read-only HOME) its first compile raises ``Run
 cannot cache function ...: no locator available``.  :func:`configure` then points
 ``NUMBA_CACHE_DIR`` at a private directory under the temporary directory, with a warning, so
 the solvers run (and cache for this machine's later processes).  An explicit
-``NUMBA_CACHE_DIR`` is left alone.
+``NUMBA_CACHE_DIR`` is left alone, with a warning saying the cost if it is not writable.
 """
 
 from __future__ import annotations
@@ -16,6 +16,9 @@ import sys
 import tempfile
 import warnings
 from pathlib import Path
+
+#: what a process pays to compile the solvers when nothing is cached (measured: issue 25)
+COMPILE_COST = "3 s"
 
 
 def _can_write(directory: Path) -> bool:
@@ -36,7 +39,14 @@ def _user_cache() -> Path:
 def configure() -> str | None:
     """Set NUMBA_CACHE_DIR to a writable temporary directory if numba has no writable cache
     location of its own; return the directory set (None if nothing was changed)."""
-    if os.environ.get("NUMBA_CACHE_DIR"):
+    given = os.environ.get("NUMBA_CACHE_DIR")
+    if given:
+        if not _can_write(Path(given)):
+            warnings.warn(
+                f"viscoimpact: NUMBA_CACHE_DIR={given} is not writable: numba cannot cache the "
+                f"compiled solvers, so every process compiles them again (about {COMPILE_COST}"
+                " instead of 0.2 s to the first result); make it writable or unset it",
+                RuntimeWarning, stacklevel=2)
         return None
     if _can_write(Path(__file__).resolve().parent / "__pycache__") or _can_write(_user_cache()):
         return None

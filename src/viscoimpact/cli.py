@@ -124,6 +124,16 @@ def _integer(what: str, lo: int, hi: int) -> Callable[[str], int]:
     return parse
 
 
+def _out_dir(text: str) -> Path:
+    """An output folder: not empty, not ``/``, not a system folder (files.check_output_dir)."""
+    from .files import check_output_dir
+
+    try:
+        return check_output_dir(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
 # --- the parser ------------------------------------------------------------------------------
 
 
@@ -204,7 +214,7 @@ def build_parser() -> argparse.ArgumentParser:
     inv.add_argument("--poisson", required=True, type=_poisson, metavar="NU",
                      help=("Poisson ratio of the impacted polymer, dimensionless, in [0, 0.5] "
                            "(0.5: rubber)"))
-    inv.add_argument("--out", required=True, type=Path, metavar="DIR",
+    inv.add_argument("--out", required=True, type=_out_dir, metavar="DIR",
                      help="directory for the results (created if missing)")
     inv.add_argument("--name", metavar="NAME",
                      help="name of the measurement in the files and plot (default: CSV stem)")
@@ -279,7 +289,7 @@ def build_parser() -> argparse.ArgumentParser:
                            "15 log-spaced (default: U/5 to 5 U)"))
     exp.add_argument("--code", required=True, choices=(*EXPORT_CODES, "all"),
                      help="the code to write parameters for, or all")
-    exp.add_argument("--out", required=True, type=Path, metavar="DIR",
+    exp.add_argument("--out", required=True, type=_out_dir, metavar="DIR",
                      help="directory for the files (created if missing)")
     exp.set_defaults(run=_export, subparser=exp)
     return p
@@ -573,6 +583,9 @@ def _fitted_material(parser: argparse.ArgumentParser, path: Path):
         parser.error(f"argument --fitted: {str(path)!r} has no attribute(s) {missing} (not a "
                      "spectrum.nc of viscoimpact invert)")
     T, q, C = (float(a[k]) for k in ("T_s", "q", "C_Pa"))
+    if not (0.0 < q < 1.0 and math.isfinite(T) and T > 0 and math.isfinite(C) and C >= 0):
+        parser.error(f"argument --fitted: {str(path)!r}: T_s = {T!r}, q = {q!r}, C_Pa = {C!r} "
+                     "are not a law of Eq. (10) (T > 0, 0 < q < 1, C >= 0)")
     return ImpactMaterial(
         str(a.get("measurement", path.stem)), partial(relaxation_modulus, T=T, q=q, C=C),
         partial(effective_viscosity, T=T, q=q, C=C), None,

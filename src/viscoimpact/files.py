@@ -16,6 +16,7 @@ command line's option types and the Snakefile use this module at start.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import stat
 from pathlib import Path
@@ -98,7 +99,40 @@ def read_guarded(path: str | os.PathLike, what: str = "data file",
         raise error(f"{p}: cannot read it: {err.strerror}") from None
     if len(data) > max_bytes:
         raise error(f"{p}: above the limit of {max_bytes} bytes for a {what}")
+    _READS[str(p)] = hashlib.sha256(data).hexdigest()
     return data
+
+
+#: SHA-256 of the bytes of every file :func:`read_guarded` read in this process, by path:
+#: what :func:`check_inputs_unchanged` compares the files with before an output moves in
+_READS: dict[str, str] = {}
+
+
+class InputChangedError(OSError):
+    """A file that was rewritten while a job read it: its output would count as up to date."""
+
+
+def check_inputs_unchanged() -> None:
+    """Raise InputChangedError if a file read by :func:`read_guarded` in this process no
+    longer has the bytes that were read (rewritten, or removed, meanwhile).  Called by
+    :func:`viscoimpact.io.atomic_path` in every job of the workflow after the output is
+    written and before it moves into place, so that a result computed from a file rewritten
+    during the job is never left as up to date (the rewrite may be older than the output)."""
+    for path, digest in list(_READS.items()):
+        h = hashlib.sha256()
+        try:
+            with open(path, "rb") as fh:
+                for block in iter(lambda fh=fh: fh.read(1 << 20), b""):
+                    h.update(block)
+        except OSError:
+            now = "it is gone"
+        else:
+            if h.hexdigest() == digest:
+                continue
+            now = f"SHA-256 {h.hexdigest()[:12]}... now"
+        raise InputChangedError(
+            f"{path} changed while this job read it (SHA-256 {digest[:12]}... read, {now}): "
+            "the result is not moved into place; rerun")
 
 
 def read_guarded_text(path: str | os.PathLike, what: str = "data file",
@@ -147,9 +181,10 @@ def check_output_dir(path: str | os.PathLike) -> Path:
     real = os.path.realpath(p)
     tree = _inside(real, SYSTEM_TREES)
     if tree is not None or real in SYSTEM_ROOTS:
-        where = f" (inside the system folder {tree})" if tree and real != tree else ""
-        raise ValueError(f"{str(p)!r} is a system folder{where}: results are not written "
-                         "there; give a folder of your own")
+        what = (f"is inside the system folder {tree}" if tree and real != tree
+                else "is a system folder")
+        raise ValueError(f"{str(p)!r} {what}: results are not written there; give a folder "
+                         "of your own")
     if p.exists() and not p.is_dir():
         raise ValueError(f"not a directory: {str(p)!r}")
     return p

@@ -18,6 +18,7 @@ import glob
 import json
 import logging
 import os
+import re
 import signal
 import sys
 import tempfile
@@ -116,25 +117,58 @@ def _umask() -> int:
     return mask
 
 
+def _tmp_owner(pid: int | None = None) -> str:
+    """The owner tag of this process's temporary files: ``<host hash>-<pid>-<start time>``,
+    so a later run can tell whether the writer of a temporary file is still alive."""
+    import hashlib
+    import socket
+
+    pid = os.getpid() if pid is None else pid
+    host = hashlib.sha256(socket.gethostname().encode()).hexdigest()[:8]
+    return f"{host}-{pid}-{_start_time(pid)}"
+
+
+_TMP_OWNER = re.compile(r"vi-([0-9a-f]{8})-([0-9]+)-([0-9]+|None)")
+
+
+def _remove_dead_writers_tmp(dest: Path) -> None:
+    """Remove the temporary files of ``dest`` whose writer process has ended (killed with
+    SIGKILL: no cleanup ran), and only those: a temporary file of a live writer (another run,
+    an orphaned job, a second ``viscoimpact invert`` into the same folder) is left alone.
+    Those of another host (a shared file system) are kept; those without an owner tag (left
+    by a version before the tags) are removed."""
+    host = _tmp_owner().split("-", 1)[0]
+    for stale in dest.parent.glob(f".{glob.escape(dest.name)}.*.tmp"):
+        rest = stale.name[len(dest.name) + 2:]
+        m = _TMP_OWNER.search(rest)
+        if m is not None and m.start() != 0:
+            continue  # the temporary file of another destination (dest.name + ".csv", ...)
+        if m is not None and (m.group(1) != host or _start_time(int(m.group(2))) == m.group(3)):
+            continue  # another host's, or its writer is alive
+        with contextlib.suppress(FileNotFoundError):
+            stale.unlink()
+
+
 @contextlib.contextmanager
 def atomic_path(path: str | os.PathLike, suffix: str = "") -> Iterator[Path]:
     """Yield a temporary path beside ``path``; on success move it onto ``path`` atomically.
 
     The parent directory is created if missing.  On any exception the temporary file is
     removed and ``path`` is left untouched.  ``suffix`` is appended to the temporary name
-    (some writers pick the format from the extension).  In a job of the workflow, the output
-    is moved into place only while the run that started the job is alive
-    (:func:`check_run_alive`).  A temporary file of ``path`` left by
-    a writer that was killed (SIGKILL: no cleanup runs) is removed first, so a rerun leaves
-    none behind; two processes must not write the same path at once.
+    (some writers pick the format from the extension).  The temporary name is unique and
+    carries its writer's identity (host, pid, process start time): temporary files of
+    ``path`` whose writer has died (SIGKILL) are removed first, those of a live writer never,
+    so two processes may write the same path at once (the last ``os.replace`` wins; neither
+    fails).  In a job of the workflow, the output is moved into place only while the run that
+    started the job is alive (:func:`check_run_alive`) and while every file the job read
+    through the guarded reader still has the bytes it read
+    (:func:`viscoimpact.files.check_inputs_unchanged`).
     """
     dest = Path(path)
     dest.parent.mkdir(parents=True, exist_ok=True)
-    for stale in dest.parent.glob(f".{glob.escape(dest.name)}.*.tmp"):
-        with contextlib.suppress(FileNotFoundError):
-            stale.unlink()
+    _remove_dead_writers_tmp(dest)
     fd, tmp_name = tempfile.mkstemp(
-        dir=dest.parent, prefix=f".{dest.name}.", suffix=suffix + ".tmp"
+        dir=dest.parent, prefix=f".{dest.name}.vi-{_tmp_owner()}.", suffix=suffix + ".tmp"
     )
     os.close(fd)
     tmp = Path(tmp_name)
@@ -145,6 +179,10 @@ def atomic_path(path: str | os.PathLike, suffix: str = "") -> Iterator[Path]:
         with open(tmp, "rb") as fh:
             os.fsync(fh.fileno())
         check_run_alive(dest)
+        if os.environ.get(RUN_ENV):
+            from .files import check_inputs_unchanged
+
+            check_inputs_unchanged()
         os.replace(tmp, dest)
     except BaseException as err:
         full = _disk_full_error(dest, err) if isinstance(err, Exception) else None

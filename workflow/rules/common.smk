@@ -29,8 +29,17 @@ def _workflow_error(fn):
     return wrapped
 
 
+# a path given to a rule: one with braces (a project folder x{name}) relative to the working
+# directory, since Snakemake would read the braces as wildcards
+rule_path = _workflow_error(_pl.rule_path)
+
+
 # a rule's `src` input: the modules (dotted names) its script imports, and theirs
-pkg_deps = _workflow_error(functools.partial(_pl.pkg_deps, PKG_DIR))
+@_workflow_error
+def pkg_deps(*names):
+    return [rule_path(p) for p in _pl.pkg_deps(PKG_DIR, *names)]
+
+
 # a rule's params: only the keys of config[section] that it reads
 config_keys = _workflow_error(functools.partial(_pl.config_subset, config))
 check_config = _workflow_error(functools.partial(_pl.check_config, basedir=BASEDIR))
@@ -40,12 +49,14 @@ clear_stale_locks = _pl.clear_stale_locks
 fill_config_defaults = functools.partial(_pl.fill_config_defaults, basedir=BASEDIR)
 
 
+@_workflow_error
 def data_path(cfg, section, key):  # viscoimpact:NAME is shipped, else as given (docs/paths.md)
-    return _pl.data_path(cfg, BASEDIR, section, key)
+    return rule_path(_pl.data_path(cfg, BASEDIR, section, key))
 
 
+@_workflow_error
 def measurement_file(entry):
-    return _pl.data_file(BASEDIR, entry["file"])  # the CSV of an entry, as data_path
+    return rule_path(_pl.data_file(BASEDIR, entry["file"]))  # the CSV of an entry, as data_path
 
 
 def config_error(err):  # a short WorkflowError naming the key, from validate's error

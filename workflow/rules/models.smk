@@ -11,7 +11,7 @@ rule models_compute:
         nc="results/models/kv_vs_paper.nc",
         csv="results/models/kv_vs_paper_differences.csv",
     params:
-        models=config["models"],
+        models=config_keys("models", ("s_min", "s_max", "n_s", "rtol", "thresholds")),
     log:
         "logs/models_compute.log",
     script:

@@ -17,11 +17,13 @@ properties:
   t_min:
     description: Shortest t_i (s) of the spectrum grid of the figure.
     type: number
+    x-quantity: time
     minimum: 1.0e-6
     maximum: 1.0
   t_max:
     description: Longest t_i (s) of the spectrum grid; must exceed t_min.
     type: number
+    x-quantity: time
     minimum: 1.0e-6
     maximum: 1.0
   n_t:

@@ -9,14 +9,16 @@ properties:
   u0_min:
     description: Smallest impact speed U0 (m/s) of the log-spaced grid of the lines.
     type: number
-    exclusiveMinimum: 0
+    x-quantity: speed
+    minimum: 1.0e-9
     maximum: 1.0e+4
   u0_max:
     description: >
       Largest impact speed U0 (m/s); must exceed u0_min.  The quasi-static theory needs
       rho U0^2/(2G) << 1 (about 0.02 at 200 m/s for these polymers).
     type: number
-    exclusiveMinimum: 0
+    x-quantity: speed
+    minimum: 1.0e-9
     maximum: 1.0e+4
   n_u0:
     description: Number of grid speeds (log-spaced, both ends included).

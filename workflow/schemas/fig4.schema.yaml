@@ -10,11 +10,13 @@ properties:
   t_min:
     description: Shortest impact duration t_i (s) of the log-spaced grid.
     type: number
+    x-quantity: time
     minimum: 1.0e-7
     maximum: 10.0
   t_max:
     description: Longest impact duration t_i (s); must exceed t_min.
     type: number
+    x-quantity: time
     minimum: 1.0e-7
     maximum: 10.0
   n_t:

@@ -16,7 +16,7 @@ properties:
       - const: fig4b
       - type: array
         minItems: 1
-        items: {type: number, exclusiveMinimum: 0, maximum: 1.0}
+        items: {type: number, x-quantity: length, minimum: 1.0e-9, maximum: 1.0}
   n_speeds:
     description: Impact speeds, log-spaced over the experiments' range (0.03-1.7 m/s).
     type: integer
@@ -25,11 +25,13 @@ properties:
   lam_min:
     description: Shortest Prony relaxation time (s); the spectrum below is lumped into one mode.
     type: number
+    x-quantity: time
     minimum: 1.0e-14
     maximum: 1.0e-4
   lam_max:
     description: Longest Prony relaxation time (s); the spectrum above is added to G_inf.
     type: number
+    x-quantity: time
     minimum: 1.0e-1
     maximum: 1.0e+8
   per_decade:

@@ -47,6 +47,7 @@ properties:
       mass M in (M^2/(R U0))^(1/5) of Fig. 4a and Eq. (14).  Default 7.8e3, typical carbon and
       bearing steel (7.8e3-7.85e3).
     type: number
+    x-quantity: density
     minimum: 1.0e+3
     maximum: 2.0e+4
   nr_duration_for_H:
@@ -55,5 +56,6 @@ properties:
       paper does not say).  Default 2e-3 s: the paper's two numbers, eta_i ~ 50 Pa s and
       H ~ 2.5e4 Pa, imply t_i = 2e-3 s, inside the quoted durations 1e-3..2e-2 s.
     type: number
-    exclusiveMinimum: 0
+    x-quantity: time
+    minimum: 1.0e-15
     maximum: 1.0

@@ -65,7 +65,8 @@ items:
         (G_i as t_i -> infinity) for law spectrum.  Optional; makes the restitution-only fit
         separate the parameters that K alone cannot.
       type: number
-      exclusiveMinimum: 0
+      x-quantity: modulus
+      minimum: 1.0e-3
       maximum: 1.0e+12
     modulus_kind:
       description: shear (G) or young (E, G = E/(2(1+nu)) with this entry's poisson_ratio).
@@ -77,6 +78,7 @@ items:
         g (m/s^2) for drop/rebound heights (U0 = sqrt(2 g h0)) and bounce intervals
         (U = g dt/2); no air drag.
       type: number
+      x-quantity: acceleration
       minimum: 1.0
       maximum: 30.0
       default: 9.80665

@@ -240,6 +240,12 @@ def read_bytes(path: str | Path) -> bytes:
     return read_guarded(path, "CSV file", MAX_BYTES, MeasurementsError)
 
 
+def _value_key(cell: str) -> float | str:
+    """A cell as the duplicate check compares it: a number by its value, text as written."""
+    text = cell.strip()
+    return float(text) if _NUMBER.fullmatch(text) else text
+
+
 def _rows(path: Path, data: bytes) -> list[tuple[int, list[str]]]:
     """(first physical line, fields) of every row that is not blank or a '#' comment."""
     try:
@@ -450,7 +456,7 @@ def parse_impacts(path: str | Path, data: bytes,
                 f"got {len(row)}{hint}"
             )
         f = {c: row[j] for c, j in idx.items()}
-        key = tuple(row)
+        key = tuple(_value_key(c) for c in row)  # 6.4e-3 and 0.0064 are one value
         if key in first:
             dups.append((line, first[key]))
         else:

@@ -57,7 +57,7 @@ from .datafiles import (
     schema_dir,
     shipped_data_dir,
 )
-from .deps import _imports, _is_module, _resolve, module_path, package_dir, pkg_deps
+from .deps import _imports, _is_module, _resolve, module_path, package_dir, pkg_deps, rule_path
 from .errors import ConfigError
 from .locks import (
     RUN_ENV,
@@ -76,7 +76,7 @@ __all__ = [
     "check_materials_config", "checked_measurements", "config_message", "config_subset",
     "clear_stale_locks", "data_file", "data_file_keys", "data_path", "fill_config_defaults",
     "mark_run", "measurement_defaults", "missing_data_file", "module_path", "package_dir",
-    "pkg_deps", "protect_other_runs_locks", "schema_dir", "shipped_data_dir",
+    "pkg_deps", "protect_other_runs_locks", "rule_path", "schema_dir", "shipped_data_dir",
     "_checker_stamp", "_imports", "_is_module", "_load_checked", "_load_schema", "_resolve",
     "_save_checked",
 ]

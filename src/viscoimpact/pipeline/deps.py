@@ -95,3 +95,24 @@ def pkg_deps(pkg: str | Path, *names: str) -> list[str]:
         seen.add(m)
         todo.extend(_imports(pkg, m) - seen)
     return sorted(str(module_path(pkg, m)) for m in seen)
+
+
+def rule_path(path: str | Path) -> str:
+    """``path`` as a rule's input may give it: Snakemake reads every ``{...}`` in an input
+    path as a wildcard (and has no escape for it in file paths: ``{{`` is no escape there),
+    so a project folder named ``x{name}`` would make every rule fail with WildcardError.  A
+    path with braces is given relative to the working directory, which drops the braced
+    folders the two share (a clone inside ``x{name}``, run from the clone); ConfigError if
+    braces remain (the working directory outside the braced folder)."""
+    s = str(path)
+    if "{" not in s and "}" not in s:
+        return s
+    import os
+
+    rel = os.path.relpath(s)
+    if "{" in rel or "}" in rel:
+        raise ConfigError(
+            f"{s}: a path with braces {{ }}, which Snakemake reads as wildcards: run "
+            "snakemake from a working directory inside the braced folder (the paths then "
+            "given relative to it have none), or rename the folder")
+    return rel
