@@ -108,6 +108,12 @@ def read_guarded(path: str | os.PathLike, what: str = "data file",
 _READS: dict[str, str] = {}
 
 
+def forget_reads() -> None:
+    """Start a new record of the files read (:func:`viscoimpact.io.script_log` does, at the
+    start of each job's script)."""
+    _READS.clear()
+
+
 class InputChangedError(OSError):
     """A file that was rewritten while a job read it: its output would count as up to date."""
 

@@ -269,6 +269,9 @@ def script_log(path: str | os.PathLike, name: str = "viscoimpact") -> Iterator[l
     :class:`SystemExit` inside the block, so an interrupted writer still removes its temporary
     file (see :func:`atomic_path`) and the log says why the job stopped.
     """
+    from .files import forget_reads
+
+    forget_reads()  # the job's inputs, checked before each output moves in, are read from here
     dest = Path(path)
     dest.parent.mkdir(parents=True, exist_ok=True)
     with open(dest, "w", encoding="utf-8") as fh:

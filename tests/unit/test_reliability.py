@@ -538,7 +538,9 @@ def test_snakemake_removes_only_its_own_lock_files(tmp_path):
 
 
 def test_an_orphaned_job_does_not_move_its_output_into_place(tmp_path, monkeypatch):
-    from viscoimpact import io, pipeline
+    from viscoimpact import files, io, pipeline
+
+    monkeypatch.setattr(files, "_READS", {})  # as at the start of a job (io.script_log)
 
     dest = tmp_path / "k_beta.csv"
     dest.write_text("newer result of the rerun\n")
@@ -558,3 +560,505 @@ def test_an_orphaned_job_does_not_move_its_output_into_place(tmp_path, monkeypat
     monkeypatch.setenv(pipeline.RUN_ENV, env[pipeline.RUN_ENV])
     io.write_text("from a live run\n", dest)
     assert dest.read_text() == "from a live run\n"
+
+
+# === issue 25: reliability, second pass ========================================================
+# Each test reproduces a row of issue 25 that failed on main at 292ded5.
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def _config_with(**sections) -> dict:
+    cfg = _shipped_config()
+    for sec, values in sections.items():
+        cfg[sec] = {**cfg[sec], **values}
+    return cfg
+
+
+# --- a secret in an error message: one guarded reader for every file the config names -------
+
+@pytest.mark.parametrize("key", [("materials", "ed_table"), ("materials", "data_file"),
+                                 ("replication", "paper_numbers")])
+def test_proc_environ_as_a_config_data_file_is_refused_without_echo(monkeypatch, key):
+    from viscoimpact import pipeline
+
+    monkeypatch.setenv("VISCOIMPACT_SECRET_PROBE", "do-not-echo-me")
+    cfg = _config_with(**{key[0]: {key[1]: "/proc/self/environ"}})
+    with pytest.raises(pipeline.ConfigError) as err:
+        pipeline.check_config(cfg, REPO)
+    msg = str(err.value)
+    assert ".".join(key) in msg and "pseudo-file" in msg, msg
+    assert "do-not-echo-me" not in msg and len(msg) < 400, msg
+
+
+@pytest.mark.parametrize("kind", ["FIFO", "character device"])
+@pytest.mark.parametrize("key", [("materials", "ed_table"), ("materials", "data_file"),
+                                 ("replication", "paper_numbers")])
+def test_fifo_or_dev_zero_as_a_config_data_file_is_named_as_such(tmp_path, kind, key):
+    from viscoimpact import pipeline
+
+    if kind == "FIFO":
+        p = tmp_path / "fifo"
+        os.mkfifo(p)
+    else:
+        p = Path("/dev/zero")
+    cfg = _config_with(**{key[0]: {key[1]: str(p)}})
+    with within(5), pytest.raises(pipeline.ConfigError, match=f"{'.'.join(key)}.*{kind}"):
+        pipeline.check_config(cfg, REPO)
+
+
+@pytest.mark.parametrize("key", [("materials", "ed_table"), ("materials", "data_file"),
+                                 ("replication", "paper_numbers")])
+def test_a_file_of_another_format_is_not_echoed(tmp_path, key):
+    # a regular file that is not the expected format (binary, a passwd-like text): named,
+    # with no line of it in the message
+    from viscoimpact import pipeline
+
+    secret = "root:x:0:0:SECRET_TOKEN=abc123:/root:/bin/bash"
+    for data in (f"{secret}\n{secret}\n".encode(), b"\x00\x01\xff\xfe" + secret.encode()):
+        p = tmp_path / "other"
+        p.write_bytes(data)
+        cfg = _config_with(**{key[0]: {key[1]: str(p)}})
+        with pytest.raises(pipeline.ConfigError) as err:
+            pipeline.check_config(cfg, REPO)
+        msg = str(err.value)
+        assert str(p) in msg and "SECRET_TOKEN" not in msg and "root:x" not in msg, msg
+
+
+def test_yaml_errors_give_file_line_and_column_not_a_raw_reader_error(tmp_path):
+    from viscoimpact.materials import MaterialsError, load_materials
+
+    p = tmp_path / "m.yaml"
+    p.write_text("materials:\n  a: [1, 2\n  SECRET_TOKEN: x\n")
+    with pytest.raises(MaterialsError, match=r"m\.yaml:\d+:\d+: not valid YAML") as err:
+        load_materials(p)
+    assert "SECRET_TOKEN" not in str(err.value)
+
+
+@pytest.mark.parametrize("name", ["../../../../../../etc/passwd", "/etc/passwd",
+                                  "examples/../../../../../../etc/passwd"])
+def test_shipped_prefix_cannot_leave_the_data_folder(name):
+    from viscoimpact import pipeline
+    from viscoimpact.materials import shipped_data
+
+    with pytest.raises(pipeline.ConfigError, match="outside the package's data folder") as err:
+        pipeline.data_file(REPO, f"viscoimpact:{name}")
+    assert "root:" not in str(err.value)
+    cfg = {"measurements": [{"name": "m", "file": f"viscoimpact:{name}"}]}
+    with pytest.raises(pipeline.ConfigError, match="outside the package's data folder") as err:
+        pipeline.checked_measurements(cfg, REPO, cache=None)
+    assert "root:" not in str(err.value)
+    with pytest.raises(ValueError, match="outside the package's data folder"):
+        shipped_data(name)
+
+
+def test_shipped_prefix_through_a_symlink_out_of_the_folder_is_refused(tmp_path):
+    from viscoimpact.files import GuardedFileError, shipped_path
+
+    (tmp_path / "data").mkdir()
+    (tmp_path / "data" / "link.csv").symlink_to("/etc/passwd")
+    with pytest.raises(GuardedFileError, match="resolves outside"):
+        shipped_path(tmp_path / "data", "link.csv")
+    assert shipped_path(tmp_path / "data", "examples/a.csv") == tmp_path / "data/examples/a.csv"
+
+
+# --- inputs taken as numbers that are not: one number parser --------------------------------
+
+NOT_NUMBERS = ["١", "１.５", "1_0", "٠", "١e6", " 1", "1 ", "nan", "inf", "-Infinity", "0x10",
+               "1e999", "", "1,5", "+", "e3", "1.5.2", "½", "²"]
+
+
+@pytest.mark.parametrize("text", NOT_NUMBERS)
+def test_parse_number_takes_ascii_decimals_only(text):
+    from viscoimpact.checks import parse_number
+
+    with pytest.raises(ValueError, match="^speed must be"):
+        parse_number(text, "speed")
+
+
+@pytest.mark.parametrize("text", ["1", "-0.5", "+2.", ".5", "1.5e-3", "7E+2", "0"])
+def test_parse_number_agrees_with_float_on_plain_decimals(text):
+    from viscoimpact.checks import parse_number
+
+    assert parse_number(text) == float(text)
+
+
+@pytest.mark.parametrize("value", [b"1.0", 1.0 + 0j, True], ids=["bytes", "complex", "bool"])
+def test_parse_number_takes_text_only(value):
+    from viscoimpact.checks import parse_number
+
+    with pytest.raises(ValueError, match="written as text"):
+        parse_number(value)
+
+
+NOT_REALS = {
+    "datetime64": np.datetime64("2020-01-01"),
+    "arabic-indic digit": "١",
+    "fullwidth": "１.５",
+    "bytes": b"1.0",
+    "bool": True,
+    "numpy bool": np.bool_(True),
+    "complex128": np.complex128(2 + 3j),
+    "bytearray": bytearray(b"1"),
+}
+
+
+@pytest.mark.parametrize("what", NOT_REALS)
+@pytest.mark.parametrize("arg", ["g1", "g2"])
+def test_solve_impact_refuses_what_is_not_a_real_number(what, arg):
+    from viscoimpact import solve_impact
+
+    kwargs = {"g1": 1.0, "g2": 0.5, arg: NOT_REALS[what]}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no ComplexWarning on the way
+        with pytest.raises(ValueError, match=rf"^{arg} must be a real number"):
+            solve_impact(**kwargs)
+
+
+@pytest.mark.parametrize("fn", ["solve_impact", "impact", "k_of_beta"])
+def test_masked_values_are_refused_not_dropped(fn):
+    from viscoimpact import solve_impact
+    from viscoimpact.scales import impact
+
+    m = np.ma.masked_array([0.5, 0.7], mask=[False, True])
+    call = {"solve_impact": lambda: solve_impact(m, 0.5),
+            "impact": lambda: impact(1e6, 50.0, 0.005, m, 0.5, rho=7800.0),
+            "k_of_beta": lambda: universal.k_of_beta(m)}[fn]
+    with pytest.raises(ValueError, match="1 masked value"):
+        call()
+    # without a masked value it is its data: the same answer as the plain array
+    plain = np.ma.masked_array([0.5, 0.7], mask=[False, False])
+    np.testing.assert_array_equal(universal.k_of_beta(plain), universal.k_of_beta(plain.data))
+
+
+@pytest.mark.parametrize("g1", [1.7976931348623157e308, 1e308, 1e300, 1e250])
+def test_restitution_never_exceeds_one(g1):
+    # the contact force does work >= 0 over the impact: K <= 1 exactly (the rounding of the
+    # Taylor sums gave u_e = 1 + 4e-16 at the top of the double range)
+    from viscoimpact import solve_impact
+
+    r = solve_impact(g1, 1.0)
+    assert float(r.K) <= 1.0 and float(r.u_e) <= 1.0
+    r = solve_impact(np.geomspace(1e300, 1.7976931348623157e308, 64), 1.0)
+    assert np.all(r.K <= 1.0)
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONPATH": str(SRC)}
+    return subprocess.run([sys.executable, "-m", "viscoimpact", *args], capture_output=True,
+                          text=True, env=env, timeout=300)
+
+
+IMPACT = {"--diameter": "0.01", "--density": "7800", "--speed": "1", "--modulus": "1e6",
+          "--viscosity": "50", "--poisson": "0.5"}
+
+
+def _impact_args(**changed: str) -> list[str]:
+    opts = {**IMPACT, **{f"--{k}": v for k, v in changed.items()}}
+    return ["impact", *[x for kv in opts.items() for x in kv]]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("option", "value"), [
+    ("speed", "١"), ("modulus", "١e6"), ("poisson", "٠"), ("speed", "1_0"), ("speed", "１.５"),
+    ("diameter", "0.0_1"), ("speed", "1e-300"), ("density", "1e290"), ("modulus", "1e300"),
+    ("viscosity", "1e300"), ("diameter", "1e-300"),
+])
+def test_cli_refuses_non_numbers_and_absurd_values_naming_the_option(option, value):
+    out = _cli(*_impact_args(**{option: value}))
+    assert out.returncode == 2, out.stdout + out.stderr
+    assert f"argument --{option}:" in out.stderr and "Traceback" not in out.stderr
+    assert out.stdout == ""
+
+
+def test_option_types_use_the_one_parser():
+    from viscoimpact import cli
+
+    p = cli.build_parser()
+    for value in ("١", "1_0", "１.５"):
+        with pytest.raises(SystemExit), contextlib.redirect_stderr(open(os.devnull, "w")):
+            p.parse_args(_impact_args(speed=value))
+    with pytest.raises(SystemExit), contextlib.redirect_stderr(open(os.devnull, "w")):
+        p.parse_args(["invert", "x.csv", "--poisson", "0.5", "--out", "o", "--seed", "1_0"])
+    args = p.parse_args(_impact_args(speed="1.5e-1"))
+    assert args.speed == [0.15]
+
+
+# --- absurd dimensional values: physical ranges in the API, the CLI and the config ----------
+
+def test_overflowing_scales_are_named_in_user_terms():
+    from viscoimpact.scales import impact
+
+    with pytest.raises(ValueError, match=r"floating-point range.*U0 = 1e-300") as err:
+        impact(1e6, 50.0, 0.005, 1e-300, 0.5, rho=7800.0)
+    assert "g2 must" not in str(err.value)
+
+
+def _schema_nodes(node, key=()):
+    if isinstance(node, dict):
+        yield key, node
+        for k, v in node.items():
+            yield from _schema_nodes(v, (*key, k))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from _schema_nodes(v, (*key, i))
+
+
+#: the units in a schema description that make a number a dimensional quantity
+_UNIT_WORDS = {"(m)": "length", "(m/s)": "speed", "m/s)": "speed", "kg/m^3": "density",
+               "(Pa)": "modulus", "(s)": "time", "(m/s^2)": "acceleration"}
+
+
+def test_every_dimensional_config_key_is_bounded_by_the_physical_ranges():
+    import yaml
+
+    from viscoimpact.checks import PHYSICAL_RANGES
+
+    seen = set()
+    for path in sorted((REPO / "workflow" / "schemas").glob("*.yaml")):
+        schema = yaml.safe_load(path.read_text())
+        for key, node in _schema_nodes(schema):
+            desc = str(node.get("description", ""))
+            kind = node.get("x-quantity")
+            unit = next((k for w, k in _UNIT_WORDS.items() if w in desc), None)
+            if node.get("type") == "number" and unit and kind is None:
+                raise AssertionError(f"{path.name}: {key}: a {unit} without x-quantity")
+            items = node.get("items", {}) if node.get("type") == "array" else {}
+            if unit and isinstance(items, dict) and items.get("type") == "number":
+                assert items.get("x-quantity") == unit, (path.name, key)
+            if kind is None:
+                continue
+            seen.add(kind)
+            lo, hi = PHYSICAL_RANGES[kind][:2]
+            assert "exclusiveMinimum" not in node, (path.name, key)
+            assert lo <= node["minimum"] and node["maximum"] <= hi, (path.name, key)
+    assert {"length", "density", "speed", "modulus"} <= seen
+
+
+def test_config_refuses_a_diameter_of_1e_290_naming_the_key(tmp_path):
+    from snakemake.utils import validate
+
+    cfg = _shipped_config()
+    cfg["hereditary"]["diameters"] = [1.0e-290, 0.01]
+    with pytest.raises(Exception) as err:  # noqa: PT011 - Snakemake's WorkflowError
+        validate(cfg, str(REPO / "workflow" / "schemas" / "config.schema.yaml"))
+    from viscoimpact import pipeline
+
+    msg = pipeline.config_message(err.value)
+    assert msg is not None and msg.startswith("invalid config: hereditary.diameters.0:"), msg
+    assert "minimum" in msg, msg
+
+
+def test_export_fitted_refuses_q_outside_the_unit_interval(tmp_path):
+    import xarray as xr
+
+    nc = tmp_path / "spectrum.nc"
+    xr.Dataset(attrs={"T_s": 1e-3, "q": 5.0, "C_Pa": 1e5}).to_netcdf(nc, engine="netcdf4")
+    from viscoimpact import cli
+
+    out = tmp_path / "out"
+    with contextlib.redirect_stderr(open(os.devnull, "w")):
+        code = cli.main(["export", "--fitted", str(nc), "--poisson", "0.5", "--diameter",
+                         "0.01", "--density", "7800", "--speed-ref", "0.2", "--code", "all",
+                         "--out", str(out)])
+    assert code == 2
+    assert not out.exists() or not any(out.iterdir())
+
+
+# --- runs that race: inputs hashed before and after, temporary files, --out -----------------
+
+def test_a_rewritten_input_keeps_the_output_out_of_place(tmp_path, monkeypatch):
+    # row (a): the restitution job read a CSV that was rewritten meanwhile; its output must
+    # not move into place (it would count as up to date: it is newer than the rewrite)
+    from viscoimpact import files, io, pipeline
+    from viscoimpact.files import InputChangedError
+
+    monkeypatch.setattr(files, "_READS", {})  # as at the start of a job (io.script_log)
+    p = csv_file(tmp_path, GOOD_ROWS)
+    env: dict = {}
+    pipeline.mark_run(env)
+    monkeypatch.setenv(pipeline.RUN_ENV, env[pipeline.RUN_ENV])
+    read_impacts(p)
+    p.write_text(p.read_text().replace("0.016", "0.017"))
+    dest = tmp_path / "restitution_fit.csv"
+    with pytest.raises(InputChangedError, match=r"m\.csv changed while this job read it"):
+        io.write_text("result\n", dest)
+    assert not dest.exists() and [q.name for q in tmp_path.iterdir()] == ["m.csv"]
+    p.write_text(p.read_text().replace("0.017", "0.016"))  # back to the bytes that were read
+    io.write_text("result\n", dest)
+    assert dest.read_text() == "result\n"
+
+
+def test_a_live_writers_temporary_file_is_never_removed(tmp_path):
+    # row (c): an orphaned job's clean-up deleted a newer run's temporary file
+    from viscoimpact import io
+
+    dest = tmp_path / "br_full.png"
+    live = subprocess.Popen(["sleep", "60"])
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    try:
+        theirs = tmp_path / f".br_full.png.vi-{io._tmp_owner(live.pid)}.abc.png.tmp"
+        stale = tmp_path / f".br_full.png.vi-{io._tmp_owner(dead.pid)}.abc.png.tmp"
+        other_dest = tmp_path / f".br_full.png.pdf.vi-{io._tmp_owner(dead.pid)}.x.tmp"
+        for f in (theirs, stale, other_dest):
+            f.write_text("partial")
+        io.write_text("png\n", dest)
+        assert theirs.exists() and not stale.exists() and other_dest.exists()
+    finally:
+        live.kill()
+        live.wait()
+
+
+_WRITER = ("import sys; sys.path.insert(0, sys.argv[1]); import xarray as xr, numpy as np\n"
+           "from viscoimpact.io import write_netcdf\n"
+           "ds = xr.Dataset({'x': ('i', np.arange(2000.0))})\n"
+           "for _ in range(40): write_netcdf(ds, sys.argv[2])\n")
+
+
+@pytest.mark.slow
+def test_two_writers_of_one_path_at_once_do_not_fail(tmp_path):
+    # row (b): two `viscoimpact invert ... --out same` at once crashed with FileNotFoundError
+    # on the other's temporary file
+    dest = tmp_path / "spectrum.nc"
+    procs = [subprocess.Popen([sys.executable, "-c", _WRITER, str(SRC), str(dest)],
+                              stderr=subprocess.PIPE, text=True) for _ in range(3)]
+    errs = [p.communicate(timeout=300)[1] for p in procs]
+    assert [p.returncode for p in procs] == [0, 0, 0], errs
+    from viscoimpact.io import read_netcdf
+
+    assert read_netcdf(dest)["x"].size == 2000
+    assert [p.name for p in tmp_path.iterdir()] == ["spectrum.nc"]
+
+
+@pytest.mark.parametrize("out", ["/", "", " ", "/proc", "/etc", "/usr", "/usr/share/x",
+                                 "/sys/kernel", "/dev", "/boot"])
+def test_out_refuses_root_empty_and_system_folders(out):
+    import io as _io
+
+    from viscoimpact import cli
+
+    p = cli.build_parser()
+    io_err = _io.StringIO()
+    with pytest.raises(SystemExit) as err, contextlib.redirect_stderr(io_err):
+        p.parse_args(["invert", "x.csv", "--poisson", "0.5", "--out", out])
+    assert err.value.code == 2
+    text = io_err.getvalue()
+    assert "argument --out:" in text and ("system folder" in text or "empty" in text), text
+
+
+def test_out_takes_a_folder_of_ones_own(tmp_path):
+    from viscoimpact.files import check_output_dir
+
+    assert check_output_dir(tmp_path / "new") == tmp_path / "new"
+    assert check_output_dir(".") == Path(".")
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(ValueError, match="not a directory"):
+        check_output_dir(tmp_path / "file")
+
+
+def test_paths_with_braces_are_given_to_rules_without_them(tmp_path, monkeypatch):
+    # row (e): a clone inside a folder named x{name}: every absolute path had a "wildcard"
+    from viscoimpact import pipeline
+
+    clone = tmp_path / "x{name}" / "clone"
+    (clone / "src").mkdir(parents=True)
+    monkeypatch.chdir(clone)
+    assert pipeline.rule_path(clone / "src" / "a.py") == "src/a.py"
+    assert pipeline.rule_path("/plain/path.py") == "/plain/path.py"
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(pipeline.ConfigError, match="braces"):
+        pipeline.rule_path(clone / "src" / "a.py")
+
+
+# --- smaller rows ---------------------------------------------------------------------------
+
+def test_a_duplicate_row_written_another_way_is_warned(tmp_path):
+    rows = [*GOOD_ROWS, GOOD_ROWS[0].replace("0.016", "1.6e-2")]
+    assert rows[-1] != GOOD_ROWS[0]
+    with pytest.warns(MeasurementsWarning, match="repeat an earlier row"):
+        imp = read_impacts(csv_file(tmp_path, rows))
+    assert imp.duplicates == ((len(rows) + 1, 2),)
+
+
+def test_models_compute_reads_only_its_keys():
+    # models.laws_* (the contact-law rules' keys) must not rerun models_compute: its params
+    # hold only what workflow/scripts/models_compute.py reads
+    import re
+
+    script = (REPO / "workflow" / "scripts" / "models_compute.py").read_text()
+    read_keys = set(re.findall(r'cfg\["(\w+)"\]', script))
+    rules = (REPO / "workflow" / "rules" / "models.smk").read_text()
+    block = rules[rules.index("rule models_compute:"):rules.index("rule models_plot:")]
+    m = re.search(r'models=config_keys\("models", \(([^)]*)\)\)', block)
+    assert m is not None, block
+    given = set(re.findall(r'"(\w+)"', m.group(1)))
+    assert given == read_keys and not any(k.startswith("laws_") for k in given)
+
+
+def test_read_only_numba_cache_dir_is_warned_with_its_cost(tmp_path):
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o500)
+    code = ("import warnings; warnings.simplefilter('always'); "
+            "from viscoimpact import _numba_cache as c; c.configure()")
+    env = {**os.environ, "PYTHONPATH": str(SRC), "NUMBA_CACHE_DIR": str(ro)}
+    if os.geteuid() == 0:  # root writes anyway: a file where the folder should be
+        ro.chmod(0o700)
+        ro.rmdir()
+        ro.write_text("not a folder")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "not writable" in out.stderr and "every process compiles" in out.stderr
+    assert "3 s" in out.stderr
+
+
+# --- issue 21 item 8: the Snakemake patch is pinned -------------------------------------------
+
+def test_snakemake_is_the_pinned_release_of_the_lock_patch():
+    # protect_other_runs_locks replaces a private method of Snakemake 9.27.1; on any other
+    # release (or if the method's source changed) this fails loudly: review the patch
+    # (docs/reliability.md, "The Snakemake lock patch") and update SNAKEMAKE_PINNED
+    import snakemake
+
+    from viscoimpact.pipeline import locks
+
+    version, digest = locks._delete_locks_source()
+    assert snakemake.__version__ == locks.SNAKEMAKE_PINNED, (
+        f"Snakemake {snakemake.__version__} installed, the lock patch is for "
+        f"{locks.SNAKEMAKE_PINNED}: check whether upstream fixed _delete_locks")
+    assert digest == locks.DELETE_LOCKS_SHA256, "FilePersistence._delete_locks changed upstream"
+    pinned = [ln for ln in (REPO / "requirements.lock").read_text().splitlines()
+              if ln.startswith("snakemake==")]
+    assert pinned == [f"snakemake=={locks.SNAKEMAKE_PINNED}"]
+
+
+def test_lock_patch_stays_off_on_another_snakemake(monkeypatch):
+    from snakemake.persistence.file import FilePersistence
+
+    from viscoimpact.pipeline import locks
+
+    before = FilePersistence._delete_locks
+    if getattr(before, "_viscoimpact", False):
+        monkeypatch.setattr(FilePersistence, "_delete_locks", before._viscoimpact_original)
+    monkeypatch.setattr(locks, "SNAKEMAKE_PINNED", "0.0.0")
+    with pytest.warns(RuntimeWarning, match="not the pinned 0.0.0"):
+        assert locks.protect_other_runs_locks() is False
+    assert not getattr(FilePersistence._delete_locks, "_viscoimpact", False)
+
+
+def test_pipeline_names_stay_importable_from_the_package():
+    # issue 21 item 8: the split keeps every name of the old module
+    from viscoimpact import pipeline
+
+    for name in ("ConfigError", "pkg_deps", "module_path", "package_dir", "check_config",
+                 "check_config_file", "check_config_size", "config_message", "config_subset",
+                 "fill_config_defaults", "check_finite", "schema_dir", "data_file_keys",
+                 "SHIPPED", "shipped_data_dir", "data_file", "missing_data_file", "data_path",
+                 "check_data_files", "check_grid", "check_materials_config",
+                 "check_fig3_speeds", "check_bench_config", "measurement_defaults",
+                 "CHECKED_CACHE", "checked_measurements", "approx7_sizes", "RUN_FLOCK",
+                 "clear_stale_locks", "RUN_ENV", "mark_run", "protect_other_runs_locks",
+                 "MAX_CONFIG_BYTES", "MAX_CONFIG_ALIASES", "MAX_CONFIG_NODES"):
+        assert hasattr(pipeline, name), name

@@ -31,6 +31,10 @@ def config_message(err: BaseException) -> str | None:
     cause = err.__context__
     if cause is None or not hasattr(cause, "absolute_path"):
         return None
+    if getattr(cause, "context", None):  # oneOf/anyOf: the deepest error of an alternative
+        subs = [e for e in cause.context if e.validator not in ("const", "type", "enum")]
+        if subs:
+            cause = max(subs, key=lambda e: len(e.absolute_path))
     key = ".".join(str(p) for p in cause.absolute_path) or "(top level)"
     text = cause.message if len(cause.message) <= 300 else cause.message[:300] + "..."
     msg = f"invalid config: {key}: {text}"
