@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..checks import DECIMAL
 from ..materials import DATA_DIR
 from ..scales import mass_speed_variable, sphere_mass
 from ..universal import K_ELASTIC_GAP, K_MIN
@@ -89,7 +90,7 @@ EXCERPT = 40
 
 #: a number as the file format accepts it: ASCII digits, optional sign, point and exponent
 #: (no digit-group separators such as 78_00, no other scripts' digits, no full-width forms)
-_NUMBER = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+_NUMBER = DECIMAL  # viscoimpact.checks: the one number syntax of the API, CLI and files
 _NON_FINITE = {"nan", "+nan", "-nan", "inf", "+inf", "-inf", "infinity", "+infinity",
                "-infinity"}
 
