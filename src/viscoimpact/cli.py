@@ -445,7 +445,10 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     if given.startswith("viscoimpact:"):  # a shipped file, as in the workflow's config
         from .materials import shipped_data
 
-        args.csv = shipped_data(str(args.csv).removeprefix("viscoimpact:"))
+        try:
+            args.csv = shipped_data(str(args.csv).removeprefix("viscoimpact:"))
+        except ValueError as err:  # a name out of the package's data folder
+            parser.error(f"argument CSV: {err}")
     try:
         imp = read_impacts(args.csv, args.gravity)
     except MeasurementsError as err:

@@ -652,6 +652,16 @@ def test_shipped_prefix_cannot_leave_the_data_folder(name):
         shipped_data(name)
 
 
+def test_cli_shipped_prefix_cannot_leave_the_data_folder(tmp_path, capsys):
+    from viscoimpact import cli
+
+    code = cli.main(["invert", "viscoimpact:../../../../../../etc/passwd", "--poisson", "0.5",
+                     "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert code == 2 and "outside the package's data folder" in err and "root:" not in err
+    assert not (tmp_path / "out").exists()
+
+
 def test_shipped_prefix_through_a_symlink_out_of_the_folder_is_refused(tmp_path):
     from viscoimpact.files import GuardedFileError, shipped_path
 

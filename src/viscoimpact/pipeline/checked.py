@@ -78,6 +78,11 @@ def checked_measurements(cfg: Mapping, basedir: str | Path,
         return {}
     defaults = measurement_defaults(basedir)
     entries = [{**defaults, **e} for e in entries]
+    for i, e in enumerate(entries):  # a viscoimpact:NAME out of the data folder, by its key
+        try:
+            data_file(basedir, e.get("file", ""))
+        except ConfigError as err:
+            raise ConfigError(f"invalid config: measurements[{i}].file: {err}") from None
     from ..measurements.entries import check_entries
     from ..measurements.read import MeasurementsError
 
