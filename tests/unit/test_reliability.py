@@ -749,7 +749,9 @@ def test_restitution_never_exceeds_one(g1):
 
     r = solve_impact(g1, 1.0)
     assert float(r.K) <= 1.0 and float(r.u_e) <= 1.0
-    r = solve_impact(np.geomspace(1e300, 1.7976931348623157e308, 64), 1.0)
+    with np.errstate(over="ignore"):  # geomspace's own intermediate at the top of the range
+        g = np.geomspace(1e300, 1.7976931348623157e308, 64)
+    r = solve_impact(g, 1.0)
     assert np.all(r.K <= 1.0)
 
 
