@@ -808,8 +808,10 @@ def _check_prony(prony) -> tuple[float, np.ndarray, np.ndarray]:
 
 
 def _check_positive(name: str, v) -> np.ndarray:
-    a = np.asarray(v, dtype=float)
-    if a.ndim > 1 or a.size == 0 or not np.all(np.isfinite(a) & (a > 0)):
+    from .checks import bounded
+
+    a = bounded(name, v, 0.0, low_open=True)  # real, finite and > 0 (viscoimpact.checks)
+    if a.ndim > 1 or a.size == 0:
         raise ValueError(f"{name} must be finite and > 0; got {v!r}")
     return a
 

@@ -1074,3 +1074,15 @@ def test_pipeline_names_stay_importable_from_the_package():
                  "clear_stale_locks", "RUN_ENV", "mark_run", "protect_other_runs_locks",
                  "MAX_CONFIG_BYTES", "MAX_CONFIG_ALIASES", "MAX_CONFIG_NODES"):
         assert hasattr(pipeline, name), name
+
+
+@pytest.mark.parametrize("value", ["0.01", b"0.01", True, np.datetime64("2020-01-01"),
+                                   0.01 + 0j], ids=["str", "bytes", "bool", "datetime", "complex"])
+def test_hereditary_arguments_go_through_the_one_validator(value):
+    # issue 21 item 6: hereditary_fast's argument check is checks.bounded (np.asarray(v,
+    # dtype=float) took the string '0.01' and the bool True as numbers)
+    from viscoimpact.hereditary_fast import _check_positive
+
+    with pytest.raises(ValueError, match="^R must be a real number"):
+        _check_positive("R", value)
+    assert _check_positive("R", [0.01, 0.02]).tolist() == [0.01, 0.02]
