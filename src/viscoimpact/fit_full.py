@@ -28,7 +28,9 @@ SPAN_BELOW, SPAN_ABOVE = 1e-8, 1e8
 
 
 def _arr(name: str, v, n: int | None = None) -> np.ndarray:
-    a = np.atleast_1d(np.asarray(v, dtype=float))
+    from .checks import real_array
+
+    a = np.atleast_1d(real_array(name, v))  # real numbers only (viscoimpact.checks)
     if a.ndim != 1 or a.size == 0 or (n is not None and a.size != n):
         raise ValueError(f"{name} must be a non-empty 1-d array"
                          + (f" of length {n}" if n else "") + f"; got shape {a.shape}")

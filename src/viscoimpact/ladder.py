@@ -165,12 +165,9 @@ def _check_material(material):
 
 def _check_scalar(name: str, v, lo: float = 0.0, hi: float = math.inf,
                   lo_open: bool = True) -> float:
-    ok = isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool)
-    x = float(v) if ok else math.nan
-    if not (ok and math.isfinite(x) and (x > lo if lo_open else x >= lo) and x <= hi):
-        raise ValueError(f"{name} must be a finite number in {'(' if lo_open else '['}{lo:g}, "
-                         f"{hi:g}]; got {v!r}")
-    return x
+    from .checks import real_scalar
+
+    return real_scalar(name, v, lo, hi, low_open=lo_open)
 
 
 def approx7_moduli(material):

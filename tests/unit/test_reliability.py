@@ -1086,3 +1086,14 @@ def test_hereditary_arguments_go_through_the_one_validator(value):
     with pytest.raises(ValueError, match="^R must be a real number"):
         _check_positive("R", value)
     assert _check_positive("R", [0.01, 0.02]).tolist() == [0.01, 0.02]
+
+
+@pytest.mark.parametrize("value", ["0.005", True, np.datetime64("2020-01-01"), 0.005 + 0j,
+                                   float("nan"), -0.005],
+                         ids=["str", "bool", "datetime", "complex", "nan", "negative"])
+def test_ladder_scalars_go_through_the_one_validator(value):
+    from viscoimpact.ladder import _check_scalar
+
+    with pytest.raises(ValueError, match="^R must be"):
+        _check_scalar("R", value)
+    assert _check_scalar("R", np.float32(0.25)) == 0.25
