@@ -281,3 +281,12 @@ def test_bad_other_formats(tmp_path, name, text, what):
     with pytest.raises(MaterialFileError) as ei:
         read_material(path, nu=0.5)
     assert str(path) in str(ei.value) and what in str(ei.value)
+
+
+@pytest.mark.parametrize("special", ["/proc/self/environ", "/dev/zero"])
+def test_special_files_are_refused_unread(special):
+    if not Path(special).exists():
+        pytest.skip(f"no {special}")
+    with pytest.raises(MaterialFileError) as ei:
+        read_material(special, "master", nu=0.5)
+    assert special in str(ei.value) and "=" not in str(ei.value).replace(special, "")

@@ -28,15 +28,17 @@ properties:
     minItems: 1
     maxItems: 5
   speed_min:
-    description: Lowest impact speed, m/s.
+    description: Lowest impact speed (m/s) of the log-spaced speeds.
     type: number
-    exclusiveMinimum: 0
-    maximum: 100
+    x-quantity: speed
+    minimum: 1.0e-9
+    maximum: 1.0e+4
   speed_max:
-    description: Highest impact speed, m/s; must exceed speed_min.
+    description: Highest impact speed (m/s); must exceed speed_min.
     type: number
-    exclusiveMinimum: 0
-    maximum: 100
+    x-quantity: speed
+    minimum: 1.0e-9
+    maximum: 1.0e+4
   n_speeds:
     description: Speeds per ball, log-spaced; each costs about 50 ms for the four models.
     type: integer

@@ -19,16 +19,14 @@ from ._common import (
     MaterialFileWarning,
     _err,
     _plausible,
+    read_text,
 )
 
 _KEYWORD = re.compile(r"^\s*\*(?!\*)\s*([A-Za-z][A-Za-z ]*?)\s*(?:,(.*))?$")
 
 
 def _read_abaqus(path, nu, modulus_unit):
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError as err:
-        raise _err(path, f"not a UTF-8 text file ({err.reason} at byte {err.start})") from None
+    text = read_text(path)
     if modulus_unit not in MODULUS_UNITS:
         raise MaterialFileError(f"modulus_unit {modulus_unit!r} not understood; one of "
                                 f"{', '.join(MODULUS_UNITS)}")
@@ -131,7 +129,7 @@ def _read_law(path, nu):
     import yaml
 
     try:
-        node = yaml.compose(path.read_text(encoding="utf-8-sig"))
+        node = yaml.compose(read_text(path))
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         raise _err(path, f"not YAML: {getattr(err, 'problem', err)}",

@@ -104,12 +104,18 @@ def _err(path, msg, line=None, column=None) -> MaterialFileError:
     return MaterialFileError(f"{where}: {msg}")
 
 
+def read_text(path: Path) -> str:
+    """The file's text through the package's guarded reader (a regular file of at most
+    viscoimpact.files.MAX_BYTES, UTF-8; nothing of its content echoed), BOM dropped."""
+    from ..files import read_guarded_text
+
+    return read_guarded_text(path, "material file", error=MaterialFileError).removeprefix(
+        "\ufeff")
+
+
 def _read_table(path: Path) -> tuple[list[str], list[str], dict[str, np.ndarray], list[int]]:
     """Names, units, columns (float arrays) and the file line of each data row."""
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError as err:
-        raise _err(path, f"not a UTF-8 text file ({err.reason} at byte {err.start})") from None
+    text = read_text(path)
     rows = [(n + 1, r) for n, r in enumerate(csv.reader(text.splitlines()))]
     rows = [(n, [c.strip() for c in r]) for n, r in rows if any(c.strip() for c in r)]
     rows = [(n, r) for n, r in rows if not r[0].startswith("#")]  # comment lines

@@ -5,7 +5,15 @@ from __future__ import annotations
 from pathlib import Path
 
 from ._cards import _read_abaqus, _read_law
-from ._common import FORMATS, PER_DECADE, MaterialData, MaterialFileError, _check_nu, _err
+from ._common import (
+    FORMATS,
+    PER_DECADE,
+    MaterialData,
+    MaterialFileError,
+    _check_nu,
+    _err,
+    read_text,
+)
 from ._curves import _read_master, _read_prony, _read_relaxation
 
 
@@ -16,11 +24,8 @@ def detect_format(path: Path) -> str:
         return "abaqus"
     if suffix in (".yaml", ".yml"):
         return "law"
-    try:
-        with path.open(encoding="utf-8-sig") as fh:
-            head = next((ln for ln in fh if ln.strip() and not ln.startswith("#")), "")
-    except UnicodeDecodeError:
-        raise _err(path, "not a UTF-8 text file") from None
+    head = next((ln for ln in read_text(path).splitlines()
+                 if ln.strip() and not ln.startswith("#")), "")
     names = {c.strip() for c in head.split(",")}
     if "tau_i" in names:
         return "prony"
@@ -63,7 +68,7 @@ def read_material(path, format: str | None = None, *, nu: float | None = None,
     """
     path = Path(path)
     nu = _check_nu(nu)
-    if not path.is_file():
+    if not path.exists():
         raise MaterialFileError(f"{path}: no such file")
     if not (isinstance(per_decade, int) and 1 <= per_decade <= 20):
         raise MaterialFileError(f"per_decade must be an integer in [1, 20]; got {per_decade!r}")
