@@ -37,7 +37,7 @@ OUTPUTS = ["results/fig2/k_beta.nc", "results/fig2/asymptote_validity.csv",
            "results/models/br_full.pdf", "results/models/br_full_numbers.rst"]
 VARIABLES = ["K", "s", "tau_i", "tau_m", "y_m", "K_small_beta", "K_large_beta"]
 CSV_COLUMNS = ["asymptote", "beta_min", "beta_max", "K_min", "K_max", "tolerance",
-               "paper_claim", "rel_err_at_paper_bound", "confirmed"]
+               "paper_claim", "rel_err_at_paper_bound", "rule", "verdict"]
 
 
 def _dry_run(pipeline, *args):
@@ -71,7 +71,7 @@ def test_csv(pipeline):
     assert list(df.columns) == CSV_COLUMNS
     assert len(df) >= 1
     assert np.all(df["tolerance"] == SMALL["fig2"]["validity_tolerance"])
-    assert df["confirmed"].dtype == bool
+    assert set(df["verdict"]) <= {"agrees", "differs"}
 
 
 def test_figures_and_logs(pipeline):

@@ -174,8 +174,10 @@ def test_fig2_caption_numbers_come_from_the_results(pipeline, report):
     # the paper's claims, as the paper prints them
     assert f"Eq. (11) for K >= {PAPER_K_SMALL:g}" in text
     assert f"Eq. (12) for K <= {PAPER_K_LARGE:g}" in text
-    verdicts = re.findall(r"\((confirmed|not confirmed)\)", text)
-    assert verdicts == ["confirmed" if c else "not confirmed" for c in validity["confirmed"]]
+    verdicts = re.findall(r"\(verdict: (agrees|differs), by the digits rule", text)
+    assert verdicts == list(validity["verdict"])
+    table = pd.read_csv(work / "results/replication.csv").set_index("id")["verdict"]
+    assert verdicts == [table["small_beta_validity_K"], table["large_beta_validity_K"]]
     # Eq. (11)'s slope (120 pi/11) tan(pi/10)
     assert _after(text, "beta = 1 -") == pytest.approx(120 * np.pi / 11 * np.tan(np.pi / 10),
                                                        rel=1e-5)

@@ -5,7 +5,10 @@ rule fig2_compute:
     """Solve Eqs. (8)-(9) on the beta grid, evaluate the asymptotes (11), (12), check the
     paper's validity claims."""
     input:
-        src=pkg_deps("replication.fig2", "io"),
+        # the validity verdicts are judged by the rules of the replication rows
+        paper_numbers=data_path(config, "replication", "paper_numbers"),
+        data=data_path(config, "materials", "data_file"),
+        src=pkg_deps("replication.fig2", "materials", "io"),
     output:
         nc="results/fig2/k_beta.nc",
         csv=report(

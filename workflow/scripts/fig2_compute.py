@@ -2,7 +2,9 @@
 ranges of the asymptotes (11), (12).  The science is in viscoimpact.replication.fig2."""
 
 from viscoimpact.io import script_log, write_csv, write_netcdf
+from viscoimpact.materials import load_materials
 from viscoimpact.replication.fig2 import asymptote_validity, k_beta_dataset
+from viscoimpact.replication.table import load_paper_numbers
 
 smk = snakemake  # noqa: F821 - injected by Snakemake's script directive
 
@@ -18,7 +20,8 @@ with script_log(smk.log[0]) as log:
     )
     log.info("K(beta) on %d points, K from %.6g to %.6g", ds.sizes["beta"],
              float(ds["K"].max()), float(ds["K"].min()))
-    validity = asymptote_validity(ds, tolerance=float(cfg["validity_tolerance"]))
+    paper = load_paper_numbers(smk.input.paper_numbers, load_materials(smk.input.data))
+    validity = asymptote_validity(ds, tolerance=float(cfg["validity_tolerance"]), paper=paper)
     log.info("asymptote validity:\n%s", validity.to_string(index=False))
     write_netcdf(ds, smk.output.nc, config={"fig2": cfg})
     write_csv(validity, smk.output.csv)

@@ -132,9 +132,9 @@ def fig1_numbers(ds: xr.Dataset) -> str:
 
 def fig2_numbers(ds: xr.Dataset, validity: pd.DataFrame) -> str:
     """Fragment for the caption of Fig. 2: the grid, K's range on it, the slope of Eq. (11) and
-    the measured validity edges of Eqs. (11), (12) against the paper's claims (from
-    results/fig2/asymptote_validity.csv,
-    :func:`viscoimpact.replication.fig2.asymptote_validity`)."""
+    the measured validity edges of Eqs. (11), (12) against the paper's claims, and the verdict
+    on each (from results/fig2/asymptote_validity.csv,
+    :func:`viscoimpact.replication.fig2.asymptote_validity`; the caption judges nothing)."""
     rows = validity.set_index("asymptote")
     small, large = rows.loc["small_beta"], rows.loc["large_beta"]
     beta, k = ds["beta"].values, ds["K"].values
@@ -142,8 +142,9 @@ def fig2_numbers(ds: xr.Dataset, validity: pd.DataFrame) -> str:
     if len(tolerances) != 1:
         raise ValueError(f"asymptote_validity has several tolerances: {sorted(tolerances)}")
 
-    def verdict(row):
-        return "confirmed" if bool(row["confirmed"]) else "not confirmed"
+    def verdict(row):  # decided in the CSV (replication.table.validity_verdicts), read here
+        return (f"{row['verdict']}, by the {row['rule']} rule of the replication table: the "
+                "measured edge against the printed bound")
 
     values = {
         "n_beta": str(beta.size),

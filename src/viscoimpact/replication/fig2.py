@@ -10,8 +10,15 @@ import xarray as xr
 from .. import __version__
 from ..asymptotics import k_large_beta, k_small_beta
 from ..model import DEFAULT_RTOL, SOLVER, solve_impact
-from ..paper import PAPER, PAPER_BOUNDS, PAPER_CLAIMS
+from ..paper import PAPER, PAPER_CLAIMS
 from ..universal import _rel_err, beta_of_k_exact, k_of_beta_exact, s_of_beta_exact, validity_edges
+from .table import (
+    VALIDITY_EDGE,
+    VALIDITY_IDS,
+    PaperNumber,
+    shipped_paper_numbers,
+    validity_verdicts,
+)
 
 
 def _var(data, long_name: str, units: str, **extra) -> tuple:
@@ -81,14 +88,19 @@ def k_beta_dataset(beta_min: float, beta_max: float, n_beta: int,
     return ds
 
 
-def asymptote_validity(ds: xr.Dataset, tolerance: float) -> pd.DataFrame:
+def asymptote_validity(ds: xr.Dataset, tolerance: float,
+                       paper: dict[str, PaperNumber] | None = None) -> pd.DataFrame:
     """Measured range of beta and K over which each asymptote's relative error in K <= tolerance.
 
     The edges come from :func:`validity_edges` with the solver tolerance recorded in ``ds``, so
-    they do not depend on the figure's grid.  ``confirmed`` says whether the measured range
-    covers the paper's claimed K range; ``rel_err_at_paper_bound`` is the asymptote's relative
-    error in K at the edge of that claim (K = 0.7 and K = 0.02).
+    they do not depend on the figure's grid.  ``verdict`` judges the measured edge (``K_min``
+    of Eq. 11, ``K_max`` of Eq. 12) against the paper's printed bound by the rule of its
+    replication row (``rule``, :func:`viscoimpact.replication.table.validity_verdicts`, the one
+    place it is decided); ``rel_err_at_paper_bound`` is the asymptote's relative error in K at
+    the printed bound itself (K = 0.7 and K = 0.02).  ``paper``: the printed numbers
+    (paper_numbers.yaml; default the shipped one).
     """
+    paper = shipped_paper_numbers() if paper is None else paper
     rtol = float(ds.attrs.get("solver_rtol", DEFAULT_RTOL))
     b_small, b_large = validity_edges(tolerance, rtol)
 
@@ -102,12 +114,13 @@ def asymptote_validity(ds: xr.Dataset, tolerance: float) -> pd.DataFrame:
     df = pd.DataFrame(rows, columns=["asymptote", "beta_min", "beta_max", "K_min", "K_max"])
     df["tolerance"] = float(tolerance)
     df["paper_claim"] = [PAPER_CLAIMS[a] for a in df["asymptote"]]
+    bound = {a: paper[VALIDITY_IDS[a]].value for a in df["asymptote"]}  # 0.7, 0.02
     df["rel_err_at_paper_bound"] = [
-        _rel_err(k_small_beta, rtol)(beta_of_k_exact(PAPER_BOUNDS["small_beta"], rtol)),
-        _rel_err(k_large_beta, rtol)(beta_of_k_exact(PAPER_BOUNDS["large_beta"], rtol)),
+        _rel_err(k_small_beta, rtol)(beta_of_k_exact(bound["small_beta"], rtol)),
+        _rel_err(k_large_beta, rtol)(beta_of_k_exact(bound["large_beta"], rtol)),
     ]
-    df["confirmed"] = [
-        bool(df.loc[0, "K_min"] <= PAPER_BOUNDS["small_beta"]),
-        bool(df.loc[1, "K_max"] >= PAPER_BOUNDS["large_beta"]),
-    ]
+    edges = {a: float(df.loc[i, VALIDITY_EDGE[a]]) for i, a in enumerate(df["asymptote"])}
+    verdicts = validity_verdicts(edges, paper)
+    df["rule"] = [paper[VALIDITY_IDS[a]].rule for a in df["asymptote"]]
+    df["verdict"] = [verdicts[a] for a in df["asymptote"]]
     return df

@@ -125,12 +125,18 @@ class PaperNumber:
 
 @dataclass(frozen=True)
 class Reproduced:
-    """A recomputed number: central value, optional range [lo, hi], and a computed note."""
+    """A recomputed number: central value, optional range [lo, hi], and a computed note.
+
+    ``verdict``, when given, is a verdict decided upstream by :func:`verdict` (the validity
+    rows, decided once in results/fig2/asymptote_validity.csv): the table reads it instead of
+    judging again.
+    """
 
     value: float
     lo: float | None = None
     hi: float | None = None
     note: str = ""
+    verdict: str | None = None
 
     @property
     def interval(self) -> tuple[float, float]:
@@ -272,6 +278,60 @@ def _g(x: float, d: int = 4) -> str:
     return f"{x:.{d}g}"
 
 
+#: the replication row that judges each asymptote's claimed range of validity (text after
+#: Eq. 12), and the column of results/fig2/asymptote_validity.csv holding the measured edge
+VALIDITY_IDS = {"small_beta": "small_beta_validity_K", "large_beta": "large_beta_validity_K"}
+VALIDITY_EDGE = {"small_beta": "K_min", "large_beta": "K_max"}
+
+
+def shipped_paper_numbers() -> dict[str, PaperNumber]:
+    """The shipped paper_numbers.yaml, checked against the shipped materials.yaml."""
+    from ..materials import load_materials
+
+    return load_paper_numbers(PAPER_NUMBERS_YAML, load_materials())
+
+
+def validity_verdicts(edges: dict[str, float],
+                      paper: dict[str, PaperNumber] | None = None) -> dict[str, str]:
+    """The verdict on each asymptote's claimed range, the one place it is decided.
+
+    ``edges``: the measured edge K of each asymptote (``small_beta``: the smallest K where
+    Eq. (11) is within the tolerance, ``large_beta``: the largest K for Eq. (12)). Each is
+    judged by the rule its replication row states in paper_numbers.yaml (:data:`VALIDITY_IDS`;
+    ``digits`` for both: the paper prints 0.7 and 0.02 to one digit), by :func:`verdict`.  The
+    Fig. 2 CSV stores the result, and its caption, the replication table and the README read
+    it.  ``paper``: the printed numbers (default: the shipped ones).
+    """
+    paper = shipped_paper_numbers() if paper is None else paper
+    return {a: verdict(paper[VALIDITY_IDS[a]], Reproduced(float(k))) for a, k in edges.items()}
+
+
+def validity_rows(validity: pd.DataFrame, k_br: np.ndarray) -> dict[str, Reproduced]:
+    """The rows ``small_beta_validity_K`` and ``large_beta_validity_K`` from
+    results/fig2/asymptote_validity.csv, with the verdicts that file holds (decided once there,
+    by :func:`validity_verdicts`: read, not judged again); ``k_br``: the BR curve's K over the
+    durations of the experiments (for the note)."""
+    v = validity.set_index("asymptote")
+    if "verdict" not in v.columns:
+        raise ValueError("asymptote_validity.csv has no 'verdict' column: rerun fig2_compute")
+    small, large = v.loc["small_beta"], v.loc["large_beta"]
+    tol = float(small["tolerance"])
+    k_br = np.asarray(k_br, dtype=float)
+    return {
+        VALIDITY_IDS["small_beta"]: Reproduced(float(small["K_min"]), verdict=str(
+            small["verdict"]), note=(
+            f"Eq. (11) is within {tol:g} of the solver for K >= {float(small['K_min']):.4g} "
+            f"(beta <= {float(small['beta_max']):.4g}); its error at K = 0.7 is "
+            f"{100 * float(small['rel_err_at_paper_bound']):.3g} %")),
+        VALIDITY_IDS["large_beta"]: Reproduced(float(large["K_max"]), verdict=str(
+            large["verdict"]), note=(
+            f"Eq. (12) is within {tol:g} of the solver only for K <= "
+            f"{float(large['K_max']):.3g} (beta >= {float(large['beta_min']):.4g}); at K = 0.02 "
+            f"its error is {100 * float(large['rel_err_at_paper_bound']):.0f} %; BR K over the "
+            f"durations of [11]: {k_br.min():.3g}-{k_br.max():.3g}")),
+    }
+
+
 def reproduce(validity: pd.DataFrame, fig3: xr.Dataset, br: xr.Dataset,
               fig4: xr.Dataset, paper: dict[str, PaperNumber]) -> dict[str, Reproduced]:
     """The recomputed value of every row, read from the pipeline's results (see module doc).
@@ -300,20 +360,7 @@ def reproduce(validity: pd.DataFrame, fig3: xr.Dataset, br: xr.Dataset,
         f"(c1/2)(2/pi)^(2/5) with the solver's c1: {f['coeff_eq13']:.12g} (closed form "
         f"{float(fig3['coeff_eq13'].attrs['closed_form']):.12g})"))
 
-    v = validity.set_index("asymptote")
-    tol = float(v.loc["small_beta", "tolerance"])
-    k_small = float(v.loc["small_beta", "K_min"])
-    r["small_beta_validity_K"] = Reproduced(k_small, note=(
-        f"Eq. (11) is within {tol:g} of the solver for K >= {k_small:.4g} (beta <= "
-        f"{float(v.loc['small_beta', 'beta_max']):.4g}); its error at K = 0.7 is "
-        f"{100 * float(v.loc['small_beta', 'rel_err_at_paper_bound']):.3g} %"))
-    k_large = float(v.loc["large_beta", "K_max"])
-    kbr = fig4["K_BR_at_t_experiments"].values
-    r["large_beta_validity_K"] = Reproduced(k_large, note=(
-        f"Eq. (12) is within {tol:g} of the solver only for K <= {k_large:.3g} (beta >= "
-        f"{float(v.loc['large_beta', 'beta_min']):.4g}); at K = 0.02 its error is "
-        f"{100 * float(v.loc['large_beta', 'rel_err_at_paper_bound']):.0f} %; BR K over the "
-        f"durations of [11]: {kbr.min():.3g}-{kbr.max():.3g}"))
+    r.update(validity_rows(validity, fig4["K_BR_at_t_experiments"].values))
 
     smat = fig3["sample_material"].values
     ps = fig3["point_sample"].values
@@ -460,7 +507,8 @@ def replication_table(paper: dict[str, PaperNumber],
         rows.append({
             "id": nid, "quantity": num.quantity, "paper_value": num.value,
             "reproduced_value": rep.value, "unit": num.unit,
-            "rel_diff": rep.value / num.value - 1.0, "verdict": verdict(num, rep),
+            "rel_diff": rep.value / num.value - 1.0,
+            "verdict": verdict(num, rep) if rep.verdict is None else rep.verdict,
             "note": "; ".join(notes),
         })
     return pd.DataFrame(rows, columns=list(COLUMNS))
