@@ -31,6 +31,7 @@ import pandas as pd
 import xarray as xr
 
 from . import __version__
+from .cf import cf_dataset
 
 NETCDF_ENGINE = "netcdf4"
 
@@ -161,8 +162,8 @@ def write_netcdf(
     """Write ``ds`` to NetCDF-4 at ``path`` atomically and reproducibly; return the path.
 
     Adds the global attributes ``package_version`` (:data:`viscoimpact.__version__`) and, if
-    ``config`` is given, ``config``: the settings as a JSON string with sorted keys.  ``ds``
-    itself is not modified.
+    ``config`` is given, ``config``: the settings as a JSON string with sorted keys; follows
+    the CF conventions (:mod:`viscoimpact.cf`).  ``ds`` itself is not modified.
     """
     out = ds.copy(deep=False)
     attrs = dict(ds.attrs)
@@ -170,9 +171,10 @@ def write_netcdf(
     if config is not None:
         attrs["config"] = json.dumps(config, sort_keys=True, allow_nan=False)
     out.attrs = attrs
+    out, encoding = cf_dataset(out)  # CF-1.x: Conventions, units, no fill on coordinates
     dest = Path(path)
     with atomic_path(dest, suffix=".nc") as tmp:
-        out.to_netcdf(tmp, mode="w", engine=NETCDF_ENGINE, format="NETCDF4")
+        out.to_netcdf(tmp, mode="w", engine=NETCDF_ENGINE, format="NETCDF4", encoding=encoding)
     return dest
 
 

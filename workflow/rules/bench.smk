@@ -30,6 +30,8 @@ rule bench_reference:
         bench=config_keys("bench", REFERENCE_KEYS),
     log:
         "logs/bench_reference.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_reference.py"
 
@@ -48,6 +50,8 @@ rule bench_work_precision:
     threads: BENCH_TIMING_THREADS
     log:
         "logs/bench_work_precision.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_work_precision.py"
 
@@ -66,6 +70,8 @@ rule bench_stability_method:
         bench=config_keys("bench", STABILITY_KEYS),
     log:
         "logs/bench_stability_method/{method}.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_stability.py"
 
@@ -83,6 +89,8 @@ rule bench_stability:
         bench=config_keys("bench", STABILITY_KEYS),
     log:
         "logs/bench_stability.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_gather.py"
 
@@ -102,6 +110,8 @@ rule bench_plot_work_precision:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/bench_plot_work_precision.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_plot.py"
 
@@ -121,6 +131,8 @@ rule bench_plot_stability:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/bench_plot_stability.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_plot.py"
 
@@ -139,6 +151,8 @@ rule bench_hereditary:
     threads: BENCH_TIMING_THREADS
     log:
         "logs/bench_hereditary.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_hereditary.py"
 
@@ -158,6 +172,8 @@ rule bench_plot_hereditary:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/bench_plot_hereditary.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_plot.py"
 
@@ -176,6 +192,8 @@ rule bench_peers:
     threads: BENCH_TIMING_THREADS
     log:
         "logs/bench_peers.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_peers.py"
 
@@ -194,6 +212,8 @@ rule bench_summary:
         target=BENCH["work_precision"]["target_error"],
     log:
         "logs/bench_summary.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_summary.py"
 

@@ -20,6 +20,8 @@ rule br_full_compute:
         materials=config_keys("materials", BR_FULL_MATERIALS_KEYS),
     log:
         "logs/br_full_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/br_full_compute.py"
 
@@ -46,6 +48,8 @@ rule br_full_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/br_full_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/br_full_plot.py"
 

@@ -11,6 +11,8 @@ rule fig1_compute:
         fig1=config["fig1"],
     log:
         "logs/fig1_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig1_compute.py"
 
@@ -30,6 +32,8 @@ rule fig1_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/fig1_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig1_plot.py"
 

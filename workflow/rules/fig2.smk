@@ -20,6 +20,8 @@ rule fig2_compute:
         fig2=config["fig2"],
     log:
         "logs/fig2_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig2_compute.py"
 
@@ -49,6 +51,8 @@ rule fig2_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/fig2_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig2_plot.py"
 

@@ -18,6 +18,8 @@ rule fig3_compute:
         materials=config_keys("materials", FIG3_MATERIALS_KEYS),
     log:
         "logs/fig3_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig3_compute.py"
 
@@ -40,6 +42,8 @@ rule fig3_plot:
         validity_tolerance=config["fig2"]["validity_tolerance"],
     log:
         "logs/fig3_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig3_plot.py"
 

@@ -20,6 +20,8 @@ rule fig4_compute:
         fig2=config_keys("fig2", FIG4_FIG2_KEYS),
     log:
         "logs/fig4_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig4_compute.py"
 
@@ -46,6 +48,8 @@ rule fig4_plot:
         spectrum_stem=lambda wildcards, output: output.spectrum_png.removesuffix(".png"),
     log:
         "logs/fig4_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig4_plot.py"
 

@@ -5,22 +5,7 @@ MEASUREMENTS = checked_measurements(config)
 MEASUREMENT_NAME = "[A-Za-z][A-Za-z0-9_]*"
 
 
-def measurement(wildcards):
-    """The config entry of the measurement named by the {name} wildcard."""
-    try:
-        return MEASUREMENTS[wildcards.name]
-    except KeyError:
-        raise WorkflowError(
-            f"no measurement named {wildcards.name!r} in config 'measurements' "
-            f"(configured: {sorted(MEASUREMENTS) or 'none'})"
-        ) from None
-
-
-def _plot_inputs(wildcards):
-    d = {"nc": f"results/measurements/{wildcards.name}/spectrum.nc"}
-    if measurement(wildcards)["bootstrap_resamples"] > 0:
-        d["boot"] = f"results/measurements/{wildcards.name}/bootstrap.nc"
-    return d
+include: "measurements_inputs.smk"  # the input functions (snakemake --lint: no functions here)
 
 
 rule measurements_compute:
@@ -40,6 +25,8 @@ rule measurements_compute:
         nu_rubber=config["materials"]["poisson_ratio_rubber"],
     log:
         "logs/measurements_compute/{name}.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/measurements_compute.py"
 
@@ -57,6 +44,8 @@ rule measurements_bootstrap:
         entry=measurement,
     log:
         "logs/measurements_bootstrap/{name}.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/measurements_bootstrap.py"
 
@@ -87,6 +76,8 @@ rule measurements_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/measurements_plot/{name}.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/measurements_plot.py"
 
@@ -105,6 +96,8 @@ rule measurements_restitution:
         entry=measurement,
     log:
         "logs/measurements_restitution/{name}.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/measurements_restitution.py"
 
@@ -134,6 +127,8 @@ rule measurements_restitution_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/measurements_restitution_plot/{name}.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/measurements_restitution_plot.py"
 

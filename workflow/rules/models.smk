@@ -14,6 +14,8 @@ rule models_compute:
         models=config["models"],
     log:
         "logs/models_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/models_compute.py"
 
@@ -38,6 +40,8 @@ rule models_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/models_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/models_plot.py"
 
@@ -80,6 +84,8 @@ rule approx7_br_part:
         materials=config_keys("materials", BR_MATERIALS_KEYS),
     log:
         "logs/approx7_br_part/{newtonian}_{i}.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/approx7_br_part.py"
 
@@ -97,6 +103,8 @@ rule approx7_one_mode_part:
         hereditary=config_keys("hereditary", ONE_MODE_KEYS),
     log:
         "logs/approx7_one_mode_part/{j}.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/approx7_one_mode_part.py"
 
@@ -121,6 +129,8 @@ rule approx7_compute:
         hereditary=config_keys("hereditary", GATHER_KEYS),
     log:
         "logs/approx7_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/approx7_compute.py"
 
@@ -149,6 +159,8 @@ rule approx7_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/approx7_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/approx7_plot.py"
 
@@ -170,6 +182,8 @@ rule adequacy7_compute:
         materials=config_keys("materials", BR_MATERIALS_KEYS),
     log:
         "logs/adequacy7_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/adequacy7_compute.py"
 
@@ -188,6 +202,8 @@ rule adequacy7_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/adequacy7_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/adequacy7_plot.py"
 
@@ -215,6 +231,8 @@ rule contact_laws_compute:
         materials=config_keys("materials", LAWS_MATERIALS_KEYS),
     log:
         "logs/contact_laws_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/contact_laws_compute.py"
 
@@ -242,6 +260,8 @@ rule contact_laws_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/contact_laws_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/contact_laws_plot.py"
 

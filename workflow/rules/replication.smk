@@ -26,6 +26,8 @@ rule replication:
         br_full=config_keys("br_full", REPLICATION_BR_FULL_KEYS),
     log:
         "logs/replication.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/replication.py"
 

@@ -118,8 +118,8 @@ properties:
         type: integer
         minimum: 2
         maximum: 2000
-      s_min: {$ref: "#/$defs/s_bound"}
-      s_max: {$ref: "#/$defs/s_bound"}
+      s_min: {$ref: "#/$defs/s_bound", description: "Smallest s = g2/g1^(3/5) of the points."}
+      s_max: {$ref: "#/$defs/s_bound", description: "Largest s of the points; must exceed s_min."}
       repeats:
         description: Timing passes (the fastest counts).
         type: integer
@@ -159,9 +159,10 @@ properties:
         type: integer
         minimum: 1
         maximum: 100000000
-      s_min: {$ref: "#/$defs/s_bound"}
-      s_max: {$ref: "#/$defs/s_bound"}
+      s_min: {$ref: "#/$defs/s_bound", description: "Smallest s = g2/g1^(3/5) of the points."}
+      s_max: {$ref: "#/$defs/s_bound", description: "Largest s of the points; must exceed s_min."}
       repeats:
+        description: Timing passes of the warm batch (the fastest counts).
         type: integer
         minimum: 1
         maximum: 100
@@ -176,6 +177,7 @@ properties:
         minimum: 1
         maximum: 10000000
       fresh_runs:
+        description: Fresh processes timed (each imports the package and solves fresh_n points).
         type: integer
         minimum: 1
         maximum: 20
@@ -189,8 +191,8 @@ properties:
         type: integer
         minimum: 2
         maximum: 2000
-      s_min: {$ref: "#/$defs/s_bound"}
-      s_max: {$ref: "#/$defs/s_bound"}
+      s_min: {$ref: "#/$defs/s_bound", description: "Smallest s = g2/g1^(3/5) of the points."}
+      s_max: {$ref: "#/$defs/s_bound", description: "Largest s of the points; must exceed s_min."}
       methods:
         description: Methods of the sweep, one Snakemake job each.
         type: array
@@ -246,8 +248,8 @@ properties:
         type: integer
         minimum: 1
         maximum: 1000000
-      s_min: {$ref: "#/$defs/s_bound"}
-      s_max: {$ref: "#/$defs/s_bound"}
+      s_min: {$ref: "#/$defs/s_bound", description: "Smallest s = g2/g1^(3/5) of the points."}
+      s_max: {$ref: "#/$defs/s_bound", description: "Largest s of the points; must exceed s_min."}
       rounds:
         description: Rotated timing rounds (the minimum counts).
         type: integer
