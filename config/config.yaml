@@ -55,7 +55,7 @@ replication:
   # each number printed in the paper that the pipeline recomputes, with its sentence
   paper_numbers: viscoimpact:paper_numbers.yaml
 
-# Bring your own impact data (README "Bring your own impact data"): a list of CSV files of
+# Bring your own impact data (docs/own-data.md): a list of CSV files of
 # ball-drop measurements to invert, e.g.
 #   measurements:
 #     - name: br_synthetic                      # results/measurements/br_synthetic/

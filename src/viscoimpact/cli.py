@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 import warnings
 from collections.abc import Callable, Sequence
@@ -177,7 +178,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="invert own ball-drop data for beta(t_i), G_i, eta_i, H (Eq. 10), no Snakemake",
         description=(
             "Invert a CSV of impacts (columns ball_diameter_m, ball_density_kg_m3, speed_m_s, "
-            "contact_time_s and K or e; README 'Bring your own impact data') as the workflow's "
+            "contact_time_s and K or e; docs/own-data.md) as the workflow's "
             "measurements rules do, and write into DIR the files of results/measurements/"
             "<name>/: spectrum.nc, bootstrap.nc (unless --bootstrap 0), spectrum.png, "
             "spectrum.pdf and spectrum_numbers.rst."),
@@ -405,6 +406,22 @@ def _impact(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
 # --- invert ----------------------------------------------------------------------------------
 
 
+#: the library's messages name a measurement's config keys (the workflow's terms); from the
+#: command line the options that set them
+_CLI_TERMS = (("modulus_Pa", "--modulus"), ("modulus_kind", "--modulus-kind"),
+              ("law: constant", "--law constant"), ("model: full", "--model full"),
+              ("model_tolerance", "--model-tolerance"), ("gravity_m_s2", "--gravity"),
+              ("bootstrap_resamples", "--bootstrap"), ("grid_points", "--grid-points"))
+
+
+def _cli_terms(message: object) -> str:
+    """``message`` with the config keys it names replaced by this command's options."""
+    text = str(message)
+    for key, option in _CLI_TERMS:
+        text = re.sub(rf"(?<![\w-]){re.escape(key)}(?!\w)", option, text)
+    return text
+
+
 def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     out: Path = args.out
     if out.exists() and not out.is_dir():
@@ -421,7 +438,7 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     try:
         imp = read_impacts(args.csv, args.gravity)
     except MeasurementsError as err:
-        parser.error(f"argument CSV: {err}")
+        parser.error(f"argument CSV: {_cli_terms(err)}")
     from .measurements.identify import plan, shear_modulus, uses_identify
 
     rentry = {"law": args.law, "poisson_ratio": args.poisson, "model": args.model,
@@ -432,7 +449,7 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
         try:
             plan(imp, args.law, rentry["modulus_Pa"])
         except MeasurementsError as err:
-            parser.error(f"argument CSV: {err}")
+            parser.error(f"argument CSV: {_cli_terms(err)}")
         return _invert_restitution(parser, args, imp, rentry)
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -461,7 +478,7 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
                               paper=paper_br_law(load_materials(), nu=NU_RUBBER), name=name,
                               model=args.model, tolerance=args.model_tolerance)
     except MeasurementsError as err:
-        parser.error(f"argument CSV: {err}")
+        parser.error(f"argument CSV: {_cli_terms(err)}")
     ds.attrs["source_sha256"] = imp.sha256  # of the bytes parsed
     a = ds.attrs
     print(f"T = {a['T_s']:.6g} +- {a['T_s_stderr']:.2g} s, q = {a['q']:.6g} +- "
@@ -497,7 +514,7 @@ def _invert_restitution(parser, args, imp, entry) -> int:
     from .measurements.identify import restitution_dataset
     from .measurements.read import MeasurementsError
     from .plots.restitution_fit import plot_restitution_fit
-    from .replication.captions import restitution_fit_numbers, write_fragment
+    from .replication.captions import law_hint, restitution_fit_numbers, write_fragment
 
     out: Path = args.out
     try:
@@ -510,13 +527,15 @@ def _invert_restitution(parser, args, imp, entry) -> int:
     try:
         ds = restitution_dataset(imp, {**entry, "name": name}, name=name)
     except MeasurementsError as err:
-        parser.error(f"argument CSV: {err}")
+        parser.error(f"argument CSV: {_cli_terms(err)}")
     ds.attrs["source_sha256"] = hashlib.sha256(args.csv.read_bytes()).hexdigest()
     a = ds.attrs
     for k in ("q", "T_s", "C_Pa", "T_C25", "G_i_Pa", "eta_i_Pa_s", "P_eta_over_G35"):
         if k in a:
             print(f"{k} = {a[k]:.6g} +- {a[k + '_stderr']:.2g}")
-    print(f"not identifiable: {a['not_identifiable']}; {a['notes']}")
+    print(_cli_terms(a["notes"]) or "every parameter identifiable")
+    if law_hint(a):
+        print(_cli_terms(law_hint(a)))
     print(f"model {a['model_served']}, bound of (7)'s error {a['approx7_error_bound']:.3g}")
     # an approx7_warning is the library's MeasurementsWarning (on stderr)
     cfg = {"name": name, "file": str(args.csv), "poisson_ratio": args.poisson,

@@ -1,6 +1,6 @@
 # Bring your own impact data: invert each configured CSV of ball-drop measurements for
-# beta(t_i), G_i, eta_i and H (Eq. 10), beside the paper's BR result (README section
-# "Bring your own impact data"; science in viscoimpact.measurements).
+# beta(t_i), G_i, eta_i and H (Eq. 10), beside the paper's BR result (docs/own-data.md;
+# science in viscoimpact.measurements).
 MEASUREMENTS = checked_measurements(config)
 MEASUREMENT_NAME = "[A-Za-z][A-Za-z0-9_]*"
 

@@ -1,6 +1,6 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
-  Bring your own impact data (README "Bring your own impact data"): each entry names a CSV of
+  Bring your own impact data (docs/own-data.md): each entry names a CSV of
   ball-drop or impact measurements (columns ball_diameter_m, ball_density_kg_m3, speed_m_s,
   contact_time_s and K or e) that the pipeline inverts for beta(t_i), G_i, eta_i and H (Eq. 10)
   into results/measurements/<name>/.  Empty by default.  The Snakefile also checks that names

@@ -512,6 +512,34 @@ _RESTITUTION_QUANTITIES = (("q", "q", ""), ("T_s", "T", " s"), ("C_Pa", "C", " P
                            ("P_eta_over_G35", "eta_i/G_i^(3/5)", " Pa^(2/5) s"))
 
 
+#: q within this of 1 (or within two standard errors): Eq. (10) at q = 1 is constant moduli
+#: (G_i = C, eta_i = C T), the two-parameter law the paper starts from
+Q_NEAR_ONE = 0.05
+
+
+def law_hint(attrs: Mapping[str, object], option: str = "law: constant") -> str:
+    """A hint to try the constant law when a spectrum fit finds q close to 1 (within
+    :data:`Q_NEAR_ONE` or two standard errors), else "".  ``option`` names the setting as the
+    reader gives it: the config key (workflow) or ``--law constant`` (CLI)."""
+    if attrs.get("law") != "spectrum" or "q" not in attrs:
+        return ""
+    q, se = float(attrs["q"]), float(attrs.get("q_stderr", 0.0))
+    if abs(1.0 - q) > max(Q_NEAR_ONE, 2.0 * se):
+        return ""
+    return (f"q = {number(q, 3)} is close to 1, where Eq. (10) has constant moduli (G_i = C, "
+            f"eta_i = C T): try {option}, the paper's model with constant G_i, eta_i, which "
+            "has one parameter fewer")
+
+
+def identifiability_reason(attrs: Mapping[str, object]) -> str:
+    """The fit's notes without the leading "not identifiable: <names>: " that repeats the
+    ``not_identifiable`` attribute."""
+    notes = str(attrs.get("notes", ""))
+    names = str(attrs.get("not_identifiable", ""))
+    prefix = f"not identifiable: {names}: "
+    return notes[len(prefix):] if names and notes.startswith(prefix) else notes
+
+
 def restitution_fit_numbers(ds: xr.Dataset) -> str:
     """Fragment for the caption of a restitution-only fit (restitution_fit.nc): the law, the
     fitted quantities with their standard errors, what is not identifiable and why."""
@@ -520,7 +548,9 @@ def restitution_fit_numbers(ds: xr.Dataset) -> str:
               for k, label, unit in _RESTITUTION_QUANTITIES if k in a]
     return substitutions({
         "law": str(a["law"]), "fitted": "; ".join(fitted),
-        "not_identifiable": str(a["not_identifiable"]), "notes": str(a["notes"]),
+        "not_identifiable": str(a["not_identifiable"]),
+        "notes": identifiability_reason(a) or "none",
+        "law_hint": law_hint(a) or "The fit gives no reason to try another law.",
         "n_impacts": str(int(a["n_impacts"])), "n_times": str(int(a["n_contact_times"])),
         "speed_source": str(a["speed_source"]), "residual_sd": number(a["residual_sd"], 3),
         "model_sentence": _model_sentence(a, panels=False),
