@@ -6,7 +6,7 @@ STAMP   := $(VENV)/.installed
 CORES   ?= all
 
 .PHONY: results report test test-unit test-faults test-release test-all test-slurm lint clean \
-	venv bench
+	venv bench browser
 
 venv: $(STAMP)
 
@@ -25,6 +25,7 @@ results: $(STAMP)
 report: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) report_targets
 	$(BIN)/snakemake --report results/report.html report_targets
+	$(BIN)/python -m viscoimpact.reportpage results/report.html results/index.html
 
 # speed against accuracy: work-precision chart, speed ratios, stability map (results/bench/);
 # not part of `make results`; takes the whole machine for the timing job (~10 min)
@@ -45,9 +46,16 @@ test-faults: $(STAMP)
 	$(BIN)/python -m pytest -m faults
 
 # the package and workflow as shipped: the installed wheel, reuse as a Snakemake module, the
-# report after `snakemake bench`, byte-identical reruns
+# report after `snakemake bench` and in a real browser, byte-identical reruns
 test-release: $(STAMP)
 	$(BIN)/python -m pytest -m release
+
+# the browser of the report's release test (tests/integration/test_report_page.py): Debian's
+# Chromium and the playwright client (no browser download: it drives /usr/bin/chromium); run
+# by .ci/run before test-release; without it that test skips and says why
+browser: $(STAMP)
+	command -v chromium >/dev/null || (apt-get update -qq && apt-get install -y -qq chromium)
+	$(BIN)/python -m pip install --quiet playwright==1.65.2
 
 # all of the above in one pytest session
 test-all: $(STAMP)

@@ -1,0 +1,283 @@
+"""The readable report: one HTML page (results/index.html) built from Snakemake's report.
+
+Why a page of our own beside ``snakemake --report``: Snakemake's report shows a caption, and so
+every table, in a narrow sidebar (the replication table is 1170 px wide there, in a 765 px
+panel), offers a CSV only as a download, and lists each figure's PNG and PDF as two results.
+Its layout cannot be changed from a workflow.  It stays the record of the run (rules, code,
+run times, configuration, each result with its caption); this page, linked from its front page,
+is for reading: every table full width and in full (the replication table filterable by
+verdict), every figure once with its PDF as a link, a Benchmarks section, all on one page that
+needs no network.
+
+The page takes everything from the report (captions as Snakemake rendered them, results and
+categories) and from the results files beside it, so it says nothing the report does not.
+``python -m viscoimpact.reportpage results/report.html results/index.html`` (``make report``).
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import json
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .io import write_text
+from .replication.captions import number
+
+#: the category of the benchmark's results (workflow/rules/bench.smk)
+BENCH_PREFIX = "results/bench/"
+#: what the Benchmarks section says when `make bench` has not run
+NO_BENCH = ("No benchmark in this run. <code>make bench</code> (about 16 minutes here; the "
+            "whole machine for the timing job) measures speed against accuracy; then "
+            "<code>make report</code> shows its charts here.")
+VERDICT_COLUMN = "verdict"
+
+_CSS = """
+*{box-sizing:border-box}
+body{font:15px/1.45 system-ui,sans-serif;margin:0;color:#1d1d1d;background:#fff}
+header,main{padding:0 24px}
+header{border-bottom:1px solid #ddd;padding-bottom:8px}
+nav ul{columns:3 16em;padding-left:1.2em}
+h2{border-bottom:2px solid #446;padding-bottom:2px;margin-top:2.2em}
+section.item{margin:1.2em 0 2em}
+img{max-width:100%;height:auto;border:1px solid #eee}
+table{border-collapse:collapse;width:100%;max-width:100%;table-layout:auto;margin:.6em 0}
+th,td{border:1px solid #ccc;padding:3px 6px;vertical-align:top;text-align:left;
+overflow-wrap:anywhere;word-break:break-word}
+th{background:#f0f0f4;position:sticky;top:0}
+tr.agrees td.verdict{background:#e3f4e3}tr.differs td.verdict{background:#fbe3e3}
+tr.corrected td.verdict{background:#fff3d6}
+.caption{max-width:100%;overflow-wrap:anywhere}
+.filter{margin:.4em 0}.filter label{margin-right:1.2em}
+.files a{margin-right:1em}
+td.num,td.verdict,td.short{white-space:nowrap;overflow-wrap:normal;word-break:normal}
+td.num{text-align:right;font-variant-numeric:tabular-nums}
+"""
+
+_FILTER_JS = """
+document.querySelectorAll('.filter input').forEach(function (box) {
+  box.addEventListener('change', function () {
+    var table = document.getElementById(box.dataset.table);
+    var shown = {};
+    document.querySelectorAll('.filter input[data-table="' + box.dataset.table + '"]')
+      .forEach(function (b) { shown[b.value] = b.checked; });
+    var n = 0;
+    table.querySelectorAll('tbody tr').forEach(function (row) {
+      var on = shown[row.dataset.verdict] !== false;
+      row.hidden = !on;
+      if (on) { n += 1; }
+    });
+    document.getElementById(box.dataset.table + '-count').textContent = n;
+  });
+});
+"""
+
+
+def _script_json(page: str, name: str):
+    m = re.search(rf'<script id="[^"]*">\s*var {name} = (.*?);\s*</script>', page, re.S)
+    if not m:
+        raise ValueError(f"not a Snakemake report: no `var {name}` in it")
+    return json.loads(m.group(1))
+
+
+def read_report(path: str | Path) -> tuple[dict, dict, str]:
+    """(results, categories, front page HTML) of a ``snakemake --report`` HTML file."""
+    page = Path(path).read_text(encoding="utf-8")
+    return (_script_json(page, "results"), _script_json(page, "categories"),
+            _script_json(page, "workflow_desc"))
+
+
+def _without_tables(caption: str) -> str:
+    """A caption without its tables (the page draws the CSV itself, in full)."""
+    return re.sub(r"<table\b.*?</table>", "", caption, flags=re.S)
+
+
+def _anchor(path: str) -> str:
+    return re.sub(r"[^A-Za-z0-9]+", "-", path).strip("-")
+
+
+def _cell(x) -> tuple[str, bool]:
+    """A CSV cell as shown (numbers to 4 significant digits, as the report's tables) and
+    whether it is a number."""
+    if isinstance(x, bool):
+        return ("yes" if x else "no"), False
+    if isinstance(x, int | float) and not isinstance(x, bool):
+        return ("" if pd.isna(x) else number(float(x), 4)), True
+    return ("" if pd.isna(x) else str(x)), False
+
+
+def _width(header: str, cells: list[str]) -> float:
+    """Relative width of a column: its longest cell if all are short (numbers, ids, a verdict:
+    never broken), else its median cell (text wraps), at most 80 characters; +2 for padding."""
+    lengths = [len(t) for t in cells] or [0]
+    longest = max(lengths)
+    body = longest if longest <= 16 else float(np.median(lengths))
+    return min(max(body, 0.6 * len(header), 3.0), 80.0) + 2.0
+
+
+def csv_table(df: pd.DataFrame, table_id: str) -> str:
+    """``df`` as a full-width HTML table; with a verdict column, rows carry their verdict
+    (``data-verdict``, class) and check boxes above filter them."""
+    parts = []
+    has_verdict = VERDICT_COLUMN in df.columns
+    counts = df[VERDICT_COLUMN].value_counts() if has_verdict else None
+    if counts is not None and len(counts) > 1:
+        boxes = "".join(
+            f'<label><input type="checkbox" checked value="{html.escape(v)}" '
+            f'data-table="{table_id}"> {html.escape(v)} ({counts[v]})</label>'
+            for v in counts.index)
+        parts.append(f'<div class="filter">Show verdicts: {boxes} — '
+                     f'<span id="{table_id}-count">{len(df)}</span> rows shown</div>')
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
+    shown = [[_cell(x.item() if hasattr(x, "item") else x)[0] for x in col]
+             for _, col in df.items()]
+    # column widths in proportion to what they hold (a long note wide, a verdict narrow)
+    weights = [_width(str(c), col) for c, col in zip(df.columns, shown, strict=True)]
+    cols = "".join(f'<col style="width:{100 * w / sum(weights):.1f}%">' for w in weights)
+    short = {c for c, col in zip(df.columns, shown, strict=True)
+             if max([len(t) for t in col] or [0]) <= 16}  # units, codes: never broken
+    rows = []
+    for rec in df.itertuples(index=False, name=None):
+        cells = []
+        for col, x in zip(df.columns, rec, strict=True):
+            text, numeric = _cell(x.item() if hasattr(x, "item") else x)
+            cls = "verdict" if col == VERDICT_COLUMN else (
+                "num" if numeric else ("short" if col in short else ""))
+            cells.append(f'<td class="{cls}">{html.escape(text)}</td>' if cls
+                         else f"<td>{html.escape(text)}</td>")
+        attrs = ""
+        if has_verdict:
+            v = html.escape(str(rec[list(df.columns).index(VERDICT_COLUMN)]))
+            attrs = f' class="{v}" data-verdict="{v}"'
+        rows.append(f"<tr{attrs}>{''.join(cells)}</tr>")
+    parts.append(f'<table id="{table_id}"><colgroup>{cols}</colgroup><thead><tr>{head}</tr></thead>'
+                 f"<tbody>{''.join(rows)}</tbody></table>")
+    return "\n".join(parts)
+
+
+def _csv_frame(entry: dict, path: Path) -> pd.DataFrame:
+    if path.is_file():
+        return pd.read_csv(path)
+    raw = base64.b64decode(entry["data_uri"].split("base64,", 1)[1])
+    return pd.read_csv(io.BytesIO(raw))
+
+
+def build_page(report_html: str | Path, dest: str | Path) -> Path:
+    """Write the readable page at ``dest`` from the Snakemake report ``report_html`` (both
+    in results/; the links are relative to ``dest``'s folder, the report's keys to its
+    parent's)."""
+    report_html, dest = Path(report_html), Path(dest)
+    results, categories, _front = read_report(report_html)
+    here = dest.parent.resolve()
+    work = here.parent  # the report's keys (results/...) are relative to the run's folder
+
+    def rel(key: str) -> str:
+        return Path(key).relative_to("results").as_posix() if key.startswith("results/") \
+            else Path("..", key).as_posix()
+
+    order = [key for cat in categories.values() for files in cat.values() for key in files]
+    order += [k for k in results if k not in order]
+    cat_of = {key: (cat, sub) for cat, subs in categories.items()
+              for sub, files in subs.items() for key in files}
+    pdf_of = {}
+    for key in results:
+        if key.endswith(".png"):
+            pdf = key.removesuffix(".png") + ".pdf"
+            if pdf in results or (work / pdf).is_file():
+                pdf_of[key] = pdf
+    shown_as_link = set(pdf_of.values())
+
+    tables, figures, bench, others = [], [], [], []
+    for key in order:
+        entry = results[key]
+        if key in shown_as_link:
+            continue
+        target = bench if key.startswith(BENCH_PREFIX) else None
+        if entry["mime_type"] == "text/csv":
+            (target if target is not None else tables).append(key)
+        elif entry["mime_type"].startswith("image/"):
+            (target if target is not None else figures).append(key)
+        else:
+            (target if target is not None else others).append(key)
+
+    def title(key: str) -> str:
+        cat, sub = cat_of.get(key, ("", ""))
+        label = " / ".join(x for x in (cat, sub) if x and x != "Other")
+        return f"{html.escape(label)}: {html.escape(Path(key).name)}" if label \
+            else html.escape(Path(key).name)
+
+    def table_section(key: str) -> str:
+        entry = results[key]
+        df = _csv_frame(entry, work / key)
+        tid = "t-" + _anchor(key)
+        return (f'<section class="item" id="{_anchor(key)}"><h3>{title(key)}</h3>'
+                f'<div class="caption">{_without_tables(entry["caption"])}</div>'
+                f'<p class="files"><a href="{html.escape(rel(key))}">{html.escape(key)}</a> '
+                f"(every digit; {len(df)} rows)</p>{csv_table(df, tid)}</section>")
+
+    def figure_section(key: str) -> str:
+        entry = results[key]
+        links = [f'<a href="{html.escape(rel(key))}">PNG</a>']
+        if key in pdf_of:
+            links.insert(0, f'<a href="{html.escape(rel(pdf_of[key]))}">PDF</a>')
+        return (f'<section class="item" id="{_anchor(key)}"><h3>{title(key)}</h3>'
+                f'<img src="{html.escape(rel(key))}" alt="{html.escape(key)}">'
+                f'<p class="files">{" ".join(links)}</p>'
+                f'<div class="caption">{entry["caption"]}</div></section>')
+
+    def file_section(key: str) -> str:
+        entry = results[key]
+        return (f'<section class="item" id="{_anchor(key)}"><h3>{title(key)}</h3>'
+                f'<p class="files"><a href="{html.escape(rel(key))}">{html.escape(key)}</a> '
+                f'({html.escape(entry["size"])})</p>'
+                f'<div class="caption">{_without_tables(entry["caption"])}</div></section>')
+
+    def section(kind: str) -> str:
+        return {"table": table_section, "figure": figure_section}.get(kind, file_section)
+
+    bench_html = ("".join(table_section(k) if results[k]["mime_type"] == "text/csv" else
+                          figure_section(k) if results[k]["mime_type"].startswith("image/")
+                          else file_section(k) for k in bench)
+                  or f'<p id="no-bench">{NO_BENCH}</p>')
+    blocks = [
+        ("tables", "Tables", "".join(section("table")(k) for k in tables)),
+        ("figures", "Figures", "".join(section("figure")(k) for k in figures)),
+        ("benchmarks", "Benchmarks", bench_html),
+    ]
+    if others:
+        blocks.append(("files", "Other results", "".join(file_section(k) for k in others)))
+
+    def toc(keys):
+        return "".join(f'<li><a href="#{_anchor(k)}">{title(k)}</a></li>' for k in keys)
+
+    nav = "".join(f'<li><a href="#{bid}">{name}</a></li>' for bid, name, _ in blocks)
+    body = "".join(f'<h2 id="{bid}">{name}</h2>{content}' for bid, name, content in blocks)
+    page = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>viscoimpact: replication of "Collision of polymer particle with rigid barrier"</title>
+<style>{_CSS}</style></head>
+<body><header>
+<h1>Collision of polymer particle with rigid barrier (1986): the replication</h1>
+<p>The results of this run of the viscoimpact workflow: every table in full, every figure with
+its caption and PDF, the benchmarks. The record of the run (rules, code, run times,
+configuration) is Snakemake's report, <a href="{html.escape(report_html.name)}">{
+html.escape(report_html.name)}</a>.</p>
+<nav><ul>{nav}</ul><ul>{toc(tables)}</ul><ul>{toc(figures)}</ul></nav>
+</header><main>{body}</main>
+<script>{_FILTER_JS}</script></body></html>
+"""
+    return write_text(page, dest)
+
+
+if __name__ == "__main__":  # pragma: no cover - python -m viscoimpact.reportpage REPORT DEST
+    if len(sys.argv) != 3:
+        sys.exit("usage: python -m viscoimpact.reportpage results/report.html "
+                 "results/index.html")
+    print(build_page(sys.argv[1], sys.argv[2]))
