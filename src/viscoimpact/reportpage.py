@@ -193,18 +193,16 @@ def build_page(report_html: str | Path, dest: str | Path) -> Path:
                 pdf_of[key] = pdf
     shown_as_link = set(pdf_of.values())
 
-    tables, figures, bench, others = [], [], [], []
+    def kind(key: str) -> str:
+        mime = results[key]["mime_type"]
+        return "table" if mime == "text/csv" else ("figure" if mime.startswith("image/")
+                                                   else "file")
+
+    groups: dict[str, list[str]] = {"table": [], "figure": [], "bench": [], "file": []}
     for key in order:
-        entry = results[key]
-        if key in shown_as_link:
-            continue
-        target = bench if key.startswith(BENCH_PREFIX) else None
-        if entry["mime_type"] == "text/csv":
-            (target if target is not None else tables).append(key)
-        elif entry["mime_type"].startswith("image/"):
-            (target if target is not None else figures).append(key)
-        else:
-            (target if target is not None else others).append(key)
+        if key not in shown_as_link:
+            groups["bench" if key.startswith(BENCH_PREFIX) else kind(key)].append(key)
+    tables, figures = groups["table"], groups["figure"]
 
     def title(key: str) -> str:
         cat, sub = cat_of.get(key, ("", ""))
@@ -212,46 +210,36 @@ def build_page(report_html: str | Path, dest: str | Path) -> Path:
         return f"{html.escape(label)}: {html.escape(Path(key).name)}" if label \
             else html.escape(Path(key).name)
 
-    def table_section(key: str) -> str:
-        entry = results[key]
-        df = _csv_frame(entry, work / key)
-        tid = "t-" + _anchor(key)
-        return (f'<section class="item" id="{_anchor(key)}"><h3>{title(key)}</h3>'
-                f'<div class="caption">{_without_tables(entry["caption"])}</div>'
-                f'<p class="files"><a href="{html.escape(rel(key))}">{html.escape(key)}</a> '
-                f"(every digit; {len(df)} rows)</p>{csv_table(df, tid)}</section>")
+    def link(key: str, text: str | None = None) -> str:
+        return f'<a href="{html.escape(rel(key))}">{html.escape(text or key)}</a>'
 
-    def figure_section(key: str) -> str:
-        entry = results[key]
-        links = [f'<a href="{html.escape(rel(key))}">PNG</a>']
-        if key in pdf_of:
-            links.insert(0, f'<a href="{html.escape(rel(pdf_of[key]))}">PDF</a>')
-        return (f'<section class="item" id="{_anchor(key)}"><h3>{title(key)}</h3>'
-                f'<img src="{html.escape(rel(key))}" alt="{html.escape(key)}">'
-                f'<p class="files">{" ".join(links)}</p>'
-                f'<div class="caption">{entry["caption"]}</div></section>')
+    def render(key: str) -> str:
+        """One result: a table in full, a figure with its PDF linked, or a file's link."""
+        entry, k = results[key], kind(key)
+        caption = entry["caption"] if k == "figure" else _without_tables(entry["caption"])
+        if k == "table":
+            df = _csv_frame(entry, work / key)
+            inner = (f'<div class="caption">{caption}</div><p class="files">{link(key)} '
+                     f"(every digit; {len(df)} rows)</p>{csv_table(df, 't-' + _anchor(key))}")
+        elif k == "figure":
+            links = ([link(pdf_of[key], "PDF")] if key in pdf_of else []) + [link(key, "PNG")]
+            inner = (f'<img src="{html.escape(rel(key))}" alt="{html.escape(key)}">'
+                     f'<p class="files">{" ".join(links)}</p><div class="caption">{caption}'
+                     "</div>")
+        else:
+            inner = (f'<p class="files">{link(key)} ({html.escape(entry["size"])})</p>'
+                     f'<div class="caption">{caption}</div>')
+        return (f'<section class="item" id="{_anchor(key)}"><h3>{title(key)}</h3>{inner}'
+                "</section>")
 
-    def file_section(key: str) -> str:
-        entry = results[key]
-        return (f'<section class="item" id="{_anchor(key)}"><h3>{title(key)}</h3>'
-                f'<p class="files"><a href="{html.escape(rel(key))}">{html.escape(key)}</a> '
-                f'({html.escape(entry["size"])})</p>'
-                f'<div class="caption">{_without_tables(entry["caption"])}</div></section>')
-
-    def section(kind: str) -> str:
-        return {"table": table_section, "figure": figure_section}.get(kind, file_section)
-
-    bench_html = ("".join(table_section(k) if results[k]["mime_type"] == "text/csv" else
-                          figure_section(k) if results[k]["mime_type"].startswith("image/")
-                          else file_section(k) for k in bench)
-                  or f'<p id="no-bench">{NO_BENCH}</p>')
     blocks = [
-        ("tables", "Tables", "".join(section("table")(k) for k in tables)),
-        ("figures", "Figures", "".join(section("figure")(k) for k in figures)),
-        ("benchmarks", "Benchmarks", bench_html),
+        ("tables", "Tables", "".join(map(render, tables))),
+        ("figures", "Figures", "".join(map(render, figures))),
+        ("benchmarks", "Benchmarks",
+         "".join(map(render, groups["bench"])) or f'<p id="no-bench">{NO_BENCH}</p>'),
     ]
-    if others:
-        blocks.append(("files", "Other results", "".join(file_section(k) for k in others)))
+    if groups["file"]:
+        blocks.append(("files", "Other results", "".join(map(render, groups["file"]))))
 
     def toc(keys):
         return "".join(f'<li><a href="#{_anchor(k)}">{title(k)}</a></li>' for k in keys)
