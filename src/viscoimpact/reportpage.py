@@ -113,11 +113,12 @@ def _cell(x) -> tuple[str, bool]:
 
 
 def _width(header: str, cells: list[str]) -> float:
-    """Relative width of a column: its longest cell if all are short (numbers, ids, a verdict:
-    never broken), else its median cell (text wraps), at most 80 characters; +2 for padding."""
+    """Relative width of a column: its longest cell if all are short (numbers, a verdict: never
+    broken), else its median cell but at least 20 characters or its longest (text wraps), at
+    most 80; +2 for padding."""
     lengths = [len(t) for t in cells] or [0]
     longest = max(lengths)
-    body = longest if longest <= 16 else float(np.median(lengths))
+    body = longest if longest <= 16 else max(float(np.median(lengths)), min(longest, 20))
     return min(max(body, 0.6 * len(header), 3.0), 80.0) + 2.0
 
 
