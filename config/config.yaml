@@ -23,7 +23,7 @@ fig2:
   served_tolerance: 1.0e-3
 
 materials:
-  # data files: viscoimpact:NAME is shipped in src/viscoimpact/data/; any other relative path
+  # data files: viscoimpact:NAME is shipped in data/; any other relative path
   # is relative to the working directory (docs/paths.md)
   data_file: viscoimpact:materials.yaml          # every quantity the paper quotes, with its sentence
   ed_table: viscoimpact:okuda_choi_1979_Ed.csv   # E_d(U0) of PMMA and PS (Fig. 3; reconstructed)
@@ -82,8 +82,8 @@ models:
 
 hereditary:
   # Beyond the paper: full hereditary impact, Eqs. (1)-(6), against approximation (7); balls,
-  # speed range and BR constants come from src/viscoimpact/data/materials.yaml
-  # ball diameters (m), or fig4b: the six of Fig. 4b (src/viscoimpact/data/materials.yaml)
+  # speed range and BR constants come from data/materials.yaml
+  # ball diameters (m), or fig4b: the six of Fig. 4b (data/materials.yaml)
   diameters: fig4b
   n_speeds: 6
   # Prony series of the BR spectrum: relaxation times (s), modes per decade

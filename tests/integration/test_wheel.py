@@ -122,3 +122,22 @@ def test_the_installed_solver_loads_its_native_kernel_without_numba(installed):
     assert first["kernel"] == second["kernel"] == "native", (first, second)
     assert not second["built"] and not second["numba"] and second["path"] == first["path"]
     assert second["K"] == first["K"]
+
+
+def test_the_wheel_carries_the_top_level_data_as_package_data(installed):
+    """The files of data/ (the repository's top level) are in the wheel as viscoimpact/data/,
+    byte for byte, and the installed package reads them through importlib.resources."""
+    import zipfile
+
+    py, root, wheel = installed
+    data = REPO / "data"
+    names = sorted(p.relative_to(data).as_posix() for p in data.rglob("*") if p.is_file())
+    with zipfile.ZipFile(wheel) as z:
+        for name in names:
+            assert z.read(f"viscoimpact/data/{name}") == (data / name).read_bytes(), name
+    check = ("import json, sys; from importlib import resources; "
+             "r = resources.files('viscoimpact') / 'data'; "
+             "print(json.dumps({n: (r / n).read_bytes().hex() for n in sys.argv[1:]}))")
+    out = json.loads(_run([py, "-c", check, *names], cwd=root).stdout)
+    assert {n: bytes.fromhex(h) for n, h in out.items()} == {
+        n: (data / n).read_bytes() for n in names}

@@ -210,3 +210,24 @@ def test_config_readme_documents_every_key():
     assert readme == config_readme(REPO / "workflow/schemas/config.schema.yaml",
                                    REPO / "config/config.yaml"), \
         "config/README.md is stale: python -m viscoimpact.configdoc > config/README.md"
+
+
+# --- the top-level data/ ----------------------------------------------------------------------
+
+def test_inputs_live_in_top_level_data_and_the_package_reaches_them():
+    """data/ holds the files (git stores them there); src/viscoimpact/data is a link to it, so
+    importlib.resources and viscoimpact:NAME find the same bytes (the wheel: test_wheel)."""
+    from viscoimpact.materials import shipped_data
+    from viscoimpact.pipeline import data_file
+
+    data = REPO / "data"
+    assert data.is_dir() and not data.is_symlink()
+    link = REPO / "src/viscoimpact/data"
+    assert link.is_symlink() and link.resolve() == data.resolve()
+    names = sorted(p.relative_to(data).as_posix() for p in data.rglob("*") if p.is_file())
+    assert {"materials.yaml", "paper_numbers.yaml", "okuda_choi_1979_Ed.csv",
+            "examples/br_synthetic.csv"} <= set(names)
+    for name in names:
+        assert shipped_data(name).read_bytes() == (data / name).read_bytes(), name
+        resolved = Path(data_file(REPO, f"viscoimpact:{name}"))
+        assert resolved.read_bytes() == (data / name).read_bytes(), name

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   Beyond the paper: the BR (T, q, C) of Eq. (10) fitted through the full hereditary model,
   Eqs. (1)-(6), to the paper's Fig. 4 curves (stand-in data: the Southern-Thomas measurements
-  are not available), at the balls of Fig. 4b (src/viscoimpact/data/materials.yaml).
+  are not available), at the balls of Fig. 4b (data/materials.yaml).
 type: object
 additionalProperties: false
 required: [n_speeds, t_min, t_max, n_t, rtol, tolerance]

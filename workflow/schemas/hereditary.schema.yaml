@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   Beyond the paper: the full hereditary impact, Eqs. (1)-(6), against approximation (7), for
   steel balls on the paper's butyl rubber (ball diameters, speed range and material constants
-  from src/viscoimpact/data/materials.yaml) and for a one-mode solid.
+  from data/materials.yaml) and for a one-mode solid.
 type: object
 additionalProperties: false
 required: [diameters, n_speeds, lam_min, lam_max, per_decade, dashpot, rtol, tolerance,
@@ -11,7 +11,7 @@ properties:
   diameters:
     description: >
       Steel ball diameters (m), or "fig4b" for the six diameters of Fig. 4b
-      (src/viscoimpact/data/materials.yaml).
+      (data/materials.yaml).
     oneOf:
       - const: fig4b
       - type: array

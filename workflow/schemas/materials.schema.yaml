@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   Material data files and the quantities the paper does not give (Figs. 3, 4 and the
-  replication table).  A path is viscoimpact:NAME (shipped in src/viscoimpact/data/),
+  replication table).  A path is viscoimpact:NAME (shipped in data/),
   absolute, or relative to the working directory (docs/paths.md); a missing file stops the
   run before any job, naming the key, the path and the folder it was looked for in.
 type: object
