@@ -89,7 +89,8 @@ def test_figures_and_logs(pipeline):
 def _nc_checked(path, dims_of):
     ds = read_netcdf(path)
     for name, v in ds.variables.items():
-        for attr in ("long_name", "units"):
+        # text (a label, a route) is not a quantity: no units (viscoimpact.cf, CF-1.x)
+        for attr in ("long_name", "units") if v.dtype.kind not in "OSU" else ("long_name",):
             assert isinstance(v.attrs.get(attr), str), (path.name, name, attr)
     for attr in ("paper", "equations", "solver", "tolerance", "package_version", "config"):
         assert attr in ds.attrs, (path.name, attr)
