@@ -11,6 +11,7 @@ import viscoimpact
 
 PKG = Path(viscoimpact.__file__).resolve().parent
 LAYER = {"replication": 1, "measurements": 1, "bench": 1, "plots": 2, "pipeline": 3,
+         "reportpage": 3,
          "cli": 3, "__main__": 3}
 
 
