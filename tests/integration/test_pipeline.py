@@ -39,7 +39,7 @@ OUTPUTS = ["results/fig2/k_beta.nc", "results/fig2/asymptote_validity.csv",
            "results/models/material.pdf", "results/models/material_numbers.rst"]
 VARIABLES = ["K", "s", "tau_i", "tau_m", "y_m", "K_small_beta", "K_large_beta"]
 CSV_COLUMNS = ["asymptote", "beta_min", "beta_max", "K_min", "K_max", "tolerance",
-               "paper_claim", "rel_err_at_paper_bound", "confirmed"]
+               "paper_claim", "rel_err_at_paper_bound", "rule", "verdict"]
 
 
 def _dry_run(pipeline, *args):
@@ -73,7 +73,7 @@ def test_csv(pipeline):
     assert list(df.columns) == CSV_COLUMNS
     assert len(df) >= 1
     assert np.all(df["tolerance"] == SMALL["fig2"]["validity_tolerance"])
-    assert df["confirmed"].dtype == bool
+    assert set(df["verdict"]) <= {"agrees", "differs"}
 
 
 def test_figures_and_logs(pipeline):
@@ -91,7 +91,8 @@ def test_figures_and_logs(pipeline):
 def _nc_checked(path, dims_of):
     ds = read_netcdf(path)
     for name, v in ds.variables.items():
-        for attr in ("long_name", "units"):
+        # text (a label, a route) is not a quantity: no units (viscoimpact.cf, CF-1.x)
+        for attr in ("long_name", "units") if v.dtype.kind not in "OSU" else ("long_name",):
             assert isinstance(v.attrs.get(attr), str), (path.name, name, attr)
     for attr in ("paper", "equations", "solver", "tolerance", "package_version", "config"):
         assert attr in ds.attrs, (path.name, attr)

@@ -5,7 +5,10 @@ rule fig2_compute:
     """Solve Eqs. (8)-(9) on the beta grid, evaluate the asymptotes (11), (12), check the
     paper's validity claims."""
     input:
-        src=pkg_deps("replication.fig2", "io"),
+        # the validity verdicts are judged by the rules of the replication rows
+        paper_numbers=data_path(config, "replication", "paper_numbers"),
+        data=data_path(config, "materials", "data_file"),
+        src=pkg_deps("replication.fig2", "materials", "io"),
     output:
         nc="results/fig2/k_beta.nc",
         csv=report(
@@ -17,6 +20,8 @@ rule fig2_compute:
         fig2=config["fig2"],
     log:
         "logs/fig2_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig2_compute.py"
 
@@ -46,6 +51,8 @@ rule fig2_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/fig2_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/fig2_plot.py"
 
