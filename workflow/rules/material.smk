@@ -24,6 +24,8 @@ rule material_compute:
         materials=config_keys("materials", MATERIAL_MATERIALS_KEYS),
     log:
         "logs/material_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/material_compute.py"
 
@@ -49,6 +51,8 @@ rule material_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/material_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/material_plot.py"
 
@@ -67,5 +71,7 @@ rule bench_material:
     threads: all_cores()
     log:
         "logs/bench_material.log",
+    conda:
+        "../envs/bench.yaml"
     script:
         "../scripts/bench_material.py"
