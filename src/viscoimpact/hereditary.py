@@ -57,74 +57,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import quad, solve_ivp
+from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicSpline
 
+from .laws import Prony, prony_from_spectrum  # noqa: F401 - their home is viscoimpact.laws
 from .scales import scales as _scales
-
-
-@dataclass(frozen=True)
-class Prony:
-    """Relaxation modulus G(t) = g_inf + sum_k G[k] exp(-t/lam[k]) (Pa, s)."""
-
-    g_inf: float
-    G: np.ndarray
-    lam: np.ndarray
-
-    def __post_init__(self):
-        G = np.atleast_1d(np.asarray(self.G, dtype=float))
-        lam = np.atleast_1d(np.asarray(self.lam, dtype=float))
-        if G.shape != lam.shape or G.ndim != 1:
-            raise ValueError("Prony: G and lam must be 1-d arrays of the same length")
-        if not (np.isfinite(self.g_inf) and self.g_inf > 0):
-            raise ValueError(f"Prony: g_inf must be finite and > 0; got {self.g_inf!r}")
-        if np.any(~np.isfinite(G) | (G < 0)) or np.any(~np.isfinite(lam) | (lam <= 0)):
-            raise ValueError("Prony: G must be >= 0 and lam > 0, all finite")
-        object.__setattr__(self, "G", G)
-        object.__setattr__(self, "lam", lam)
-
-    def modulus(self, t) -> np.ndarray:
-        """G(t)."""
-        t = np.asarray(t, dtype=float)
-        return self.g_inf + np.sum(self.G * np.exp(-t[..., None] / self.lam), axis=-1)
-
-    def approx7(self, t_i) -> tuple[np.ndarray, np.ndarray]:
-        """Approximation (7) on the discrete spectrum: modes slower than t_i are elastic,
-        G_i = g_inf + sum_{lam_k >= t_i} G_k; faster ones viscous, eta_i = sum G_k lam_k."""
-        t = np.asarray(t_i, dtype=float)[..., None]
-        slow = self.lam >= t
-        return (self.g_inf + np.sum(np.where(slow, self.G, 0.0), axis=-1),
-                np.sum(np.where(slow, 0.0, self.G * self.lam), axis=-1))
-
-
-def prony_from_spectrum(H, lam_min: float, lam_max: float, per_decade: int, g_eq: float,
-                        eta_extra: float = 0.0, lam_fast: float | None = None) -> Prony:
-    """Prony series for G(t) = g_eq + eta_extra delta(t) + int H(lam) exp(-t/lam) dln lam.
-
-    Modes at the midpoints of ``per_decade`` log intervals per decade of [lam_min, lam_max]
-    with G_k = H(lam_k) dln lam (the midpoint rule in ln lam); the spectrum above lam_max is
-    elastic on impact times and is added to G_inf; below lam_min it is viscous and, with
-    ``eta_extra``, is lumped into one fast mode at ``lam_fast`` (default lam_min/10) with
-    G lam = eta_extra + int_0^lam_min H dlam.
-    """
-    if not (0 < lam_min < lam_max) or int(per_decade) < 1:
-        raise ValueError("need 0 < lam_min < lam_max and per_decade >= 1")
-    n = int(np.ceil(np.log10(lam_max / lam_min) * per_decade))
-    d = np.log(lam_max / lam_min) / n
-    lam = lam_min * np.exp((np.arange(n) + 0.5) * d)
-    G = np.asarray(H(lam), dtype=float) * d
-
-    def integral(f, a, b):
-        return quad(f, a, b, limit=400, epsabs=0.0, epsrel=1e-12)[0]
-
-    g_inf = g_eq + integral(lambda x: float(H(np.exp(x))), np.log(lam_max), np.log(lam_max) + 80)
-    eta = eta_extra + integral(lambda x: float(H(np.exp(x))) * np.exp(x), np.log(lam_min) - 80,
-                               np.log(lam_min))
-    if eta > 0:
-        lf = lam_min / 10 if lam_fast is None else float(lam_fast)
-        lam = np.concatenate([[lf], lam])
-        G = np.concatenate([[eta / lf], G])
-    return Prony(g_inf=float(g_inf), G=G, lam=lam)
 
 
 @dataclass(frozen=True)

@@ -38,15 +38,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import partial
 
 import numpy as np
 from scipy.optimize import brentq
 
-from .hereditary import Prony, prony_from_spectrum
 from .hereditary_fast import solve_hereditary_fast
+from .laws import PER_DECADE, ConstantLaw, Eq10Law, Prony  # noqa: F401 - Eq10Law's old home
 from .scales import impact as _impact_89
-from .spectrum import effective_viscosity, relaxation_modulus, spectrum
 from .universal import MODELS, k_to_tolerance
 
 #: the error of (7), max(|K_7/K_full - 1|, |t_7/t_full - 1|) ~ A7 I^P7: least squares in logs
@@ -75,47 +73,8 @@ FULL_RTOL = 1e-8
 W_FAST = 27.0
 #: tolerances the ladder can meet: the full model's bound below, a meaningful bound above
 TOL_RANGE = (1e-4, 0.3)
-#: Prony discretisation of an Eq. (10) law: modes per decade and the span around t_i
-PER_DECADE, SPAN_BELOW, SPAN_ABOVE = 3, 1e-8, 1e8
-
-
-@dataclass(frozen=True)
-class Eq10Law:
-    """The relaxation law of Eq. (10): beta(t) = (T/t)^q, G_i = C (1 + beta)^((1-q)/q),
-    H = (1-q) G_i/(1 + (t/T)^q), eta_i = C T (1 + (t/T)^q)^((1-q)/q); ``T`` (s) > 0,
-    0 < ``q`` < 1, ``C`` (Pa, the equilibrium modulus) > 0.  ``dashpot``: keep the Newtonian
-    part eta_i(0) = C T that Eq. (10) implies (see viscoimpact.replication.approx7)."""
-
-    T: float
-    q: float
-    C: float
-    dashpot: bool = True
-
-    def __post_init__(self):
-        for name in ("T", "C"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float, np.floating, np.integer)) and math.isfinite(v)
-                    and v > 0):
-                raise ValueError(f"Eq10Law: {name} must be finite and > 0; got {v!r}")
-        q = self.q
-        if not (isinstance(q, (int, float, np.floating)) and math.isfinite(q) and 0 < q < 1):
-            raise ValueError(f"Eq10Law: q must lie in (0, 1); got {q!r}")
-
-    def G_i(self, t):
-        """G_i(t) of (7), Pa."""
-        return relaxation_modulus(t, self.T, self.q, self.C)
-
-    def eta_i(self, t):
-        """eta_i(t) of (7), Pa s (without C T when the dashpot is dropped)."""
-        eta = effective_viscosity(t, self.T, self.q, self.C)
-        return eta if self.dashpot else eta - self.C * self.T
-
-    def prony(self, lam_min: float, lam_max: float, per_decade: int = PER_DECADE) -> Prony:
-        """Prony series of C [+ C T delta] + int H exp(-t/lambda) dln lambda on
-        [lam_min, lam_max] s (tails lumped: prony_from_spectrum)."""
-        H = partial(spectrum, T=self.T, q=self.q, C=self.C)
-        return prony_from_spectrum(H, lam_min, lam_max, per_decade, self.C,
-                                   eta_extra=self.C * self.T if self.dashpot else 0.0)
+#: Prony discretisation of an Eq. (10) law: the span around t_i (PER_DECADE: viscoimpact.laws)
+SPAN_BELOW, SPAN_ABOVE = 1e-8, 1e8
 
 
 @dataclass(frozen=True)
@@ -176,17 +135,8 @@ def _check_scalar(name: str, v, lo: float = 0.0, hi: float = math.inf,
 def approx7_moduli(material):
     """(G_i(t), eta_i(t)) of approximation (7) for ``material`` (callables of t in s): Eq. (10)
     for an :class:`Eq10Law`, :meth:`Prony.approx7` (modes slower than t elastic, faster
-    viscous) for a Prony series."""
-    if isinstance(material, Eq10Law):
-        return material.G_i, material.eta_i
-
-    def G_i(t):
-        return float(material.approx7(t)[0])
-
-    def eta_i(t):
-        return float(material.approx7(t)[1])
-
-    return G_i, eta_i
+    viscous) for a Prony series, the constants of a :class:`~viscoimpact.laws.ConstantLaw`."""
+    return material.approx7_moduli()
 
 
 def impact_approx7(G_i, eta_i, M: float, R: float, U0: float, nu: float,

@@ -25,17 +25,15 @@ from functools import partial
 import numpy as np
 import pandas as pd
 import xarray as xr
-from scipy.optimize import brentq
 
 from .. import __version__
-from ..hereditary import Prony, prony_from_spectrum
 from ..hereditary_fast import solve_hereditary_fast
 from ..io import progress
+from ..ladder import impact_approx7 as _impact_approx7
+from ..laws import Eq10Law, Prony
 from ..materials import load_materials, quantity
 from ..paper import PAPER
-from ..scales import impact as _impact_89
 from ..scales import mass_speed_variable, sphere_mass
-from ..spectrum import effective_viscosity, relaxation_modulus, spectrum
 
 #: The full model is solved by the fast solver (exponential collocation, ~3 ms an impact for
 #: the 37-mode BR series at rtol 1e-8, error ~3e-10 in K and t_i against Radau at rtol 1e-11:
@@ -87,28 +85,15 @@ def one_mode_grid(hereditary: dict) -> tuple[np.ndarray, np.ndarray]:
 
 def br_prony(C: float, T: float, q: float, lam_min: float, lam_max: float, per_decade: int,
              dashpot: bool = True) -> Prony:
-    """Prony series of the BR relaxation modulus C [+ C T delta] + int H e^{-t/lam} dln lam."""
-    H = partial(spectrum, T=T, q=q, C=C)
-    return prony_from_spectrum(H, lam_min, lam_max, per_decade, C,
-                               eta_extra=C * T if dashpot else 0.0)
+    """Prony series of the BR relaxation modulus C [+ C T delta] + int H e^{-t/lam} dln lam
+    (:meth:`viscoimpact.laws.Eq10Law.prony`)."""
+    return Eq10Law(T, q, C, dashpot).prony(lam_min, lam_max, per_decade)
 
 
-def impact_approx7(G_i, eta_i, M: float, R: float, U0: float, nu: float) -> dict:
-    """Approximation (7): t_i solving t_i = t_i^{(8)-(9)}(G_i(t_i), eta_i(t_i)) (brentq in
-    ln t), and K, beta, s there.  ``G_i``, ``eta_i``: callables of t (SI)."""
-
-    def duration(t):
-        return float(_impact_89(G_i(t), eta_i(t), R, U0, nu, M=M).t_i)
-
-    def res(lt):
-        return np.log(duration(np.exp(lt))) - lt
-
-    lo, hi = np.log(1e-9), np.log(1e3)
-    lt = brentq(res, lo, hi, xtol=1e-14, rtol=1e-14)
-    t = float(np.exp(lt))
-    r = _impact_89(G_i(t), eta_i(t), R, U0, nu, M=M)
-    return {"t_i": float(r.t_i), "K": float(r.K), "beta": float(r.beta), "s": float(r.s),
-            "G_i": float(G_i(t)), "eta_i": float(eta_i(t))}
+#: the bracket (s) of the self-consistent t_i of (7) for the paper's balls and speeds on BR
+BR_BRACKET = (1e-9, 1e3)
+#: approximation (7) (:func:`viscoimpact.ladder.impact_approx7`) over :data:`BR_BRACKET`
+impact_approx7 = partial(_impact_approx7, bracket=BR_BRACKET)
 
 
 def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
@@ -121,13 +106,9 @@ def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
     for progress lines (:func:`viscoimpact.io.progress`)."""
     mat = br_material(materials, nu=nu, rho_steel=rho_steel)
     C, T, q, nu = mat["C"], mat["T"], mat["q"], mat["nu"]
-    prony = br_prony(C, T, q, lam_min, lam_max, per_decade, dashpot)
-    G_i = partial(relaxation_modulus, T=T, q=q, C=C)
-    if dashpot:
-        eta_i = partial(effective_viscosity, T=T, q=q, C=C)
-    else:
-        def eta_i(t):
-            return effective_viscosity(t, T, q, C) - C * T
+    law = Eq10Law(T, q, C, dashpot)
+    prony = law.prony(lam_min, lam_max, per_decade)
+    G_i, eta_i = law.approx7_moduli()
     d = np.asarray(diameters, dtype=float)
     v = np.asarray(speeds, dtype=float)
     shape = (d.size, v.size)
