@@ -6,8 +6,10 @@ the full hereditary model, Eqs. (1)-(6) (:func:`viscoimpact.solve_hereditary_fas
 Prony series of the law, :class:`viscoimpact.Eq10Law`), reproduces them: least squares in ln K
 and ln t_i (scipy ``least_squares``, parameters ln T, q, ln C, q bounded to (0.01, 0.99)),
 with the covariance of (T, q, C) from the Jacobian at the solution, scaled by the residual
-variance (or by the given standard deviations of ln K and ln t_i).  Reusable by the
-measurements inversion (issue 15): no file, no config.
+variance (or by the given standard deviations of ln K and ln t_i).  No file, no config: the
+fit is :func:`viscoimpact.measurements.fit.fit` (forward model ``full``), with the settings of
+the BR replication (:data:`OPTIONS`, q bounded to :data:`Q_BOUNDS`) kept so that its numbers
+stand.
 """
 
 from __future__ import annotations
@@ -15,16 +17,16 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import least_squares
 
-from .hereditary_fast import solve_hereditary_fast_batch
-from .ladder import PER_DECADE, Eq10Law
-from .scales import sphere_mass
+from .ladder import SPAN_ABOVE, SPAN_BELOW  # noqa: F401 - the span of the Prony series
+from .laws import Eq10Law
+from .measurements.fit import FIT_RTOL, fit, full_model, scenes
 
-#: local tolerance of the fast solver in the fit (~3e-8 in K, t_i: below any data error)
-FIT_RTOL = 1e-6
-#: the Prony series spans [SPAN_BELOW min t_i, SPAN_ABOVE max t_i] of the data
-SPAN_BELOW, SPAN_ABOVE = 1e-8, 1e8
+#: scipy least_squares settings of this fit (parameters ln T, q, ln C)
+OPTIONS = {"x_scale": [1.0, 0.1, 1.0], "xtol": 1e-10, "ftol": 1e-12, "gtol": 1e-10,
+           "diff_step": None}
+#: bounds of q
+Q_BOUNDS = (0.01, 0.99)
 
 
 def _arr(name: str, v, n: int | None = None) -> np.ndarray:
@@ -42,12 +44,9 @@ def eq10_full_model(law: Eq10Law, diameter, density, speed, nu: float,
                     t_range: tuple[float, float], rtol: float = FIT_RTOL):
     """K and t_i (s) of the full model for ``law`` at each impact (steel or any ball of
     ``density`` kg/m^3 and ``diameter`` m at ``speed`` m/s on the law's half-space); the Prony
-    series covers ``t_range`` (s) widened by SPAN_BELOW, SPAN_ABOVE."""
-    R = np.asarray(diameter, float) / 2
-    M = sphere_mass(R, np.asarray(density, float))
-    prony = law.prony(SPAN_BELOW * t_range[0], SPAN_ABOVE * t_range[1], PER_DECADE)
-    b = solve_hereditary_fast_batch(prony, M, R, np.asarray(speed, float), nu, rtol=rtol)
-    return b.K, b.t_i
+    series covers ``t_range`` (s) widened by SPAN_BELOW, SPAN_ABOVE
+    (:func:`viscoimpact.measurements.fit.full_model`)."""
+    return full_model(law, diameter, density, speed, nu, t_range, rtol)
 
 
 def fit_eq10_full(diameter, density, speed, K, t_i=None, nu: float = 0.5,
@@ -108,36 +107,16 @@ def fit_eq10_full(diameter, density, speed, K, t_i=None, nu: float = 0.5,
         t_range = (float(tr.min()), float(tr.max()))
     wK = 1.0 if sigma_lnK is None else 1.0 / float(sigma_lnK)
     wt = 1.0 if sigma_lnt is None else 1.0 / float(sigma_lnt)
-
-    def model(p):
-        law = Eq10Law(math.exp(p[0]), float(p[1]), math.exp(p[2]), dashpot)
-        return eq10_full_model(law, d, rho, u, nu, t_range, rtol)
-
-    def resid(p):
-        Km, tm = model(p)
-        r = [wK * (np.log(Km) - np.log(k))]
-        if t is not None:
-            r.append(wt * (np.log(tm) - np.log(t)))
-        return np.concatenate(r)
-
-    p0 = np.array([math.log(T0), q0, math.log(C0)])
-    sol = least_squares(resid, p0, bounds=([-np.inf, 0.01, -np.inf], [np.inf, 0.99, np.inf]),
-                        x_scale=[1.0, 0.1, 1.0], xtol=1e-10, ftol=1e-12, gtol=1e-10,
-                        max_nfev=max_nfev)
-    T, q, C = math.exp(sol.x[0]), float(sol.x[1]), math.exp(sol.x[2])
-    if sol.status <= 0:
-        raise RuntimeError(f"fit_eq10_full did not converge ({sol.message}); last iterate "
-                           f"T = {T:.6g} s, q = {q:.6g}, C = {C:.6g} Pa, cost {sol.cost:.3g}")
-    J = sol.jac
-    m = sol.fun.size
-    if sigma_lnK is None and sigma_lnt is None:
-        s2 = float(sol.fun @ sol.fun) / max(m - 3, 1)
-    else:
-        s2 = 1.0
-    cov_p = s2 * np.linalg.pinv(J.T @ J)
+    imp = scenes(d, rho, u, k, t)
+    r = fit(imp, nu, "full", "eq10" if dashpot else "eq10_no_dashpot", ("ln_T", "q", "ln_C"),
+            [math.log(T0), q0, math.log(C0)], times=t is not None, weights=(wK, wt),
+            known_sigma=sigma_lnK is not None or sigma_lnt is not None,
+            bounds={"q": Q_BOUNDS}, settings={"t_range": t_range, "rtol": rtol},
+            options={**OPTIONS, "max_nfev": max_nfev}, where="fit_eq10_full",
+            error=RuntimeError)
+    T, q, C = math.exp(r.theta["ln_T"]), r.theta["q"], math.exp(r.theta["ln_C"])
     D = np.diag([T, 1.0, C])  # d(T, q, C)/d(ln T, q, ln C)
-    cov = D @ cov_p @ D
-    Km, tm = model(sol.x)
-    return {"T": T, "q": q, "C": C, "cov": cov, "se": np.sqrt(np.diag(cov)), "K_fit": Km,
-            "t_fit": tm, "residuals": sol.fun, "nfev": int(sol.nfev), "cost": float(sol.cost),
-            "status": int(sol.status), "message": str(sol.message)}
+    cov = D @ r.cov @ D
+    return {"T": T, "q": q, "C": C, "cov": cov, "se": np.sqrt(np.diag(cov)), "K_fit": r.K,
+            "t_fit": r.t_i, "residuals": r.fun, "nfev": r.nfev, "cost": r.cost,
+            "status": r.status, "message": r.message}

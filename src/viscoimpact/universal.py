@@ -12,7 +12,6 @@ off-node points against the solver, is below ``INTERP_RTOL``.
 
 from __future__ import annotations
 
-import math
 from functools import lru_cache
 
 import numpy as np
@@ -22,7 +21,7 @@ from scipy.optimize import brentq
 
 from .asymptotics import k_large_beta, k_small_beta
 from .checks import real_array
-from .model import DEFAULT_RTOL, S_MAX, solve_impact
+from .model import DEFAULT_RTOL, solve_impact
 
 S_RANGE = (1e-6, 1e6)
 #: certified bound of the interpolant's relative error in K and tau_i over S_RANGE
@@ -220,6 +219,35 @@ def _k_array(K) -> np.ndarray:
     return k
 
 
+def monotone_root(f, target, lo: float, hi: float, n_grid: int = 385) -> np.ndarray:
+    """x in [lo, hi] with f(x) = target for a smooth increasing vectorised ``f``: the inverse
+    of every curve of the universal model (:func:`s_of_k`, the self-consistent duration of
+    Eq. (14) under Eq. (10) in :mod:`viscoimpact.measurements.fit`).
+
+    Start from linear interpolation on ``n_grid`` points of [lo, hi], then Newton with a
+    central-difference slope (step 1e-7), kept inside the bracket that each residual's sign
+    narrows (bisection where a Newton step leaves it), until every step is below 1e-14.  A
+    target outside [f(lo), f(hi)] converges to the nearer end."""
+    target = np.asarray(target, float)
+    grid = np.linspace(lo, hi, int(n_grid))
+    x = np.interp(target, f(grid), grid)
+    a, b = np.full(x.shape, float(lo)), np.full(x.shape, float(hi))
+    dx = 1e-7
+    for _ in range(60):
+        r = f(x) - target
+        a = np.where(r < 0, x, a)
+        b = np.where(r > 0, x, b)
+        d = (f(x + dx) - f(x - dx)) / (2 * dx)
+        xn = x - r / d
+        bad = ~((xn > a) & (xn < b))
+        xn[bad] = 0.5 * (a[bad] + b[bad])
+        step = np.abs(xn - x)
+        x = xn
+        if np.max(step, initial=0.0) < 1e-14:
+            break
+    return x
+
+
 def s_of_k(K) -> np.ndarray:
     """s = g2/g1^{3/5} with K(1, s) = K, the inverse of the monotone universal K(s).
 
@@ -236,24 +264,8 @@ def s_of_k(K) -> np.ndarray:
     inside = (k >= k_lo) & (k <= k_hi)
     outside = ~inside & (k < 1.0)
     if np.any(inside):
-        target = np.log(-np.log(k[inside]))
-        grid = np.linspace(p.a, p.b, 8 * p.coef.shape[0] + 1)
-        x = np.interp(target, _lnmlnk(grid), grid)  # ln(-ln K) increases with x
-        lo, hi = np.full(x.shape, p.a), np.full(x.shape, p.b)
-        dx = 1e-7
-        for _ in range(60):
-            f = _lnmlnk(x) - target
-            lo = np.where(f < 0, x, lo)
-            hi = np.where(f > 0, x, hi)
-            d = (_lnmlnk(x + dx) - _lnmlnk(x - dx)) / (2 * dx)
-            xn = x - f / d
-            bad = ~((xn > lo) & (xn < hi))
-            xn[bad] = 0.5 * (lo[bad] + hi[bad])
-            step = np.abs(xn - x)
-            x = xn
-            if np.max(step, initial=0.0) < 1e-14:
-                break
-        out[inside] = np.exp(x)
+        out[inside] = np.exp(monotone_root(_lnmlnk, np.log(-np.log(k[inside])), p.a, p.b,
+                                           8 * p.coef.shape[0] + 1))
     if np.any(outside):
         out[outside] = np.vectorize(_s_of_k_solver, otypes=[float])(k[outside])
     return out
@@ -357,41 +369,6 @@ def validity_edges(tolerance: float, rtol: float = DEFAULT_RTOL) -> tuple[float,
         b_large = _crossing(_rel_err(k_large_beta, rtol), _SCAN[bad[-1]], _SCAN[bad[-1] + 1],
                             tolerance)
     return b_small, b_large
-
-
-def _s_of_k_scalar(K: float) -> float:
-    if K == 1.0:
-        return 0.0
-    target = math.log(K)
-
-    def f(x: float) -> float:
-        return float(np.log(k_of_s(np.array([math.exp(x)]))[0])) - target
-
-    lo, hi = math.log(S_RANGE[0]), math.log(S_RANGE[1])
-    # K closer to 1 than K(1e-6): go left (the solver serves there); _k_array keeps K at least
-    # K_ELASTIC_GAP below 1, reached near s = 3e-13, so a few steps suffice
-    for _ in range(_MAX_BRACKET):
-        if f(lo) >= 0:
-            break
-        hi, lo = lo, lo - 4.0
-    else:
-        raise ValueError(f"K = {K!r}: the universal curve does not reach it as s -> 0")
-    for _ in range(_MAX_BRACKET):
-        if f(hi) <= 0:
-            break
-        if hi > math.log(S_MAX) - 4.0:
-            raise ValueError(f"K = {K!r} is below K(s = {S_MAX:g}) of the universal curve")
-        lo, hi = hi, hi + 4.0
-    else:
-        raise ValueError(f"K = {K!r}: the universal curve does not reach it")
-    return math.exp(brentq(f, lo, hi, xtol=1e-13, rtol=4 * np.finfo(float).eps))
-
-
-def s_of_k_brent(K) -> np.ndarray:
-    """s with K(1, s) = K on the universal curve (K falls from 1 at s = 0 to 0): Brent's
-    method on ln k_of_s in ln s.  Private: the lead may swap in universal.s_of_k."""
-    k = _k_array(K)
-    return np.vectorize(_s_of_k_scalar, otypes=[float])(k)
 
 
 #: names of the models that :func:`k_to_tolerance` may serve a point with, by code

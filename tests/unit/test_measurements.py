@@ -63,14 +63,14 @@ def test_s_of_k_inverts_the_solver(s):
     K = float(solve_impact(1.0, s).K)
     # ds/s = (dK/K) / |d ln K/d ln s|, and |d ln K/d ln s| ~ 3.46 s for small s
     rtol = 1e-9 + 1e-15 / min(3.46 * s, 1.0)
-    np.testing.assert_allclose(universal.s_of_k_brent(K), s, rtol=rtol)
+    np.testing.assert_allclose(universal.s_of_k(K), s, rtol=rtol)
 
 
 def test_s_of_k_edges():
-    assert universal.s_of_k_brent(1.0) == 0.0
+    assert universal.s_of_k(1.0) == 0.0
     for bad in (0.0, -0.1, 1.1, np.nan):
         with pytest.raises(ValueError):
-            universal.s_of_k_brent(bad)
+            universal.s_of_k(bad)
 
 
 def test_inversion_of_one_dimensional_impact():
@@ -79,7 +79,7 @@ def test_inversion_of_one_dimensional_impact():
     G_i, eta_i, R, U0 = 6.0e5, 2.5e3, 0.0127, 0.4
     M = float(sc.sphere_mass(R, RHO))
     r = sc.impact(G_i, eta_i, R, U0, NU, M=M)
-    s = universal.s_of_k_brent(r.K)
+    s = universal.s_of_k(r.K)
     tau = universal.tau_i_of_s(s)
     X = sc.mass_speed_variable(M, R, U0)
     G = m.modulus_from_duration(tau, r.t_i, X, NU)

@@ -60,7 +60,7 @@ def replaced(row: int, col: int, value: str) -> list[str]:
 
 # --- row 5: K within rounding of 1 -----------------------------------------------------------
 
-@pytest.mark.parametrize("inverse", [universal.s_of_k_brent, universal.s_of_k])
+@pytest.mark.parametrize("inverse", [universal.s_of_k])
 @pytest.mark.parametrize("k", [0.9999999999999999, 1 - 4.4e-16, 1 - 1e-13])
 def test_k_next_to_one_raises_within_a_second(inverse, k):
     universal.k_of_s(1.0)  # the interpolant, built once, is not what is timed
@@ -68,7 +68,7 @@ def test_k_next_to_one_raises_within_a_second(inverse, k):
         inverse(k)
 
 
-@pytest.mark.parametrize("inverse", [universal.s_of_k_brent, universal.s_of_k])
+@pytest.mark.parametrize("inverse", [universal.s_of_k])
 def test_k_just_resolved_follows_the_hertz_slope(inverse):
     # 1 - K = 3.4603 s + O(s^2) as s -> 0 (asymptotics.k_small_s): at 1 - K = 1e-11 the
     # solver's absolute error in K (~4e-16) leaves s accurate to ~1e-4
@@ -188,7 +188,7 @@ BAD_ARRAYS = {
 @pytest.mark.parametrize("what", BAD_ARRAYS)
 @pytest.mark.parametrize(("fn", "arg"), [
     (universal.k_of_s, "s"), (universal.tau_i_of_s, "s"), (universal.s_of_beta, "beta"),
-    (universal.k_of_beta, "beta"), (universal.s_of_k, "K"), (universal.s_of_k_brent, "K"),
+    (universal.k_of_beta, "beta"), (universal.s_of_k, "K"),
     (universal.s_of_beta_exact, "beta"), (universal.k_of_beta_exact, "beta"),
     (lambda x: universal.k_to_tolerance(x, 1e-3), "beta"),
 ])

@@ -24,17 +24,26 @@ full model, and every choice serves the same fit (bound 0).
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
 
-from ..fit_full import FIT_RTOL, eq10_full_model
 from ..ladder import TOL_RANGE, Eq10Law, approx7_bound, approx7_indicator, prony_of
 from ..scales import scales
+from .fit import (
+    C_REF,
+    FIT_RTOL,
+    FORWARD_MODELS,
+    MAX_CONDITION,
+    Q_BOUNDS,
+    FitResult,
+    covariance,
+    fit,
+    law_of,
+)
 from .read import Impacts, MeasurementsError
+
+__all__ = ["C_REF", "MAX_CONDITION", "Q_BOUNDS", "law_of"]  # their home is .fit
 
 #: the entry's ``model`` choices
 MODELS = ("approx7", "full", "auto")
@@ -44,30 +53,15 @@ MODELS = ("approx7", "full", "auto")
 DEFAULT_MODEL = "auto"
 #: the default of ``model_tolerance``: relative error of (7) in K and t_i that the ladder allows
 DEFAULT_TOLERANCE = 1e-2
-#: the C (Pa) at which a law known only through T C^(2/5) is evaluated (K does not depend on it)
-C_REF = 1.0e6
-#: bounds of q in the full fit (as the (7) restitution fit)
-Q_BOUNDS = (0.02, 0.98)
-#: condition number of the scaled Jacobian beyond which the full fit counts as not identifiable
-MAX_CONDITION = 1e8
 #: relative step of the finite-difference Jacobian (the solver's own error at FIT_RTOL is
 #: ~3e-8, so the default sqrt(eps) step would difference its noise)
-DIFF_STEP = 1e-4
+DIFF_STEP = FORWARD_MODELS["full"].options["diff_step"]
 #: iterations (function evaluations, Jacobians not counted) before the fit gives up
-MAX_NFEV = 60
+MAX_NFEV = FORWARD_MODELS["full"].options["max_nfev"]
 
 
-def fit_covariance(J: np.ndarray, fun: np.ndarray, dof: int,
-                   not_identifiable: Callable[[float], str]) -> tuple[np.ndarray, float, float]:
-    """Covariance ``s^2 (J'J)^{-1}`` of a least-squares fit (``s^2 = RSS/dof``), its ``s^2`` and
-    the condition number of the column-scaled Jacobian; MeasurementsError with
-    ``not_identifiable(condition)`` if that exceeds MAX_CONDITION."""
-    scale = np.linalg.norm(J, axis=0)
-    cond = math.inf if np.any(scale == 0) else float(np.linalg.cond(J / scale))
-    if not cond < MAX_CONDITION:
-        raise MeasurementsError(not_identifiable(cond))
-    s2 = float(fun @ fun) / dof
-    return s2 * np.linalg.inv(J.T @ J), s2, cond
+#: the covariance of a least-squares fit (its home: :func:`.fit.covariance`)
+fit_covariance = covariance
 
 
 def check_model(model, tolerance, where: str = "") -> tuple[str, float]:
@@ -91,15 +85,6 @@ def entry_model(entry: Mapping, where: str = "") -> tuple[str, float]:
     :data:`DEFAULT_MODEL`, :data:`DEFAULT_TOLERANCE`)."""
     return check_model(entry.get("model", DEFAULT_MODEL),
                        entry.get("model_tolerance", DEFAULT_TOLERANCE), where)
-
-
-def law_of(theta: Mapping[str, float], dashpot: bool = True) -> Eq10Law:
-    """The Eq. (10) law of a parameter set (``q`` and ``ln_T``, ``ln_C``, or ``ln_TC25`` alone:
-    then C = :data:`C_REF`, T = T C^(2/5)/C_REF^(2/5), which gives the same K)."""
-    q = float(theta["q"])
-    if "ln_T" in theta and "ln_C" in theta:
-        return Eq10Law(math.exp(theta["ln_T"]), q, math.exp(theta["ln_C"]), dashpot)
-    return Eq10Law(math.exp(theta["ln_TC25"]) / C_REF**0.4, q, C_REF, dashpot)
 
 
 def approx7_bounds(law: Eq10Law, t_i, G_i) -> np.ndarray:
@@ -133,34 +118,9 @@ def approx7_warning(bound: float, tolerance: float, served: str) -> str:
             "(7) inversion's T, q, C may be biased; invert with model: full (or auto)")
 
 
-@dataclass(frozen=True)
-class FullFit:
-    """The full-model fit of :func:`fit_full`: ``params`` (natural logs except q) and their
-    values ``x``, ``theta`` (with the fixed ones), covariance ``cov`` (order of ``params``),
-    the model's K and t_i at every impact, the Jacobian and residuals of ln K and ln t_i per
-    impact (rows of impacts not fitted are 0), and the fit's figures."""
-
-    params: tuple[str, ...]
-    x: np.ndarray
-    theta: dict[str, float]
-    cov: np.ndarray
-    K: np.ndarray
-    t_i: np.ndarray
-    jac_lnK: np.ndarray
-    jac_lnt: np.ndarray
-    res_lnK: np.ndarray
-    res_lnt: np.ndarray
-    residual_sd: float
-    dof: int
-    n_obs: int
-    nfev: int
-    njev: int
-    condition: float
-    seconds: float
-
-    @property
-    def law(self) -> Eq10Law:
-        return law_of(self.theta)
+#: the full-model fit's result (its home: :class:`.fit.FitResult`, ``K``, ``t_i``, ``jac_lnK``,
+#: ``jac_lnt``, ``res_lnK``, ``res_lnt`` per impact)
+FullFit = FitResult
 
 
 def _t_range(imp: Impacts, law: Eq10Law, nu: float) -> tuple[float, float]:
@@ -176,8 +136,9 @@ def _t_range(imp: Impacts, law: Eq10Law, nu: float) -> tuple[float, float]:
 
 def fit_full(imp: Impacts, nu: float, params: Sequence[str], x0: Sequence[float],
              fixed: Mapping[str, float] | None = None, use: np.ndarray | None = None,
-             rtol: float = FIT_RTOL, max_nfev: int = MAX_NFEV) -> FullFit:
-    """Fit the law of Eq. (10) to the impacts through the full hereditary model, Eqs. (1)-(6).
+             rtol: float = FIT_RTOL, max_nfev: int = MAX_NFEV) -> FitResult:
+    """Fit the law of Eq. (10) to the impacts through the full hereditary model, Eqs. (1)-(6)
+    (:func:`.fit.fit`, forward model ``full``, parametrisation ``eq10``).
 
     Least squares in ln K (impacts in ``use``, default all) and ln t_i (those with a contact
     time, when ``params`` include ``ln_T``), residuals weighted alike; ``params`` from
@@ -191,64 +152,13 @@ def fit_full(imp: Impacts, nu: float, params: Sequence[str], x0: Sequence[float]
     if not params or params[0] != "q" or not set(params) <= {"q", "ln_T", "ln_C", "ln_TC25"}:
         raise ValueError(f"params must be q then ln_T, ln_C or ln_TC25; got {params}")
     fixed = dict(fixed or {})
-    use = np.ones(imp.n, bool) if use is None else np.asarray(use, bool)
-    ht = imp.has_time & use if "ln_T" in params or "ln_T" in fixed else np.zeros(imp.n, bool)
-    lnK, lnt = np.log(imp.K), np.log(np.where(ht, imp.contact_time_s, 1.0))
-
-    def theta(x) -> dict[str, float]:
-        return {**dict(zip(params, (float(v) for v in x), strict=True)), **fixed}
-
     x0 = np.asarray(x0, float).copy()
     x0[0] = min(max(x0[0], Q_BOUNDS[0] + 1e-3), Q_BOUNDS[1] - 1e-3)
-    t_range = _t_range(imp, law_of(theta(x0)), nu)
-    D, rho, U = imp.ball_diameter_m, imp.ball_density_kg_m3, imp.speed_m_s
-
-    def model(x):
-        return eq10_full_model(law_of(theta(x)), D, rho, U, nu, t_range, rtol)
-
-    def resid(x):
-        Km, tm = model(x)
-        return np.concatenate([(np.log(Km) - lnK)[use], (np.log(tm) - lnt)[ht]])
-
-    lb = np.full(x0.size, -np.inf)
-    ub = np.full(x0.size, np.inf)
-    lb[0], ub[0] = Q_BOUNDS
-    start = time.perf_counter()
-    try:
-        res = least_squares(resid, x0, bounds=(lb, ub), x_scale="jac", diff_step=DIFF_STEP,
-                            xtol=1e-10, ftol=1e-10, gtol=1e-10, max_nfev=max_nfev)
-    except ValueError as err:  # the solver refused an iterate (e.g. a modulus overflow)
-        raise MeasurementsError(f"{imp.path}: the full-model fit failed: {err}") from None
-    seconds = time.perf_counter() - start
-    last = ", ".join(f"{k} = {v:.6g}" for k, v in theta(res.x).items())
-    if not res.success:
-        raise MeasurementsError(
-            f"{imp.path}: the full-model fit of the law of Eq. (10) did not converge in "
-            f"{res.nfev} evaluations ({res.message}); last iterate {last}; no result written")
-    J = res.jac
-    m, p = J.shape
-    dof = m - p
-    if dof <= 0:
-        raise MeasurementsError(f"{imp.path}: {m} data for {p} parameters {params}: no degree "
-                                "of freedom left for the errors")
-    cov, s2, cond = fit_covariance(
-        J, res.fun, dof,
-        lambda c: f"{imp.path}: the parameters {params} are not identifiable through the full "
-        f"model from these impacts (condition number {c:.3g} of the fit's Jacobian)")
-    if not Q_BOUNDS[0] + 1e-6 < res.x[0] < Q_BOUNDS[1] - 1e-6:
-        raise MeasurementsError(
-            f"{imp.path}: the full-model fit runs to q = {res.x[0]:.3g} at the bound "
-            f"{Q_BOUNDS}: these impacts do not follow the law of Eq. (10); last iterate {last}")
-    Km, tm = model(res.x)
-    nu_ = int(use.sum())
-    jK = np.zeros((imp.n, p))
-    jt = np.zeros((imp.n, p))
-    rK = np.zeros(imp.n)
-    rt = np.zeros(imp.n)
-    jK[use], rK[use] = J[:nu_], res.fun[:nu_]
-    jt[ht], rt[ht] = J[nu_:], res.fun[nu_:]
-    return FullFit(params, res.x.copy(), theta(res.x), cov, Km, tm, jK, jt, rK, rt,
-                   math.sqrt(s2), dof, m, int(res.nfev), int(res.njev or 0), cond, seconds)
+    start = {**dict(zip(params, (float(v) for v in x0), strict=True)), **fixed}
+    t_range = _t_range(imp, law_of(start), nu)
+    return fit(imp, nu, "full", "eq10", params, x0, fixed=fixed, use=use,
+               times="ln_T" in params or "ln_T" in fixed,
+               settings={"t_range": t_range, "rtol": rtol}, options={"max_nfev": max_nfev})
 
 
 def bootstrap_full(jac_lnK, jac_lnt, res_lnK, res_lnt, x, n_resamples: int, seed: int,

@@ -30,26 +30,25 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from .. import universal
-from ..fit_full import FIT_RTOL
 from ..scales import similarity_parameter
-from ..universal import s_of_k_brent
+from ..universal import s_of_k
+from .fit import FIT_RTOL, FORWARD_MODELS, PARAMETRISATIONS, S_HI, S_LO, eq10_root, fit, law_of
 from .full import (
     approx7_bounds,
     approx7_warning,
     entry_model,
-    fit_covariance,
     fit_full,
-    law_of,
     served_model,
 )
 from .read import Impacts, MeasurementsError, MeasurementsWarning
 
 LAWS = ("spectrum", "constant")
-#: s range of the universal interpolant (K and tau_i to 1e-11), where the fit's roots lie
-S_LO, S_HI = 1e-6, 1e6
+#: the parametrisation of :mod:`.fit` that serves each law
+PARAMETRISATION = {"spectrum": "eq10", "constant": "constant"}
+#: the root of Eq. (14) under Eq. (10) (its home: :func:`.fit.eq10_root`)
+_root_spectrum = eq10_root
 
 
 def shear_modulus(modulus: float, kind: str, nu: float) -> float:
@@ -118,57 +117,12 @@ def plan(imp: Impacts, law: str = "spectrum", modulus: float | None = None) -> P
     return Plan(law, p, None if modulus is None else float(modulus), miss, why)
 
 
-def _root_spectrum(lnX: np.ndarray, q: float, L: float, nu: float) -> np.ndarray:
-    """ln s solving ln X(s) = ln X for the law of Eq. (10): bisection in ln s, vectorised."""
-    c = 0.4 * math.log(8.0 / (3.0 * (1.0 - nu)))
-
-    def lnx(ls):
-        s = np.exp(ls)
-        tau = universal.tau_i_of_s(s)
-        lb = ls - np.log(tau)
-        return L + c - lb / q - np.log(tau) + 0.4 * (1.0 - q) / q * np.log1p(np.exp(lb))
-
-    lo = np.full(lnX.shape, math.log(S_LO))
-    hi = np.full(lnX.shape, math.log(S_HI))
-    f_lo, f_hi = lnx(lo) - lnX, lnx(hi) - lnX
-    bad = ~((f_lo > 0) & (f_hi < 0))
-    for _ in range(64):
-        mid = 0.5 * (lo + hi)
-        fm = lnx(mid) - lnX
-        up = fm > 0
-        lo = np.where(up, mid, lo)
-        hi = np.where(up, hi, mid)
-    ls = 0.5 * (lo + hi)
-    return np.where(bad, np.where(f_lo <= 0, math.log(S_LO), math.log(S_HI)), ls)
-
-
 def forward(theta: Mapping[str, float], imp: Impacts, nu: float, law: str) -> dict:
     """The model's s, beta, K, t_i, G_i, eta_i at the impacts for the parameters ``theta``
     (keys of the full parameterisation: ``ln_P``/``ln_G``/``ln_eta`` or ``q``, ``ln_T``,
-    ``ln_C``, ``ln_TC25``)."""
-    X = imp.mass_speed
-    if law == "constant":
-        if "ln_P" in theta:
-            G, eta = 1.0, math.exp(theta["ln_P"])
-        else:
-            G, eta = math.exp(theta["ln_G"]), math.exp(theta["ln_eta"])
-        s = np.clip(similarity_parameter(G, eta, imp.ball_radius_m, imp.speed_m_s, nu,
-                                         M=imp.ball_mass_kg), S_LO, S_HI)
-        tau = universal.tau_i_of_s(s)
-        t = tau * (3.0 * (1.0 - nu) / (8.0 * G)) ** 0.4 * X
-        return {"s": s, "beta": s / tau, "K": universal.k_of_s(s), "t_i": t,
-                "G_i": np.full(X.shape, G), "eta_i": np.full(X.shape, eta)}
-    q = theta["q"]
-    L = theta["ln_TC25"] if "ln_TC25" in theta else theta["ln_T"] + 0.4 * theta["ln_C"]
-    s = np.exp(_root_spectrum(np.log(X), q, L, nu))
-    tau = universal.tau_i_of_s(s)
-    beta = s / tau
-    lnT = theta.get("ln_T", L)  # without T, t_i is that of T = T C^(2/5) (unused)
-    t = np.exp(lnT - np.log(beta) / q)
-    Gr = math.exp((L - lnT) / 0.4) if "ln_TC25" not in theta else 1.0
-    G = Gr * (1.0 + beta) ** ((1.0 - q) / q)
-    return {"s": s, "beta": beta, "K": universal.k_of_s(s), "t_i": t, "G_i": G,
-            "eta_i": beta * G * t}
+    ``ln_C``, ``ln_TC25``): the forward model ``approx7`` of :mod:`.fit`."""
+    return FORWARD_MODELS["approx7"].evaluate(PARAMETRISATIONS[PARAMETRISATION[law]], theta,
+                                              imp, nu)
 
 
 def derived(pl: Plan, th: Mapping[str, float], cov: np.ndarray) -> tuple[dict, dict]:
@@ -231,7 +185,7 @@ class RestitutionFit:
 
 
 def _start(imp: Impacts, nu: float, pl: Plan) -> np.ndarray:
-    s = np.clip(s_of_k_brent(np.minimum(imp.K, 1.0 - 1e-9)), S_LO, S_HI)
+    s = np.clip(s_of_k(np.minimum(imp.K, 1.0 - 1e-9)), S_LO, S_HI)
     phi = similarity_parameter(1.0, 1.0, imp.ball_radius_m, imp.speed_m_s, nu,
                                M=imp.ball_mass_kg)
     lnP = float(np.median(np.log(s / phi)))
@@ -260,66 +214,32 @@ def _start(imp: Impacts, nu: float, pl: Plan) -> np.ndarray:
     return np.array([q, lnT, (L - lnT) / 0.4])
 
 
-def _theta(pl: Plan, x: np.ndarray) -> dict[str, float]:
-    th = dict(zip(pl.params, (float(v) for v in x), strict=True))
-    if pl.modulus is not None:
-        th["ln_C" if pl.law == "spectrum" else "ln_G"] = math.log(pl.modulus)
-    return th
-
-
 def fit_restitution(imp: Impacts, nu: float, law: str = "spectrum",
                     modulus: float | None = None) -> RestitutionFit:
-    """Fit what the impacts identify (:func:`plan`) by least squares in ln K and ln t_i.
+    """Fit what the impacts identify (:func:`plan`) by least squares in ln K and ln t_i
+    (:func:`.fit.fit`, forward model ``approx7``).
 
     Raises :class:`MeasurementsError` if the fit does not converge (with the last iterate), if
     its Jacobian is rank deficient (condition > MAX_CONDITION: not identifiable from these
     data), or if the fitted q leaves (0, 1)."""
     pl = plan(imp, law, modulus)
-    ht = imp.has_time
-    lnK = np.log(imp.K)
-    lnt = np.log(imp.contact_time_s[ht])
-
-    def resid(x):
-        m = forward(_theta(pl, x), imp, nu, law)
-        r = [np.log(m["K"]) - lnK]
-        if ht.any() and pl.params != ("q", "ln_TC25") and pl.params != ("ln_P",):
-            r.append(np.log(m["t_i"][ht]) - lnt)
-        return np.concatenate(r)
-
-    x0 = _start(imp, nu, pl)
-    lb = np.full(x0.size, -np.inf)
-    ub = np.full(x0.size, np.inf)
-    if law == "spectrum":
-        lb[0], ub[0] = 0.02, 0.98
-    res = least_squares(resid, x0, bounds=(lb, ub), x_scale="jac", xtol=1e-12, ftol=1e-12,
-                        gtol=1e-12, max_nfev=2000, diff_step=1e-7)
-    where = f"{imp.path}"
-    if not res.success:
-        raise MeasurementsError(
-            f"{where}: the {law} fit did not converge ({res.message}); last iterate "
-            f"{dict(zip(pl.params, res.x.tolist(), strict=True))}")
-    n, p = res.jac.shape
-    dof = n - p
-    cov, s2, cond = fit_covariance(
-        res.jac, res.fun, dof,
-        lambda c: f"{where}: the parameters {pl.params} are not identifiable from these "
-        f"impacts (condition number {c:.3g} of the fit's Jacobian): give impacts over a wider "
-        "range of X = (M^2/(R U0))^(1/5), a modulus (modulus_Pa) or contact times")
-    th = _theta(pl, res.x)
-    if law == "spectrum" and not (lb[0] < th["q"] < ub[0]):
-        raise MeasurementsError(
-            f"{where}: the fit of the law of Eq. (10) runs to q = {th['q']:.3g} at the bound "
-            f"({lb[0]}, {ub[0]}): these impacts do not follow beta = (T/t_i)^q; try law: "
-            "constant")
-    values, stderr = derived(pl, th, cov)
+    fixed = {}
+    if pl.modulus is not None:
+        fixed["ln_C" if pl.law == "spectrum" else "ln_G"] = math.log(pl.modulus)
+    r = fit(imp, nu, "approx7", PARAMETRISATION[law], pl.params, _start(imp, nu, pl),
+            fixed=fixed, times=pl.params not in (("q", "ln_TC25"), ("ln_P",)),
+            not_identifiable="give impacts over a wider range of X = (M^2/(R U0))^(1/5), a "
+            "modulus (modulus_Pa) or contact times",
+            bound_hint="try law: constant" if law == "spectrum" else "")
+    values, stderr = derived(pl, r.theta, r.cov)
     notes = []
     if pl.not_identifiable:
         notes.append(f"not identifiable: {', '.join(pl.not_identifiable)}: {pl.reason}")
     if pl.modulus is not None:
         notes.append(f"fixed: {'C' if law == 'spectrum' else 'G_i'} = {pl.modulus:.6g} Pa "
                      "(given modulus_Pa, shear)")
-    return RestitutionFit(pl, th, cov, values, stderr, forward(th, imp, nu, law),
-                          math.sqrt(s2), dof, n, cond, notes)
+    return RestitutionFit(pl, r.theta, r.cov, values, stderr, r.values, r.residual_sd, r.dof,
+                          r.n_obs, r.condition, notes)
 
 
 def approx7_scenes(law, imp: Impacts, nu: float) -> np.ndarray:

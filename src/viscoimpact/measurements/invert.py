@@ -12,7 +12,8 @@ from .. import universal
 from ..materials import load_materials, quantity
 from ..scales import HERTZ_TAU_I
 from ..spectrum import beta_power_law
-from ..universal import s_of_k_brent
+from ..universal import s_of_k
+from .fit import covariance
 from .read import MIN_DISTINCT_TIMES, PERCENT_HINT, Impacts, MeasurementsError
 
 
@@ -55,7 +56,10 @@ class BetaFit:
 
 
 def fit_beta_law(t, beta) -> BetaFit:
-    """Least squares of ln beta on ln t_i (Fig. 4b's power law), with standard errors."""
+    """Least squares of ln beta on ln t_i (Fig. 4b's power law), with standard errors.
+
+    The model is linear in (a, b): solved in closed form (centred sums), its covariance and
+    identifiability from :func:`.fit.covariance`, as every fit of the package."""
     x = np.log(np.asarray(t, float))
     y = np.log(np.asarray(beta, float))
     n = x.size
@@ -66,9 +70,10 @@ def fit_beta_law(t, beta) -> BetaFit:
     b = float(np.sum((x - xm) * (y - ym)) / sxx)
     a = float(ym - b * xm)
     dof = n - 2
-    rss = float(np.sum((y - a - b * x) ** 2))
-    s2 = rss / dof
-    cov_ab = s2 * np.array([[1.0 / n + xm * xm / sxx, -xm / sxx], [-xm / sxx, 1.0 / sxx]])
+    cov_ab, s2, _ = covariance(
+        np.column_stack([np.ones(n), x]), y - a - b * x, dof,
+        lambda c: f"the times t_i do not identify the law beta = (T/t_i)^q (condition number "
+        f"{c:.3g} of the fit of ln beta on ln t_i): give impacts over a wider range of t_i")
     q = -b
     lnT = -a / b
     J = np.array([[-1.0 / b, a / b**2], [0.0, -1.0]])
@@ -139,7 +144,7 @@ def invert_impacts(imp: Impacts, nu: float) -> Inversion:
 
     Impacts with K = 1 (beta = 0) are elastic: their G_i (Hertz, tau_i(1, 0)) is reported, but
     they enter neither the log fit of beta nor that of C."""
-    s = s_of_k_brent(imp.K)
+    s = s_of_k(imp.K)
     elastic = s == 0.0
     tau = np.where(elastic, HERTZ_TAU_I, universal.tau_i_of_s(np.where(elastic, 1.0, s)))
     beta = s / tau
