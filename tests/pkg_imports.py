@@ -12,8 +12,9 @@ import viscoimpact
 PKG = Path(viscoimpact.__file__).resolve().parent
 LAYER = {"replication": 1, "measurements": 1, "bench": 1, "plots": 2, "pipeline": 3,
          "cli": 3, "__main__": 3,
-         # fit_full fits through measurements.fit, the one fitting path
-         "fit_full": 1}
+         # fit_full fits through measurements.fit, the one fitting path; runs orchestrates
+         # an inversion (read, fit, write, draw) for the CLI and the workflow
+         "fit_full": 1, "runs": 3}
 
 
 def _modules() -> dict[str, Path]:

@@ -87,7 +87,7 @@ def _tolerance(text: str) -> float:
     return x
 
 
-def _tolerance(text: str) -> float:
+def _model_tolerance(text: str) -> float:
     x = _number(text)
     lo, hi = MODEL_TOLERANCE
     if not lo <= x <= hi:
@@ -216,7 +216,7 @@ def build_parser() -> argparse.ArgumentParser:
                      help=("fit through approximation (7), the full hereditary model, or auto "
                            "(default): (7) where the ladder bounds its error within "
                            "--model-tolerance, the full model elsewhere (docs/own-data.md)"))
-    inv.add_argument("--model-tolerance", type=_tolerance, default=0.01, metavar="TOL",
+    inv.add_argument("--model-tolerance", type=_model_tolerance, default=0.01, metavar="TOL",
                      help=("relative error of (7) in K and t_i allowed, dimensionless, in "
                            f"[{MODEL_TOLERANCE[0]:g}, {MODEL_TOLERANCE[1]:g}] (default 0.01)"))
     inv.set_defaults(run=_invert, subparser=inv)
@@ -406,126 +406,46 @@ def _impact(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
 
 
 def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    """Parse and print; the steps are :func:`viscoimpact.runs.invert_file`'s, as the
+    workflow's measurements rules run them."""
     out: Path = args.out
     if out.exists() and not out.is_dir():
         parser.error(f"argument --out: not a directory: {str(out)!r}")
     if args.name is not None and not args.name.strip():
         parser.error("argument --name: must not be empty")
-    from .measurements.read import MeasurementsError, read_impacts
+    from . import runs
+    from .measurements.read import MeasurementsError
 
     given = str(args.csv)  # as the config entry's file records it
     if given.startswith("viscoimpact:"):  # a shipped file, as in the workflow's config
         from .materials import shipped_data
 
         args.csv = shipped_data(str(args.csv).removeprefix("viscoimpact:"))
+    entry = runs.entry(args.name if args.name is not None else args.csv.stem, given,
+                       args.poisson, grid_points=args.grid_points,
+                       bootstrap_resamples=args.bootstrap, seed=args.seed, law=args.law,
+                       modulus_Pa=args.modulus, modulus_kind=args.modulus_kind,
+                       gravity_m_s2=args.gravity, model=args.model,
+                       model_tolerance=args.model_tolerance)
     try:
-        imp = read_impacts(args.csv, args.gravity)
+        imp = runs.read(args.csv, entry, print)
     except MeasurementsError as err:
         parser.error(f"argument CSV: {err}")
-    from .measurements.identify import plan, shear_modulus, uses_identify
-
-    rentry = {"law": args.law, "poisson_ratio": args.poisson, "model": args.model,
-              "model_tolerance": args.model_tolerance,
-              "modulus_Pa": None if args.modulus is None else shear_modulus(
-                  args.modulus, args.modulus_kind, args.poisson)}
-    if uses_identify(imp, rentry):
-        try:
-            plan(imp, args.law, rentry["modulus_Pa"])
-        except MeasurementsError as err:
-            parser.error(f"argument CSV: {err}")
-        return _invert_restitution(parser, args, imp, rentry)
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as err:
         parser.error(f"argument --out: cannot create {str(out)!r}: {err.strerror}")
+    paper = None
+    if runs.kind(imp, entry) == "spectrum":
+        from .materials import load_materials
+        from .measurements.invert import NU_RUBBER, paper_br_law
 
-    from .io import read_netcdf, write_netcdf
-    from .materials import load_materials
-    from .measurements.bootstrap import bootstrap_dataset
-    from .measurements.dataset import spectrum_dataset
-    from .measurements.invert import NU_RUBBER, paper_br_law
-    from .plots.measurements import plot_measurement
-    from .replication.captions import measurements_numbers, write_fragment
-
-    name = args.name if args.name is not None else args.csv.stem
-    # the config entry of workflow/rules/measurements.smk, schema defaults filled in
-    entry = {"name": name, "file": given, "poisson_ratio": args.poisson,
-             "bootstrap_resamples": args.bootstrap, "seed": args.seed,
-             "grid_points": args.grid_points, "gravity_m_s2": args.gravity,
-             "model": args.model, "model_tolerance": args.model_tolerance}
-    print(f"read {imp.n} impacts from {imp.path} (restitution from column "
-          f"{imp.restitution_source})")
-    # rule measurements_compute (workflow/scripts/measurements_compute.py)
+        paper = paper_br_law(load_materials(), nu=NU_RUBBER)
+    # an approx7_warning is the library's MeasurementsWarning (on stderr)
     try:
-        ds = spectrum_dataset(imp, nu=args.poisson, n_grid=args.grid_points,
-                              paper=paper_br_law(load_materials(), nu=NU_RUBBER), name=name,
-                              model=args.model, tolerance=args.model_tolerance)
+        written = runs.invert_file(args.csv, entry, out, paper, say=print, imp=imp)
     except MeasurementsError as err:
         parser.error(f"argument CSV: {err}")
-    ds.attrs["source_sha256"] = imp.sha256  # of the bytes parsed
-    a = ds.attrs
-    print(f"T = {a['T_s']:.6g} +- {a['T_s_stderr']:.2g} s, q = {a['q']:.6g} +- "
-          f"{a['q_stderr']:.2g}, C = {a['C_Pa']:.6g} +- {a['C_Pa_stderr']:.2g} Pa "
-          f"({a['n_fit']} of {a['n_impacts']} impacts in the fit; model {a['model_served']}, "
-          f"bound of (7)'s error {a['approx7_error_bound']:.3g})")
-    # an approx7_warning is the library's MeasurementsWarning (on stderr)
-    nc = write_netcdf(ds, out / "spectrum.nc", config={"measurement": entry})
-    written = [nc]
-    # rule measurements_bootstrap (workflow/scripts/measurements_bootstrap.py)
-    boot = None
-    if args.bootstrap > 0:
-        n = args.bootstrap
-        b = bootstrap_dataset(read_netcdf(nc), n, args.seed, chunk=max(100, -(-n // 20)))
-        written.append(write_netcdf(b, out / "bootstrap.nc", config={"measurement": entry}))
-        print(f"bootstrap ({n} resamples, seed {args.seed}): sd T {b.attrs['T_s_boot_stderr']:.3g}"
-              f" s, q {b.attrs['q_boot_stderr']:.3g}, C {b.attrs['C_Pa_boot_stderr']:.3g} Pa")
-        boot = read_netcdf(written[-1])
-    # rule measurements_plot (workflow/scripts/measurements_plot.py)
-    ds = read_netcdf(nc)
-    written += plot_measurement(ds, out / "spectrum", boot=boot)
-    written.append(write_fragment([measurements_numbers(ds, boot)], out / "spectrum_numbers.rst"))
-    for path in written:
-        print(f"wrote {path}")
-    return 0
-
-
-def _invert_restitution(parser, args, imp, entry) -> int:
-    """The restitution-only fit (rules measurements_restitution, _plot) into --out."""
-    import hashlib
-
-    from .io import read_netcdf, write_netcdf
-    from .measurements.identify import restitution_dataset
-    from .measurements.read import MeasurementsError
-    from .plots.restitution_fit import plot_restitution_fit
-    from .replication.captions import restitution_fit_numbers, write_fragment
-
-    out: Path = args.out
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        parser.error(f"argument --out: cannot create {str(out)!r}: {err.strerror}")
-    name = args.name if args.name is not None else args.csv.stem
-    print(f"read {imp.n} impacts ({int(imp.has_time.sum())} with a contact time) from "
-          f"{imp.path} (speed from {imp.speed_source}): restitution-only fit, law {args.law}")
-    try:
-        ds = restitution_dataset(imp, {**entry, "name": name}, name=name)
-    except MeasurementsError as err:
-        parser.error(f"argument CSV: {err}")
-    ds.attrs["source_sha256"] = hashlib.sha256(args.csv.read_bytes()).hexdigest()
-    a = ds.attrs
-    for k in ("q", "T_s", "C_Pa", "T_C25", "G_i_Pa", "eta_i_Pa_s", "P_eta_over_G35"):
-        if k in a:
-            print(f"{k} = {a[k]:.6g} +- {a[k + '_stderr']:.2g}")
-    print(f"not identifiable: {a['not_identifiable']}; {a['notes']}")
-    print(f"model {a['model_served']}, bound of (7)'s error {a['approx7_error_bound']:.3g}")
-    # an approx7_warning is the library's MeasurementsWarning (on stderr)
-    cfg = {"name": name, "file": str(args.csv), "poisson_ratio": args.poisson,
-           "law": args.law, "modulus_Pa": entry["modulus_Pa"], "gravity_m_s2": args.gravity,
-           "model": args.model, "model_tolerance": args.model_tolerance}
-    nc = write_netcdf(ds, out / "restitution_fit.nc", config={"measurement": cfg})
-    ds = read_netcdf(nc)
-    written = [nc, *plot_restitution_fit(ds, out / "restitution_fit"),
-               write_fragment([restitution_fit_numbers(ds)], out / "restitution_fit_numbers.rst")]
     for path in written:
         print(f"wrote {path}")
     return 0

@@ -45,6 +45,7 @@ from scipy.optimize import brentq
 from .hereditary_fast import solve_hereditary_fast
 from .laws import PER_DECADE, ConstantLaw, Eq10Law, Prony  # noqa: F401 - Eq10Law's old home
 from .scales import impact as _impact_89
+from .spectrum import spectrum as _spectrum
 from .universal import MODELS, k_to_tolerance
 
 #: the error of (7), max(|K_7/K_full - 1|, |t_7/t_full - 1|) ~ A7 I^P7: least squares in logs
@@ -175,6 +176,49 @@ def prony_of(material, t_i: float) -> Prony:
     if isinstance(material, Prony):
         return material
     return material.prony(SPAN_BELOW * t_i, SPAN_ABOVE * t_i)
+
+
+#: impacts per chunk of :func:`approx7_indicators` (~50 modes: ~2 MB a temporary)
+_CHUNK = 5000
+
+
+def approx7_indicators(material, t_i, G_i) -> np.ndarray:
+    """:func:`approx7_indicator` on :func:`prony_of` at many impacts at once (``t_i`` s,
+    ``G_i`` Pa, arrays): no Prony series built per impact.  For an :class:`Eq10Law` the modes
+    of prony_of sit at fixed lambda/t_i, so their moduli come from H at once and the lumped
+    fast mode's viscosity C T + int_0^lam_min H dlambda in closed form,
+    C T (1 + (lam_min/T)^q)^((1-q)/q) - C T + [C T if the dashpot is kept] (Eq. 10)."""
+    t = np.atleast_1d(np.asarray(t_i, float))
+    G = np.atleast_1d(np.asarray(G_i, float))
+    if t.size > _CHUNK:  # bounded memory: (impacts x modes) arrays a chunk at a time
+        return np.concatenate([approx7_indicators(material, t[i:i + _CHUNK], G[i:i + _CHUNK])
+                               for i in range(0, t.size, _CHUNK)])
+    if isinstance(material, Prony):
+        return np.sum(material.G * _weight(material.lam / t[:, None]), axis=-1) / G
+    law = material
+    lam_min, lam_max = SPAN_BELOW * t, SPAN_ABOVE * t
+    ratio = lam_max / lam_min
+    n = np.ceil(np.log10(ratio) * PER_DECADE).astype(int)  # as prony_from_spectrum
+    d = np.log(ratio) / n
+    out = np.empty(t.size)
+    T, q, C = law.T, law.q, law.C
+    for m in np.unique(n):
+        k = n == m
+        lam = lam_min[k, None] * np.exp((np.arange(m) + 0.5) * d[k, None])
+        Gk = np.asarray(_spectrum(lam, T, q, C), float) * d[k, None]
+        eta = (C * T if law.dashpot else 0.0) + C * T * np.expm1(
+            (1.0 - q) / q * np.log1p((lam_min[k] / T) ** q))
+        lf = lam_min[k] / 10
+        G_all = np.concatenate([(eta / lf)[:, None], Gk], axis=1)
+        lam_all = np.concatenate([lf[:, None], lam], axis=1)
+        out[k] = np.sum(G_all * _weight(lam_all / t[k, None]), axis=-1) / G[k]
+    return out
+
+
+def approx7_bounds_of(indicator) -> np.ndarray:
+    """:func:`approx7_bound` of an array of indicators."""
+    i = np.asarray(indicator, float)
+    return np.where(i > 0, SAFETY * A7 * np.where(i > 0, i, 1.0) ** P7, 0.0)
 
 
 def approx7_bound(indicator: float) -> float:

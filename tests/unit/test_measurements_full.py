@@ -191,7 +191,7 @@ def test_non_convergence_names_the_last_iterate():
     imp = _scene(BROAD, [0.0064, 0.0254], [0.03, 0.3, 1.7])
     x0 = [0.5, math.log(1e-4), math.log(2e6)]
     with pytest.raises(MeasurementsError, match=r"did not converge in 1 evaluations.*last "
-                                                r"iterate q = .*, T = .* s, C = .* Pa; no result written"):
+                       r"iterate q = .*, T = .* s, C = .* Pa; no result written"):
         full.fit_full(imp, NU, ("q", "ln_T", "ln_C"), x0, max_nfev=1)
 
 

@@ -198,6 +198,25 @@ rule bench_summary:
         "../scripts/bench_summary.py"
 
 
+rule bench_invert_scale:
+    """viscoimpact invert of 1e3, 1e4 and 1e5 impacts through (7): wall time and peak memory
+    of each run in a fresh process (target at 1e5: <= 30 s, <= 500 MiB)."""
+    input:
+        src=pkg_deps("bench.invert_scale", "runs", "cli", "io"),
+    output:
+        nc="results/bench/invert_scale.nc",
+        txt="results/bench/invert_scale.txt",
+    params:
+        sizes=[1000, 10000, 100000],
+        model="approx7",
+    # all cores: no other job runs beside the timing
+    threads: BENCH_TIMING_THREADS
+    log:
+        "logs/bench_invert_scale.log",
+    script:
+        "../scripts/bench_invert_scale.py"
+
+
 rule bench:
     """`snakemake bench`: every benchmark output (not part of `rule all`)."""
     input:
@@ -210,6 +229,7 @@ rule bench:
         rules.bench_hereditary.output,
         rules.bench_plot_hereditary.output,
         rules.bench_peers.output,
+        rules.bench_invert_scale.output,
 
 
 # `make report` (rule report_targets) shows the charts once `make bench` has made them

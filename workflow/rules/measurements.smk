@@ -29,7 +29,7 @@ rule measurements_compute:
     input:
         csv=lambda wildcards: measurement_file(measurement(wildcards)),
         materials=data_path(config, "materials", "data_file"),
-        src=pkg_deps("measurements.read", "measurements.invert", "measurements.dataset",
+        src=pkg_deps("runs", "measurements.read", "measurements.invert", "measurements.dataset",
                      "materials", "io"),
     output:
         nc="results/measurements/{name}/spectrum.nc",
@@ -48,7 +48,7 @@ rule measurements_bootstrap:
     """Pairs bootstrap of T, q, C (refits only: the K -> beta inversion is not repeated)."""
     input:
         nc=rules.measurements_compute.output.nc,
-        src=pkg_deps("measurements.bootstrap", "io"),
+        src=pkg_deps("runs", "measurements.bootstrap", "io"),
     output:
         nc="results/measurements/{name}/bootstrap.nc",
     wildcard_constraints:
@@ -66,7 +66,7 @@ rule measurements_plot:
     this rule), and write the numbers its caption quotes."""
     input:
         unpack(_plot_inputs),
-        src=pkg_deps("plots.measurements", "replication.captions", "io"),
+        src=pkg_deps("runs", "plots.measurements", "replication.captions", "io"),
     output:
         png=report(
             "results/measurements/{name}/spectrum.png",
@@ -96,7 +96,7 @@ rule measurements_restitution:
     or the constant-moduli law is chosen): least squares in ln K and ln t_i."""
     input:
         csv=lambda wildcards: measurement_file(measurement(wildcards)),
-        src=pkg_deps("measurements.read", "measurements.identify", "io"),
+        src=pkg_deps("runs", "measurements.read", "measurements.identify", "io"),
     output:
         nc="results/measurements/{name}/restitution_fit.nc",
     wildcard_constraints:
@@ -113,7 +113,7 @@ rule measurements_restitution_plot:
     """Draw the restitution-only fit and write the numbers its caption quotes."""
     input:
         nc=rules.measurements_restitution.output.nc,
-        src=pkg_deps("plots.restitution_fit", "replication.captions", "io"),
+        src=pkg_deps("runs", "plots.restitution_fit", "replication.captions", "io"),
     output:
         png=report(
             "results/measurements/{name}/restitution_fit.png",

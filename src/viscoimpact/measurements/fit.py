@@ -41,7 +41,9 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -65,6 +67,21 @@ C_REF = 1.0e6
 S_LO, S_HI = 1e-6, 1e6
 #: bounds of q in the fits of Eq. (10)
 Q_BOUNDS = (0.02, 0.98)
+#: seconds between the progress lines of a fit (:func:`reporting`)
+PROGRESS_SECONDS = 2.0
+_PROGRESS: ContextVar[Callable[[str], object] | None] = ContextVar("viscoimpact_fit_progress",
+                                                                   default=None)
+
+
+@contextmanager
+def reporting(say: Callable[[str], object]) -> Iterator[None]:
+    """Within the block, every :func:`fit` that runs longer than :data:`PROGRESS_SECONDS`
+    tells ``say`` a line (evaluations, seconds, cost) every PROGRESS_SECONDS."""
+    token = _PROGRESS.set(say)
+    try:
+        yield
+    finally:
+        _PROGRESS.reset(token)
 
 
 # --- covariance and identifiability -------------------------------------------------------
@@ -325,11 +342,14 @@ class FitResult:
     status: int
     message: str
     seconds: float
+    #: the parametrisation itself (None: look ``parametrisation`` up in the registry)
+    par: Parametrisation | None = field(default=None, repr=False, compare=False)
 
     @property
     def law(self):
         """The fitted material (:mod:`viscoimpact.laws`)."""
-        return PARAMETRISATIONS[self.parametrisation].law(self.theta)
+        par = self.par if self.par is not None else PARAMETRISATIONS[self.parametrisation]
+        return par.law(self.theta)
 
     @property
     def K(self) -> np.ndarray:
@@ -381,7 +401,7 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
         bounds: Mapping[str, tuple[float, float]] | None = None,
         settings: Mapping[str, object] | None = None,
         options: Mapping[str, object] | None = None, where: str | None = None,
-        not_identifiable: str = "", bound_hint: str = "",
+        not_identifiable: str = "", bound_hint: str = "", bound_margin: float = 0.0,
         error: type[Exception] = MeasurementsError) -> FitResult:
     """Fit ``params`` of a parametrisation to impacts through a forward model.
 
@@ -417,6 +437,8 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
         Hint appended to the not-identifiable error (what data would separate the parameters).
     bound_hint : str
         Hint appended to the error of a parameter that ends at its bound.
+    bound_margin : float
+        A bounded parameter within this of its bound counts as at it (0: only at it).
     error : exception class
         Raised when the iteration does not converge (MeasurementsError; RuntimeError for the
         library's :func:`viscoimpact.fit_full.fit_eq10_full`).
@@ -450,16 +472,26 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
     def theta(x) -> dict[str, float]:
         return {**dict(zip(params, (float(v) for v in x), strict=True)), **fixed}
 
+    say = _PROGRESS.get()
+    start = time.perf_counter()
+    count = {"n": 0, "next": start + PROGRESS_SECONDS}
+
     def resid(x):
         m = fm.evaluate(par, theta(x), imp, nu, **settings)
-        return np.concatenate([wK * (np.log(m["K"]) - lnK)[use],
-                               wt * (np.log(m["t_i"]) - lnt)[timed]])
+        r = np.concatenate([wK * (np.log(m["K"]) - lnK)[use],
+                            wt * (np.log(m["t_i"]) - lnt)[timed]])
+        count["n"] += 1
+        now = time.perf_counter()
+        if say is not None and now >= count["next"]:
+            say(f"{where}: {model} fit of {par.name} ({imp.n} impacts): {count['n']} "
+                f"evaluations, {now - start:.1f} s, cost {0.5 * float(r @ r):.4g}")
+            count["next"] = now + PROGRESS_SECONDS
+        return r
 
     lb, ub = par.bounds_of(params)
     for i, p in enumerate(params):
         if bounds and p in bounds:
             lb[i], ub[i] = bounds[p]
-    start = time.perf_counter()
     try:
         res = least_squares(resid, np.asarray(x0, float), bounds=(lb, ub),
                             **{**fm.options, **(options or {})})
@@ -483,8 +515,8 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
         + (f": {not_identifiable}" if not_identifiable else ""),
         s2=1.0 if known_sigma else None)
     for i, name in enumerate(params):
-        if (np.isfinite(lb[i]) and res.x[i] <= lb[i] + 1e-6) or \
-                (np.isfinite(ub[i]) and res.x[i] >= ub[i] - 1e-6):
+        if (np.isfinite(lb[i]) and res.x[i] <= lb[i] + bound_margin) or \
+                (np.isfinite(ub[i]) and res.x[i] >= ub[i] - bound_margin):
             raise MeasurementsError(
                 f"{where}: the {model} fit runs to {name} = {res.x[i]:.3g} at the bound "
                 f"({lb[i]:g}, {ub[i]:g}): these impacts do not follow the {par.name} law"
@@ -493,7 +525,7 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
     return FitResult(fm.name, par.name, params, res.x.copy(), theta(res.x), cov, values, use,
                      timed, J, res.fun, math.sqrt(s2), dof, m, cond, int(res.nfev),
                      int(res.njev or 0), float(res.cost), int(res.status), str(res.message),
-                     seconds)
+                     seconds, par)
 
 
 def scenes(diameter, density, speed, K, t_i=None, path: str = "<arrays>") -> Impacts:

@@ -28,7 +28,7 @@ from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 
-from ..ladder import TOL_RANGE, Eq10Law, approx7_bound, approx7_indicator, prony_of
+from ..ladder import TOL_RANGE, Eq10Law, approx7_bounds_of, approx7_indicators
 from ..scales import scales
 from .fit import (
     C_REF,
@@ -94,10 +94,7 @@ def approx7_bounds(law: Eq10Law, t_i, G_i) -> np.ndarray:
     each t_i (:func:`viscoimpact.ladder.prony_of`).  The (7) values come from
     :func:`.identify.approx7_scenes` (the self-consistent t_i of Eq. 14 on the universal
     curve, as :func:`viscoimpact.ladder.impact_approx7` finds with the solver)."""
-    t_i, G_i = np.atleast_1d(np.asarray(t_i, float)), np.atleast_1d(np.asarray(G_i, float))
-    return np.array([approx7_bound(approx7_indicator(prony_of(law, float(t)), float(t),
-                                                     float(g)))
-                     for t, g in zip(t_i, G_i, strict=True)])
+    return approx7_bounds_of(approx7_indicators(law, t_i, G_i))
 
 
 def served_model(model: str, bound: float, tolerance: float) -> str:
@@ -158,7 +155,8 @@ def fit_full(imp: Impacts, nu: float, params: Sequence[str], x0: Sequence[float]
     t_range = _t_range(imp, law_of(start), nu)
     return fit(imp, nu, "full", "eq10", params, x0, fixed=fixed, use=use,
                times="ln_T" in params or "ln_T" in fixed,
-               settings={"t_range": t_range, "rtol": rtol}, options={"max_nfev": max_nfev})
+               settings={"t_range": t_range, "rtol": rtol}, options={"max_nfev": max_nfev},
+               bound_margin=1e-6)
 
 
 def bootstrap_full(jac_lnK, jac_lnt, res_lnK, res_lnt, x, n_resamples: int, seed: int,

@@ -37,6 +37,10 @@ def _pm(x: float, se: float, fmt: str = ".4g") -> str:
     return f"{x:{fmt}} $\\pm$ {se:.2g}"
 
 
+#: at most this many impacts are drawn as points (every k-th beyond; the fit uses all)
+MAX_POINTS = 5000
+
+
 def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
                      boot: xr.Dataset | None = None) -> list[Path]:
     """Six panels against t_i: (a) K, (b) beta, (c) G_i/C, (d) eta_i, (e) H, (f) t_i against
@@ -60,6 +64,10 @@ def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
     band_label = "95 % band (bootstrap)" if boot is not None else "95 % band (covariance)"
     full = a.get("model_served") == "full" and "K_full" in ds
     pts_label = "impacts (Eq. 14 and K" + (", read through (7))" if full else ")")
+    step = -(-t.size // MAX_POINTS)  # every step-th impact drawn: 1e5 markers take minutes
+    shown = slice(None, None, step)
+    if step > 1:
+        pts_label += f"; 1 in {step} of {t.size} shown"
 
     panels = [
         ("(a)", "restitution coefficient $K$", ds["K"].values, ds["K_law"].values,
@@ -81,7 +89,7 @@ def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
                 ax.plot(tg, law, label=fit_label, **_FIT)
                 ax.plot(tg, paper, label=paper_label, **_PAPER)
                 if pts is not None:
-                    ax.plot(t, pts, label=pts_label, **_POINTS)
+                    ax.plot(t[shown], pts[shown], label=pts_label, **_POINTS)
                 ax.set_xscale("log")
                 ax.set_yscale("log")
                 ax.set_xlabel("contact time $t_i$ (s)")
@@ -92,9 +100,10 @@ def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
             handles, labels = axes[0, 1].get_legend_handles_labels()
             if full:
                 full_label = "full model at the impacts (lines in a, f: the fit through (7))"
-                axes[0, 0].plot(ds["t_full"].values, ds["K_full"].values, label=full_label,
+                axes[0, 0].plot(ds["t_full"].values[shown], ds["K_full"].values[shown],
+                                label=full_label, **_FULL)
+                axes[1, 2].plot(ds["mass_speed"].values[shown], ds["t_full"].values[shown],
                                 **_FULL)
-                axes[1, 2].plot(ds["mass_speed"].values, ds["t_full"].values, **_FULL)
                 h, lab = axes[0, 0].get_legend_handles_labels()
                 handles.append(h[lab.index(full_label)])
                 labels.append(full_label)
@@ -103,7 +112,7 @@ def plot_measurement(ds: xr.Dataset, stem: str | os.PathLike,
             ax = axes[1, 2]
             ax.plot(ds["mass_speed_law"].values, tg, label=fit_label, **_FIT)
             ax.plot(ds["mass_speed_paper"].values, tg, label=paper_label, **_PAPER)
-            ax.plot(ds["mass_speed"].values, t, label="impacts", **_POINTS)
+            ax.plot(ds["mass_speed"].values[shown], t[shown], label="impacts", **_POINTS)
             ax.set_xscale("log")
             ax.set_yscale("log")
             _ticks_125(ax.xaxis)
