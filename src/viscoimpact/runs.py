@@ -26,8 +26,8 @@ Say = Callable[[str], object]
 
 #: the defaults of a measurement entry (those of workflow/schemas/measurements.schema.yaml)
 DEFAULTS = {"grid_points": 200, "bootstrap_resamples": 2000, "seed": 1, "law": "spectrum",
-            "modulus_Pa": None, "modulus_kind": "shear", "gravity_m_s2": 9.80665,
-            "model": "auto", "model_tolerance": 0.01}
+            "modulus_kind": "shear", "gravity_m_s2": 9.80665, "model": "auto",
+            "model_tolerance": 0.01}
 #: the files each kind writes, by step (under the measurement's folder)
 FILES = {"spectrum": ("spectrum.nc", "bootstrap.nc", "spectrum"),
          "restitution": ("restitution_fit.nc", None, "restitution_fit")}
@@ -40,13 +40,18 @@ def _quiet(_line: str) -> None:
     return None
 
 
-def entry(name: str, file: str, poisson_ratio: float, **options) -> dict:
-    """A measurement entry with the schema defaults (:data:`DEFAULTS`) under ``options``."""
+def entry(name: str, file: str, poisson_ratio: float, modulus_Pa: float | None = None,
+          **options) -> dict:
+    """A measurement entry with the schema defaults (:data:`DEFAULTS`) under ``options``, as
+    the workflow fills one in (``modulus_Pa``, which has no default, only when given)."""
     unknown = set(options) - set(DEFAULTS)
     if unknown:
         raise ValueError(f"unknown measurement options {sorted(unknown)}")
-    return {"name": name, "file": file, "poisson_ratio": float(poisson_ratio),
-            **DEFAULTS, **options}
+    e = {"name": name, "file": file, "poisson_ratio": float(poisson_ratio), **DEFAULTS,
+         **options}
+    if modulus_Pa is not None:
+        e["modulus_Pa"] = float(modulus_Pa)
+    return e
 
 
 def _modulus(e: Mapping) -> float | None:

@@ -243,11 +243,12 @@ def test_invert_writes_the_workflows_files(capsys, tmp_path):
     entry = json.loads(a["config"])["measurement"]
     assert entry == {"name": "br_synthetic", "file": str(BR_CSV), "poisson_ratio": 0.5,
                      "bootstrap_resamples": 200, "seed": 1, "grid_points": 50,
-                     "gravity_m_s2": 9.80665, "model": "auto", "model_tolerance": 0.01}
+                     "gravity_m_s2": 9.80665, "model": "auto", "model_tolerance": 0.01,
+                     "law": "spectrum", "modulus_kind": "shear"}
     schema = yaml.safe_load((REPO / "workflow" / "schemas" / "measurements.schema.yaml")
                             .read_text())["items"]["properties"]
-    # the keys of the restitution-only fit do not enter this inversion (every row has a time)
-    assert set(entry) == set(schema) - {"law", "modulus_Pa", "modulus_kind"}
+    # the workflow's entry: every key with a schema default, modulus_Pa only when given
+    assert set(entry) == set(schema) - {"modulus_Pa"}
     boot = read_netcdf(out_dir / "bootstrap.nc")
     assert boot.attrs["n_resamples"] == 200 and boot.sizes["resample"] == 200
     rst = (out_dir / "spectrum_numbers.rst").read_text()

@@ -183,8 +183,10 @@ def test_entry_defaults_are_the_schema_defaults():
     props = yaml.safe_load((REPO / "workflow" / "schemas" / "measurements.schema.yaml")
                            .read_text())["items"]["properties"]
     schema = {k: v["default"] for k, v in props.items() if "default" in v}
-    assert {k: v for k, v in runs.DEFAULTS.items() if k != "modulus_Pa"} == schema
+    assert runs.DEFAULTS == schema
     assert "modulus_Pa" in props and "default" not in props["modulus_Pa"]
+    assert runs.entry("a", "a.csv", 0.5)["law"] == "spectrum"
+    assert runs.entry("a", "a.csv", 0.5, modulus_Pa=2e6)["modulus_Pa"] == 2e6
 
 
 def test_scale_benchmark_file_reads_as_valid_impacts(tmp_path):

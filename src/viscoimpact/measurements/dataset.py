@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +22,7 @@ from ..spectrum import (
     relaxation_modulus,
     spectrum,
 )
+from .fit import FitResult
 from .full import (
     DEFAULT_MODEL,
     DEFAULT_TOLERANCE,
@@ -31,7 +33,7 @@ from .full import (
     served_model,
 )
 from .identify import approx7_scenes
-from .invert import invert_impacts, paper_br_law
+from .invert import Inversion, invert_impacts, paper_br_law
 from .read import Impacts, MeasurementsWarning
 
 EQUATIONS = (
@@ -58,7 +60,7 @@ SOLVER_FULL_NOTE = (
 SOLVER_NOTE = (
     "K(s) and tau_i(1, s) from viscoimpact.universal (piecewise Chebyshev interpolant of "
     "viscoimpact.solve_impact, relative error <= 1e-11 on s in [1e-6, 1e6], the solver "
-    "outside); s(K) by Brent's method in ln s to |d ln s| <= 1e-13"
+    "outside); s(K) by bracketed Newton in ln s on ln(-ln K) (viscoimpact.universal.s_of_k)"
 )
 
 
@@ -80,11 +82,102 @@ def time_grid(t, n: int, pad: float = 1.5) -> np.ndarray:
     return np.geomspace(t.min() / pad, t.max() * pad, int(n))
 
 
+@dataclass(frozen=True)
+class SpectrumFit:
+    """The inversion of impacts with contact times (:func:`spectrum_fit`): the paper's (7)
+    inversion ``inv``, the law served (``T`` s, ``q``, ``C`` Pa, standard errors, ``dof``,
+    covariance of (ln T, q)), the per-impact bounds of (7)'s error and the model choice, and
+    the full model's fit ``full`` where it served (else None)."""
+
+    inv: Inversion
+    T: float
+    q: float
+    C: float
+    T_stderr: float
+    q_stderr: float
+    C_stderr: float
+    dof: int
+    cov_lnT_q: np.ndarray
+    bounds: np.ndarray
+    bound: float
+    model: str
+    tolerance: float
+    served: str
+    warning: str
+    full: FitResult | None
+
+    def ln_beta_stderr(self, t) -> np.ndarray:
+        """Standard error of the served law's ln beta at t (s)."""
+        if self.full is None:
+            return self.inv.fit.ln_beta_stderr(t)
+        c = self.full.cov  # order q, ln T, ln C; ln beta = q (ln T - ln t)
+        g0 = math.log(self.T) - np.log(np.asarray(t, float))
+        return np.sqrt(np.maximum(g0 * g0 * c[0, 0] + 2 * self.q * g0 * c[0, 1]
+                                  + self.q * self.q * c[1, 1], 0.0))
+
+
+def spectrum_fit(imp: Impacts, nu: float, model: str = DEFAULT_MODEL,
+                 tolerance: float = DEFAULT_TOLERANCE) -> SpectrumFit:
+    """T, q, C of Eq. (10) from impacts with contact times: the paper's inversion through (7)
+    (:func:`.invert.invert_impacts`), then, for ``model`` ``full`` or ``auto`` where the
+    ladder's bound of the error of (7) at an impact of the (7)-fitted material exceeds
+    ``tolerance``, the full model's fit started from it (:func:`.full.fit_full`).  Warns
+    (:class:`MeasurementsWarning`) where (7) serves beyond the tolerance."""
+    model, tolerance = check_model(model, tolerance)
+    inv = invert_impacts(imp, nu)
+    fit = inv.fit
+    bounds = approx7_scenes(Eq10Law(fit.T, fit.q, inv.C), imp, nu)
+    bound = float(bounds[inv.in_fit].max())
+    served = served_model(model, bound, tolerance)
+    warn = approx7_warning(bound, tolerance, served)
+    if warn:
+        warnings.warn(f"{imp.path}: {warn}", MeasurementsWarning, stacklevel=3)
+    if served != "full":
+        return SpectrumFit(inv, fit.T, fit.q, inv.C, fit.T_stderr, fit.q_stderr, inv.C_stderr,
+                           fit.dof, fit.cov, bounds, bound, model, tolerance, served, warn,
+                           None)
+    ff = fit_full(imp, nu, ("q", "ln_T", "ln_C"), [fit.q, math.log(fit.T), math.log(inv.C)],
+                  use=inv.in_fit)
+    T, q, C = math.exp(ff.theta["ln_T"]), ff.theta["q"], math.exp(ff.theta["ln_C"])
+    c = ff.cov  # order q, ln T, ln C
+    return SpectrumFit(inv, T, q, C, T * math.sqrt(c[1, 1]), math.sqrt(c[0, 0]),
+                       C * math.sqrt(c[2, 2]), ff.dof,
+                       np.array([[c[1, 1], c[1, 0]], [c[0, 1], c[0, 0]]]), bounds, bound,
+                       model, tolerance, served, warn, ff)
+
+
+def _full_parts(ff: FitResult) -> tuple[dict, dict, dict]:
+    """Variables, attributes and coordinate of a full-model fit in spectrum.nc."""
+    par = ("parameter", list(ff.params), {"long_name": "fitted parameter (natural log "
+                                          "of T s, C Pa)", "units": "1"})
+    variables = {
+        "K_full": _v("impact", ff.K, "K of the full model at the fitted law", "1"),
+        "t_full": _v("impact", ff.t_i, "t_i of the full model at the fitted law", "s"),
+        "jac_lnK": (("impact", "parameter"), ff.jac_lnK,
+                    {"long_name": "Jacobian of ln K (full model) in the parameters at the "
+                                  "fit (0: impact not fitted)", "units": "1"}),
+        "jac_lnt": (("impact", "parameter"), ff.jac_lnt,
+                    {"long_name": "Jacobian of ln t_i (full model) in the parameters at "
+                                  "the fit (0: impact not fitted)", "units": "1"}),
+        "res_lnK": _v("impact", ff.res_lnK, "residual ln K_model - ln K (0: not fitted)", "1"),
+        "res_lnt": _v("impact", ff.res_lnt, "residual ln t_model - ln t_i (0: not fitted)",
+                      "1"),
+    }
+    attrs = {
+        "cov_q_lnT_lnC": ff.cov.ravel(), "full_parameters": ", ".join(ff.params),
+        "full_x": ff.x, "residual_sd_full": ff.residual_sd, "full_nfev": ff.nfev,
+        "full_njev": ff.njev, "full_seconds": ff.seconds,
+        "full_jacobian_condition": ff.condition,
+    }
+    return variables, attrs, {"parameter": par}
+
+
 def spectrum_dataset(imp: Impacts, nu: float, n_grid: int = 200, paper: dict | None = None,
                      name: str | None = None, model: str = DEFAULT_MODEL,
                      tolerance: float = DEFAULT_TOLERANCE) -> xr.Dataset:
-    """The inversion of ``imp`` as a Dataset: per impact (dim ``impact``), the fitted law and the
-    paper's BR law on a t_i grid (dim ``t_i``); fitted T, q, C with standard errors as attrs.
+    """The inversion of ``imp`` (:func:`spectrum_fit`) as a Dataset: per impact (dim
+    ``impact``), the fitted law and the paper's BR law on a t_i grid (dim ``t_i``); fitted T,
+    q, C with standard errors as attrs.
 
     ``model`` (:mod:`.full`): ``approx7`` fits through (7) and the universal curve, ``full``
     through the full hereditary model (Eqs. 1-6), ``auto`` through the full model where the
@@ -92,70 +185,84 @@ def spectrum_dataset(imp: Impacts, nu: float, n_grid: int = 200, paper: dict | N
     ``tolerance``.  Attributes ``model``, ``model_served``, ``model_tolerance``,
     ``approx7_error_bound`` (the largest over the impacts) and ``approx7_warning`` (non-empty
     when (7) serves beyond the tolerance; also a :class:`MeasurementsWarning`)."""
-    model, tolerance = check_model(model, tolerance)
-    br = paper if paper is not None else paper_br_law()
-    inv = invert_impacts(imp, nu)
-    fit = inv.fit
-    T, q, C = fit.T, fit.q, inv.C
+    sf = spectrum_fit(imp, nu, model, tolerance)
+    return _package(imp, sf, nu, n_grid, paper if paper is not None else paper_br_law(), name)
+
+
+def _paper_vars(tg: np.ndarray, br: dict) -> dict:
+    """The paper's BR law on the t_i grid ``tg``."""
+    bT, bq, bC, bnu = br["T"], br["q"], br["C"], br["nu"]
+    bb = beta_power_law(tg, bT, bq)
+    return {
+        "beta_paper": _v("t_i", bb, "paper's BR beta = (T/t_i)^q, T = 1.517e-3 s, q = 0.362",
+                         "1"),
+        "G_paper": _v("t_i", relaxation_modulus(tg, bT, bq, bC), "paper's BR G_i, Eq. (10)",
+                      "Pa", C_Pa=bC),
+        "eta_paper": _v("t_i", effective_viscosity(tg, bT, bq, bC), "paper's BR eta_i, Eq. (10)",
+                        "Pa s"),
+        "H_paper": _v("t_i", spectrum(tg, bT, bq, bC), "paper's BR H(t_i), Eq. (10)", "Pa"),
+        "K_paper": _v("t_i", universal.k_of_beta(bb), "paper's BR K(beta(t_i))", "1"),
+        "mass_speed_paper": _v("t_i", fig4a_viscoelastic(tg, bT, bq, bC, bnu),
+                               "X giving t_i on the paper's BR law, Eq. (14)",
+                               "kg2/5 s1/5 m-2/5"),
+    }
+
+
+def _attrs(imp: Impacts, sf: SpectrumFit, nu: float, br: dict, name: str | None) -> dict:
+    """The global attributes of spectrum.nc."""
+    inv, fit, served = sf.inv, sf.inv.fit, sf.served
+    bound, warn = sf.bound, sf.warning
+    full_attrs = _full_parts(sf.full)[1] if sf.full is not None else {}
+    synthetic = "all" if imp.synthetic.all() else ("some" if imp.synthetic.any() else "none")
+    bT, bq, bC, bnu = br["T"], br["q"], br["C"], br["nu"]
+    T, q, C = sf.T, sf.q, sf.C
+    return {
+        "title": "Relaxation characteristics inverted from impact measurements",
+        "measurement": name if name is not None else Path(imp.path).stem,
+        "paper": PAPER,
+        "equations": EQUATIONS_FULL if served == "full" else EQUATIONS,
+        "solver": (SOLVER_FULL_NOTE.format(rtol=FIT_RTOL, step=DIFF_STEP) + "; the (7) start: "
+                   + SOLVER_NOTE) if served == "full" else SOLVER_NOTE,
+        "fit": FIT_FULL_NOTE if served == "full" else (
+            "ln beta_i = q ln T - q ln t_i by ordinary least squares over impacts with K < 1; "
+            "standard errors from the covariance (residual variance, n - 2 dof), the delta "
+            "method for T; ln C = mean(ln G_i - ((1-q)/q) ln(1 + (T/t_i)^q)) over the same "
+            "impacts, its error linearised: scatter of the mean, (a, b) covariance and their "
+            "cross term (viscoimpact.measurements.fit_constant)"
+        ),
+        "T_s": T, "T_s_stderr": sf.T_stderr,
+        "q": q, "q_stderr": sf.q_stderr,
+        "C_Pa": C, "C_Pa_stderr": sf.C_stderr,
+        "cov_lnT_q": np.asarray(sf.cov_lnT_q).ravel(),
+        "residual_sd_ln_beta": fit.residual_sd,
+        "n_impacts": imp.n, "n_fit": int(inv.in_fit.sum()), "dof": sf.dof,
+        "model": sf.model, "model_served": served, "model_tolerance": sf.tolerance,
+        "approx7_error_bound": bound, "approx7_warning": warn or "none",
+        "approx7_T_s": fit.T, "approx7_T_s_stderr": fit.T_stderr,
+        "approx7_q": fit.q, "approx7_q_stderr": fit.q_stderr,
+        "approx7_C_Pa": inv.C, "approx7_C_Pa_stderr": inv.C_stderr,
+        **full_attrs,
+        "poisson_ratio": float(nu),
+        "source_file": str(imp.path),
+        "synthetic": synthetic,
+        "paper_T_s": bT, "paper_q": bq, "paper_C_Pa": bC, "paper_poisson_ratio": bnu,
+        "paper_G_e_Pa": float(br.get("G_e", np.nan)),
+        "package_version": __version__,
+
+    }
+
+
+def _package(imp: Impacts, sf: SpectrumFit, nu: float, n_grid: int, br: dict,
+             name: str | None) -> xr.Dataset:
+    """spectrum.nc of a :class:`SpectrumFit`."""
+    inv = sf.inv
+    T, q, C = sf.T, sf.q, sf.C
     t = imp.contact_time_s
-    law7 = Eq10Law(T, q, C)
-    bounds = approx7_scenes(law7, imp, nu)
-    bound = float(bounds[inv.in_fit].max())
-    served = served_model(model, bound, tolerance)
-    warn = approx7_warning(bound, tolerance, served)
-    if warn:
-        warnings.warn(f"{imp.path}: {warn}", MeasurementsWarning, stacklevel=2)
-    T_se, q_se, C_se, dof = fit.T_stderr, fit.q_stderr, inv.C_stderr, fit.dof
-    cov_lnT_q = fit.cov
-    ln_beta_se = fit.ln_beta_stderr
-    full_vars: dict[str, tuple] = {}
-    full_attrs: dict = {}
-    K_fit_i = None
-    if served == "full":
-        ff = fit_full(imp, nu, ("q", "ln_T", "ln_C"), [q, math.log(T), math.log(C)],
-                      use=inv.in_fit)
-        T, q, C = math.exp(ff.theta["ln_T"]), ff.theta["q"], math.exp(ff.theta["ln_C"])
-        c = ff.cov  # order q, ln T, ln C
-        T_se, q_se, C_se = T * math.sqrt(c[1, 1]), math.sqrt(c[0, 0]), C * math.sqrt(c[2, 2])
-        dof = ff.dof
-        cov_lnT_q = np.array([[c[1, 1], c[1, 0]], [c[0, 1], c[0, 0]]])
-
-        lnT_full = math.log(T)
-
-        def ln_beta_se(tt, c=c, lnT=lnT_full, q=q):
-            # ln beta = q (ln T - ln t): gradient (ln T - ln t, q) in (q, ln T)
-            g0 = lnT - np.log(np.asarray(tt, float))
-            return np.sqrt(np.maximum(g0 * g0 * c[0, 0] + 2 * q * g0 * c[0, 1]
-                                      + q * q * c[1, 1], 0.0))
-
-        K_fit_i = ff.K
-        par = ("parameter", list(ff.params), {"long_name": "fitted parameter (natural log "
-                                              "of T s, C Pa)", "units": "1"})
-        full_vars = {
-            "K_full": _v("impact", ff.K, "K of the full model at the fitted law", "1"),
-            "t_full": _v("impact", ff.t_i, "t_i of the full model at the fitted law", "s"),
-            "jac_lnK": (("impact", "parameter"), ff.jac_lnK,
-                        {"long_name": "Jacobian of ln K (full model) in the parameters at the "
-                                      "fit (0: impact not fitted)", "units": "1"}),
-            "jac_lnt": (("impact", "parameter"), ff.jac_lnt,
-                        {"long_name": "Jacobian of ln t_i (full model) in the parameters at "
-                                      "the fit (0: impact not fitted)", "units": "1"}),
-            "res_lnK": _v("impact", ff.res_lnK, "residual ln K_model - ln K (0: not fitted)",
-                          "1"),
-            "res_lnt": _v("impact", ff.res_lnt, "residual ln t_model - ln t_i (0: not fitted)",
-                          "1"),
-        }
-        full_attrs = {
-            "cov_q_lnT_lnC": ff.cov.ravel(), "full_parameters": ", ".join(ff.params),
-            "full_x": ff.x, "residual_sd_full": ff.residual_sd, "full_nfev": ff.nfev,
-            "full_njev": ff.njev, "full_seconds": ff.seconds,
-            "full_jacobian_condition": ff.condition,
-        }
-        full_coords = {"parameter": par}
-    else:
-        full_coords = {}
+    full_vars, _, full_coords = _full_parts(sf.full) if sf.full is not None else ({}, {}, {})
+    K_fit_i = sf.full.K if sf.full is not None else None
+    bounds = sf.bounds
     tg = time_grid(t, n_grid)
-    half = float(student_t.ppf(0.975, dof)) * ln_beta_se(tg)
+    half = float(student_t.ppf(0.975, sf.dof)) * sf.ln_beta_stderr(tg)
     bfit_i = beta_power_law(t, T, q)
     if K_fit_i is None:
         K_fit_i = universal.k_of_beta(bfit_i)
@@ -204,22 +311,7 @@ def spectrum_dataset(imp: Impacts, nu: float, n_grid: int = 200, paper: dict | N
                              "X = (M^2/(R U0))^(1/5) giving t_i on the fitted law, Eq. (14)",
                              "kg2/5 s1/5 m-2/5"),
     }
-    bT, bq, bC, bnu = br["T"], br["q"], br["C"], br["nu"]
-    bb = beta_power_law(tg, bT, bq)
-    paper_vars = {
-        "beta_paper": _v("t_i", bb, "paper's BR beta = (T/t_i)^q, T = 1.517e-3 s, q = 0.362",
-                         "1"),
-        "G_paper": _v("t_i", relaxation_modulus(tg, bT, bq, bC), "paper's BR G_i, Eq. (10)",
-                      "Pa", C_Pa=bC),
-        "eta_paper": _v("t_i", effective_viscosity(tg, bT, bq, bC), "paper's BR eta_i, Eq. (10)",
-                        "Pa s"),
-        "H_paper": _v("t_i", spectrum(tg, bT, bq, bC), "paper's BR H(t_i), Eq. (10)", "Pa"),
-        "K_paper": _v("t_i", universal.k_of_beta(bb), "paper's BR K(beta(t_i))", "1"),
-        "mass_speed_paper": _v("t_i", fig4a_viscoelastic(tg, bT, bq, bC, bnu),
-                               "X giving t_i on the paper's BR law, Eq. (14)",
-                               "kg2/5 s1/5 m-2/5"),
-    }
-    synthetic = "all" if imp.synthetic.all() else ("some" if imp.synthetic.any() else "none")
+    paper_vars = _paper_vars(tg, br)
     ds = xr.Dataset(
         {**imp_vars, **grid_vars, **paper_vars},
         coords={
@@ -227,38 +319,6 @@ def spectrum_dataset(imp: Impacts, nu: float, n_grid: int = 200, paper: dict | N
             "t_i": ("t_i", tg, {"long_name": "contact time t_i (grid)", "units": "s"}),
             **full_coords,
         },
-        attrs={
-            "title": "Relaxation characteristics inverted from impact measurements",
-            "measurement": name if name is not None else Path(imp.path).stem,
-            "paper": PAPER,
-            "equations": EQUATIONS_FULL if served == "full" else EQUATIONS,
-            "solver": (SOLVER_FULL_NOTE.format(rtol=FIT_RTOL, step=DIFF_STEP) + "; the (7) start: "
-                       + SOLVER_NOTE) if served == "full" else SOLVER_NOTE,
-            "fit": FIT_FULL_NOTE if served == "full" else (
-                "ln beta_i = q ln T - q ln t_i by ordinary least squares over impacts with K < 1; "
-                "standard errors from the covariance (residual variance, n - 2 dof), the delta "
-                "method for T; ln C = mean(ln G_i - ((1-q)/q) ln(1 + (T/t_i)^q)) over the same "
-                "impacts, its error linearised: scatter of the mean, (a, b) covariance and their "
-                "cross term (viscoimpact.measurements.fit_constant)"
-            ),
-            "T_s": T, "T_s_stderr": T_se,
-            "q": q, "q_stderr": q_se,
-            "C_Pa": C, "C_Pa_stderr": C_se,
-            "cov_lnT_q": np.asarray(cov_lnT_q).ravel(),
-            "residual_sd_ln_beta": fit.residual_sd,
-            "n_impacts": imp.n, "n_fit": int(inv.in_fit.sum()), "dof": dof,
-            "model": model, "model_served": served, "model_tolerance": tolerance,
-            "approx7_error_bound": bound, "approx7_warning": warn or "none",
-            "approx7_T_s": fit.T, "approx7_T_s_stderr": fit.T_stderr,
-            "approx7_q": fit.q, "approx7_q_stderr": fit.q_stderr,
-            "approx7_C_Pa": inv.C, "approx7_C_Pa_stderr": inv.C_stderr,
-            **full_attrs,
-            "poisson_ratio": float(nu),
-            "source_file": str(imp.path),
-            "synthetic": synthetic,
-            "paper_T_s": bT, "paper_q": bq, "paper_C_Pa": bC, "paper_poisson_ratio": bnu,
-            "paper_G_e_Pa": float(br.get("G_e", np.nan)),
-            "package_version": __version__,
-        },
+        attrs=_attrs(imp, sf, nu, br, name),
     )
     return ds

@@ -308,30 +308,13 @@ def entry_modulus(entry: Mapping) -> float | None:
                          float(entry["poisson_ratio"]))
 
 
-def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
-    """The fit of :func:`fit_restitution` for a measurement entry as an xarray Dataset
-    (results/measurements/<name>/restitution_fit.nc)."""
-    import xarray as xr
-
+def _restitution_attrs(imp: Impacts, entry: Mapping, name: str | None, fit: RestitutionFit,
+                       choice: dict, law: str, nu: float) -> dict:
+    """The global attributes of restitution_fit.nc (without the fitted values)."""
     from .. import __version__
     from ..paper import PAPER
 
-    nu = float(entry["poisson_ratio"])
-    law = entry.get("law", "spectrum")
-    model, tol = entry_model(entry)
-    fit = fit_restitution(imp, nu, law, entry_modulus(entry))
-    fit, choice, bounds = model_choice(fit, imp, nu, model, tol)
-    if choice["approx7_warning"]:
-        warnings.warn(f"{imp.path}: {choice['approx7_warning']}", MeasurementsWarning,
-                      stacklevel=2)
-    m = fit.model
-
-    def v(data, long_name, units):
-        return ("impact", np.asarray(data), {"long_name": long_name, "units": units})
-
-    t_ok = "ln_T" in fit.theta or "ln_G" in fit.theta
-    nan = np.full(imp.n, np.nan)
-    attrs = {
+    return {
         "title": "Impacts inverted from their restitution (contact times optional)",
         "measurement": name if name is not None else str(entry.get("name", imp.path)),
         "paper": PAPER,
@@ -346,7 +329,8 @@ def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
                     f"{FIT_RTOL:g}), started from the (7) fit: " if choice["model_served"]
                     == "full" else "")
                    + "K(s), tau_i(1, s) from viscoimpact.universal (interpolant, <= 1e-11); "
-                   "Eq. (14) root by bisection in ln s; scipy least_squares (trf)"),
+                   "Eq. (14) root by bracketed Newton in ln s "
+                   "(viscoimpact.universal.monotone_root); scipy least_squares (trf)"),
         "fit": ("least squares in ln K (every impact) and ln t_i (impacts with a contact time),"
                 " equal weights; covariance s^2 (J'J)^-1, s^2 = RSS/(n - p); derived "
                 "quantities by the delta method"),
@@ -366,6 +350,29 @@ def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
                                                         else "none"),
         "package_version": __version__,
     }
+
+
+def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
+    """The fit of :func:`fit_restitution` for a measurement entry as an xarray Dataset
+    (results/measurements/<name>/restitution_fit.nc)."""
+    import xarray as xr
+
+    nu = float(entry["poisson_ratio"])
+    law = entry.get("law", "spectrum")
+    model, tol = entry_model(entry)
+    fit = fit_restitution(imp, nu, law, entry_modulus(entry))
+    fit, choice, bounds = model_choice(fit, imp, nu, model, tol)
+    if choice["approx7_warning"]:
+        warnings.warn(f"{imp.path}: {choice['approx7_warning']}", MeasurementsWarning,
+                      stacklevel=2)
+    m = fit.model
+
+    def v(data, long_name, units):
+        return ("impact", np.asarray(data), {"long_name": long_name, "units": units})
+
+    t_ok = "ln_T" in fit.theta or "ln_G" in fit.theta
+    nan = np.full(imp.n, np.nan)
+    attrs = _restitution_attrs(imp, entry, name, fit, choice, law, nu)
     for k, val in fit.values.items():
         attrs[k] = val
         attrs[f"{k}_stderr"] = fit.stderr[k]
