@@ -124,9 +124,14 @@ class Parametrisation:
     approx7: Callable[[Mapping[str, float], Impacts, float], dict] | None = None
     units: Mapping[str, str] = field(default_factory=dict)
 
-    def bounds_of(self, params: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
-        lb = np.array([self.bounds.get(p, (-np.inf, np.inf))[0] for p in params], float)
-        ub = np.array([self.bounds.get(p, (-np.inf, np.inf))[1] for p in params], float)
+    def bounds_of(self, params: Sequence[str],
+                  override: Mapping[str, tuple[float, float]] | None = None
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper) arrays of ``params``: ``override``, else :attr:`bounds`, else
+        unbounded."""
+        b = {**self.bounds, **(override or {})}
+        lb = np.array([b.get(p, (-np.inf, np.inf))[0] for p in params], float)
+        ub = np.array([b.get(p, (-np.inf, np.inf))[1] for p in params], float)
         return lb, ub
 
     def describe(self, theta: Mapping[str, float]) -> str:
@@ -394,6 +399,65 @@ class FitResult:
         return dict(zip(self.params, np.sqrt(np.diag(self.cov)).tolist(), strict=True))
 
 
+def _reporting(resid: Callable[[np.ndarray], np.ndarray], what: str,
+               start: float) -> Callable[[np.ndarray], np.ndarray]:
+    """``resid`` telling the :func:`reporting` callable, if any, a line every
+    PROGRESS_SECONDS (evaluations, seconds, cost)."""
+    say = _PROGRESS.get()
+    if say is None:
+        return resid
+    count = {"n": 0, "next": start + PROGRESS_SECONDS}
+
+    def wrapped(x):
+        r = resid(x)
+        count["n"] += 1
+        now = time.perf_counter()
+        if now >= count["next"]:
+            say(f"{what}: {count['n']} evaluations, {now - start:.1f} s, cost "
+                f"{0.5 * float(r @ r):.4g}")
+            count["next"] = now + PROGRESS_SECONDS
+        return r
+
+    return wrapped
+
+
+def _check_bounds(params: Sequence[str], x: np.ndarray, lb: np.ndarray, ub: np.ndarray,
+                  margin: float, message: Callable[[str, float, float, float], str]) -> None:
+    """MeasurementsError (``message(name, value, lo, hi)``) for a bounded parameter within
+    ``margin`` of its bound."""
+    for i, name in enumerate(params):
+        if (np.isfinite(lb[i]) and x[i] <= lb[i] + margin) or \
+                (np.isfinite(ub[i]) and x[i] >= ub[i] - margin):
+            raise MeasurementsError(message(name, float(x[i]), float(lb[i]), float(ub[i])))
+
+
+def _statistics(J: np.ndarray, fun: np.ndarray, params: Sequence[str], known_sigma: bool,
+                not_identifiable: Callable[[float], str],
+                where: str) -> tuple[np.ndarray, float, float]:
+    """:func:`covariance` of a fit, after checking that a degree of freedom is left."""
+    m, p = J.shape
+    if m - p <= 0:
+        raise MeasurementsError(f"{where}: {m} data for {p} parameters {tuple(params)}: no "
+                                "degree of freedom left for the errors")
+    return covariance(J, fun, m - p, not_identifiable, s2=1.0 if known_sigma else None)
+
+
+def _resolve(model: str, parametrisation: str | Parametrisation,
+             params: Sequence[str]) -> tuple[Parametrisation, ForwardModel, tuple[str, ...]]:
+    """The registry entries of a fit and its parameters, checked (ValueError naming them)."""
+    if model not in FORWARD_MODELS:
+        raise ValueError(f"model must be one of {', '.join(FORWARD_MODELS)}; got {model!r}")
+    if isinstance(parametrisation, str) and parametrisation not in PARAMETRISATIONS:
+        raise ValueError(f"parametrisation must be one of {', '.join(PARAMETRISATIONS)}; got "
+                         f"{parametrisation!r}")
+    par = PARAMETRISATIONS[parametrisation] if isinstance(parametrisation, str) \
+        else parametrisation
+    params = tuple(params)
+    if not params or set(params) - set(par.params):
+        raise ValueError(f"params must be parameters of {par.name} {par.params}; got {params}")
+    return par, FORWARD_MODELS[model], params
+
+
 def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisation,
         params: Sequence[str], x0: Sequence[float], *, fixed: Mapping[str, float] | None = None,
         use: np.ndarray | None = None, times: bool = True,
@@ -407,41 +471,27 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
 
     Parameters
     ----------
-    imp : Impacts
-        The impacts (:func:`viscoimpact.read_impacts` or :func:`scenes`).
-    nu : float
-        Poisson ratio of the polymer.
-    model : str
-        Key of :data:`FORWARD_MODELS` (``approx7``, ``full``).
-    parametrisation : str or Parametrisation
-        Key of :data:`PARAMETRISATIONS` (``constant``, ``eq10``, ``eq10_no_dashpot``).
+    imp, nu : Impacts, float
+        The impacts (:func:`viscoimpact.read_impacts` or :func:`scenes`); Poisson ratio.
+    model, parametrisation : str
+        Keys of :data:`FORWARD_MODELS` and :data:`PARAMETRISATIONS` (or a Parametrisation).
     params, x0 : sequence
-        Names of the fitted parameters and their start.
-    fixed : mapping, optional
-        Values of parameters held fixed (e.g. ``ln_C`` of a given modulus).
-    use : bool array, optional
-        Impacts whose ln K enters (default all).
-    times : bool
-        Fit ln t_i of the impacts in ``use`` with a contact time beside ln K.
-    weights : (w_K, w_t)
-        Factors of the ln K and ln t_i residuals (1/sigma); with ``known_sigma`` s^2 = 1.
-    bounds : mapping, optional
-        (lower, upper) of parameters, over the parametrisation's.
-    settings : mapping, optional
-        Keyword arguments of the forward model (``full``: ``t_range`` (s), ``rtol``).
-    options : mapping, optional
-        scipy ``least_squares`` keywords over the forward model's :attr:`ForwardModel.options`.
-    where : str, optional
-        Prefix of error messages (default the impacts' path).
-    not_identifiable : str
-        Hint appended to the not-identifiable error (what data would separate the parameters).
-    bound_hint : str
-        Hint appended to the error of a parameter that ends at its bound.
-    bound_margin : float
-        A bounded parameter within this of its bound counts as at it (0: only at it).
+        Names of the fitted parameters and their start; ``fixed``: values of the others.
+    use, times : bool array (default all), bool
+        Impacts whose ln K enters; fit ln t_i beside it where they have a contact time.
+    weights, known_sigma : (w_K, w_t), bool
+        Factors (1/sigma) of the ln K and ln t_i residuals; ``known_sigma``: s^2 = 1.
+    bounds, settings, options : mapping, optional
+        (lower, upper) of parameters over the parametrisation's; keyword arguments of the
+        forward model (``full``: ``t_range`` s, ``rtol``); scipy ``least_squares`` keywords
+        over :attr:`ForwardModel.options`.
+    where, not_identifiable, bound_hint, bound_margin
+        Prefix of the errors (default the impacts' path); hints appended to the
+        not-identifiable and at-a-bound errors; a bounded parameter within ``bound_margin``
+        of its bound counts as at it.
     error : exception class
-        Raised when the iteration does not converge (MeasurementsError; RuntimeError for the
-        library's :func:`viscoimpact.fit_full.fit_eq10_full`).
+        Raised when the iteration does not converge (RuntimeError for the library's
+        :func:`viscoimpact.fit_full.fit_eq10_full`).
 
     Returns
     -------
@@ -450,17 +500,10 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
     Raises
     ------
     MeasurementsError
-        If the forward model refuses an iterate, if no degree of freedom is left, if the
-        parameters are not identifiable (condition > :data:`MAX_CONDITION`) or a bounded
-        parameter ends at its bound; ``error`` if the iteration does not converge.
+        The forward model refuses an iterate, no degree of freedom is left, the parameters
+        are not identifiable (condition > :data:`MAX_CONDITION`) or one ends at its bound.
     """
-    par = PARAMETRISATIONS[parametrisation] if isinstance(parametrisation, str) \
-        else parametrisation
-    fm = FORWARD_MODELS[model]
-    params = tuple(params)
-    unknown = set(params) - set(par.params)
-    if not params or unknown:
-        raise ValueError(f"params must be parameters of {par.name} {par.params}; got {params}")
+    par, fm, params = _resolve(model, parametrisation, params)
     where = str(imp.path) if where is None else where
     fixed = dict(fixed or {})
     settings = dict(settings or {})
@@ -472,28 +515,17 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
     def theta(x) -> dict[str, float]:
         return {**dict(zip(params, (float(v) for v in x), strict=True)), **fixed}
 
-    say = _PROGRESS.get()
-    start = time.perf_counter()
-    count = {"n": 0, "next": start + PROGRESS_SECONDS}
-
     def resid(x):
         m = fm.evaluate(par, theta(x), imp, nu, **settings)
-        r = np.concatenate([wK * (np.log(m["K"]) - lnK)[use],
-                            wt * (np.log(m["t_i"]) - lnt)[timed]])
-        count["n"] += 1
-        now = time.perf_counter()
-        if say is not None and now >= count["next"]:
-            say(f"{where}: {model} fit of {par.name} ({imp.n} impacts): {count['n']} "
-                f"evaluations, {now - start:.1f} s, cost {0.5 * float(r @ r):.4g}")
-            count["next"] = now + PROGRESS_SECONDS
-        return r
+        return np.concatenate([wK * (np.log(m["K"]) - lnK)[use],
+                               wt * (np.log(m["t_i"]) - lnt)[timed]])
 
-    lb, ub = par.bounds_of(params)
-    for i, p in enumerate(params):
-        if bounds and p in bounds:
-            lb[i], ub[i] = bounds[p]
+    lb, ub = par.bounds_of(params, bounds)
+    start = time.perf_counter()
     try:
-        res = least_squares(resid, np.asarray(x0, float), bounds=(lb, ub),
+        res = least_squares(_reporting(resid, f"{where}: {model} fit of {par.name} "
+                                              f"({imp.n} impacts)", start),
+                            np.asarray(x0, float), bounds=(lb, ub),
                             **{**fm.options, **(options or {})})
     except ValueError as err:  # the forward model refused an iterate (e.g. a modulus overflow)
         raise MeasurementsError(f"{where}: the {model} fit failed: {err}") from None
@@ -502,28 +534,18 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
     if not res.success:
         raise error(f"{where}: the {model} fit of {par.name} did not converge in {res.nfev} "
                     f"evaluations ({res.message}); last iterate {last}; no result written")
-    J = res.jac
-    m, p = J.shape
-    dof = m - p
-    if dof <= 0:
-        raise MeasurementsError(f"{where}: {m} data for {p} parameters {params}: no degree of "
-                                "freedom left for the errors")
-    cov, s2, cond = covariance(
-        J, res.fun, dof,
-        lambda c: f"{where}: the parameters {params} are not identifiable through the {model} "
-        f"model from these impacts (condition number {c:.3g} of the fit's Jacobian)"
-        + (f": {not_identifiable}" if not_identifiable else ""),
-        s2=1.0 if known_sigma else None)
-    for i, name in enumerate(params):
-        if (np.isfinite(lb[i]) and res.x[i] <= lb[i] + bound_margin) or \
-                (np.isfinite(ub[i]) and res.x[i] >= ub[i] - bound_margin):
-            raise MeasurementsError(
-                f"{where}: the {model} fit runs to {name} = {res.x[i]:.3g} at the bound "
-                f"({lb[i]:g}, {ub[i]:g}): these impacts do not follow the {par.name} law"
-                + (f"; {bound_hint}" if bound_hint else "") + f"; last iterate {last}")
+    cov, s2, cond = _statistics(res.jac, res.fun, params, known_sigma, lambda c: (
+        f"{where}: the parameters {params} are not identifiable through the {model} model "
+        f"from these impacts (condition number {c:.3g} of the fit's Jacobian)"
+        + (f": {not_identifiable}" if not_identifiable else "")), where)
+    _check_bounds(params, res.x, lb, ub, bound_margin, lambda name, value, lo, hi: (
+        f"{where}: the {model} fit runs to {name} = {value:.3g} at the bound ({lo:g}, {hi:g}): "
+        f"these impacts do not follow the {par.name} law"
+        + (f"; {bound_hint}" if bound_hint else "") + f"; last iterate {last}"))
     values = fm.evaluate(par, theta(res.x), imp, nu, **settings)
+    m, p = res.jac.shape
     return FitResult(fm.name, par.name, params, res.x.copy(), theta(res.x), cov, values, use,
-                     timed, J, res.fun, math.sqrt(s2), dof, m, cond, int(res.nfev),
+                     timed, res.jac, res.fun, math.sqrt(s2), m - p, m, cond, int(res.nfev),
                      int(res.njev or 0), float(res.cost), int(res.status), str(res.message),
                      seconds, par)
 
