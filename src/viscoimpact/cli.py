@@ -113,17 +113,8 @@ def _integer(what: str, lo: int, hi: int) -> Callable[[str], int]:
 # --- the parser ------------------------------------------------------------------------------
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The ``viscoimpact`` argument parser (subcommands ``impact``, ``invert``, ``export``)."""
-    p = argparse.ArgumentParser(
-        prog=PROG,
-        description=("Impact of a ball on a viscoelastic polymer after 'Collision of polymer "
-                     "particle with rigid barrier', Inzh.-Fiz. Zh. 51(6) 909-916 (1986). "
-                     "All quantities in SI units."),
-    )
-    p.add_argument("--version", action="version", version=f"{PROG} {__version__}")
-    sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
-
+def _add_impact(sub) -> None:
+    """The ``impact`` subcommand."""
     imp = sub.add_parser(
         "impact",
         help="e, K, t_i, beta, s of a ball hitting a polymer (Eqs. 8-9, 14)",
@@ -172,6 +163,9 @@ def build_parser() -> argparse.ArgumentParser:
                      help="print JSON (inputs and one record per speed, SI units)")
     imp.set_defaults(format="table", run=_impact, subparser=imp)
 
+
+def _add_invert(sub) -> None:
+    """The ``invert`` subcommand (the options of a measurements entry)."""
     inv = sub.add_parser(
         "invert",
         help="invert own ball-drop data for beta(t_i), G_i, eta_i, H (Eq. 10), no Snakemake",
@@ -220,6 +214,21 @@ def build_parser() -> argparse.ArgumentParser:
                      help=("relative error of (7) in K and t_i allowed, dimensionless, in "
                            f"[{MODEL_TOLERANCE[0]:g}, {MODEL_TOLERANCE[1]:g}] (default 0.01)"))
     inv.set_defaults(run=_invert, subparser=inv)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``viscoimpact`` argument parser (subcommands ``impact``, ``invert``, ``export``)."""
+    p = argparse.ArgumentParser(
+        prog=PROG,
+        description=("Impact of a ball on a viscoelastic polymer after 'Collision of polymer "
+                     "particle with rigid barrier', Inzh.-Fiz. Zh. 51(6) 909-916 (1986). "
+                     "All quantities in SI units."),
+    )
+    p.add_argument("--version", action="version", version=f"{PROG} {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    _add_impact(sub)
+    _add_invert(sub)
 
     exp = sub.add_parser(
         "export",

@@ -10,7 +10,7 @@ import os
 import re
 import stat
 import warnings
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -454,6 +454,37 @@ def read_impacts(path: str | Path, gravity: float = STANDARD_GRAVITY) -> Impacts
     return parse_impacts(p, read_bytes(p), gravity)
 
 
+def _parse_row(p: Path, line: int, f: Mapping[str, str], form: str, g: float,
+               cols: dict[str, list]) -> None:
+    """The values of one data row (cells ``f`` by column) appended to ``cols``; errors name
+    the file, line and column."""
+    for c in REQUIRED_COLUMNS:
+        cols[c].append(_positive(p, line, c, f[c]))
+    if form == "speed":
+        cols["speed_m_s"].append(_positive(p, line, "speed_m_s", f["speed_m_s"]))
+        cols["K"].append(_restitution(p, line, f))
+    elif form == "heights":
+        h0 = _positive(p, line, "drop_height_m", f["drop_height_m"])
+        h1 = _positive(p, line, "rebound_height_m", f["rebound_height_m"])
+        if h1 > h0:
+            raise MeasurementsError(
+                f"{_where(p, line, 'rebound_height_m')}: the rebound height "
+                f"{f['rebound_height_m']} m exceeds the drop height "
+                f"{f['drop_height_m']} m (e = sqrt(h1/h0) > 1)")
+        cols["speed_m_s"].append(math.sqrt(2.0 * g * h0))
+        cols["K"].append(h1 / h0)
+    else:
+        cols["dt"].append(_positive(p, line, "bounce_interval_s", f["bounce_interval_s"]))
+    cols["contact_time_s"].append(_optional_time(p, line, f))
+    flag = f.get("synthetic", "false").lower()
+    if flag not in ("true", "false"):
+        raise MeasurementsError(
+            f"{_where(p, line, 'synthetic')}: must be true or false; got "
+            f"{excerpt(f['synthetic'])}"
+        )
+    cols["synthetic"].append(flag == "true")
+
+
 def parse_impacts(path: str | Path, data: bytes,
                   gravity: float = STANDARD_GRAVITY) -> Impacts:
     """:func:`read_impacts` on the bytes ``data`` of the file ``path`` (named in errors)."""
@@ -486,31 +517,7 @@ def parse_impacts(path: str | Path, data: bytes,
             dups.append((line, first[key]))
         else:
             first[key] = line
-        for c in REQUIRED_COLUMNS:
-            cols[c].append(_positive(p, line, c, f[c]))
-        if form == "speed":
-            cols["speed_m_s"].append(_positive(p, line, "speed_m_s", f["speed_m_s"]))
-            cols["K"].append(_restitution(p, line, f))
-        elif form == "heights":
-            h0 = _positive(p, line, "drop_height_m", f["drop_height_m"])
-            h1 = _positive(p, line, "rebound_height_m", f["rebound_height_m"])
-            if h1 > h0:
-                raise MeasurementsError(
-                    f"{_where(p, line, 'rebound_height_m')}: the rebound height "
-                    f"{f['rebound_height_m']} m exceeds the drop height "
-                    f"{f['drop_height_m']} m (e = sqrt(h1/h0) > 1)")
-            cols["speed_m_s"].append(math.sqrt(2.0 * g * h0))
-            cols["K"].append(h1 / h0)
-        else:
-            cols["dt"].append(_positive(p, line, "bounce_interval_s", f["bounce_interval_s"]))
-        cols["contact_time_s"].append(_optional_time(p, line, f))
-        flag = f.get("synthetic", "false").lower()
-        if flag not in ("true", "false"):
-            raise MeasurementsError(
-                f"{_where(p, line, 'synthetic')}: must be true or false; got "
-                f"{excerpt(f['synthetic'])}"
-            )
-        cols["synthetic"].append(flag == "true")
+        _parse_row(p, line, f, form, g, cols)
         cols["line"].append(line)
     if not cols["line"]:
         raise MeasurementsError(f"{p}:{hline}: header only, no data rows")

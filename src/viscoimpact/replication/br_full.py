@@ -129,45 +129,57 @@ def br_full_dataset(n_speeds: int = 6, materials: dict | None = None, nu: float 
     }
     ds = xr.Dataset(
         {k: (dims, val, {"long_name": ln, "units": un}) for k, (dims, val, ln, un) in v.items()},
-        coords={
-            "impact": ("impact", np.arange(sd["K"].size), {"long_name": "impact", "units": "1"}),
-            "diameter": ("impact", sd["diameter"], {"long_name": "steel ball diameter",
-                                                    "units": "m"}),
-            "speed": ("impact", sd["speed"], {"long_name": "impact speed U0", "units": "m/s"}),
-            "X": ("impact", _fig4a_abscissa(sd["diameter"], sd["speed"], mat["rho_steel"]),
-                  {"long_name": "(M^2/(R U0))^(1/5), the abscissa of Fig. 4a",
-                   "units": "kg^(2/5) m^(-2/5) s^(1/5)"}),
-            "reading": ("reading", np.array(READINGS), {"long_name": "Newtonian part C T of "
-                        "Eq. (10) in the full model", "units": ""}),
-            "model": ("model", np.array(model), {"long_name": "paper's (T, q, C) or the "
-                      "full-model fit with C T kept/dropped", "units": ""}),
-            "param": ("param", np.array(["T", "q", "C"]), {"long_name": "parameter",
-                                                           "units": ""}),
-            "param2": ("param2", np.array(["T", "q", "C"]), {"long_name": "parameter",
-                                                             "units": ""}),
-            "t": ("t", t, {"long_name": "impact duration t_i", "units": "s"}),
-        },
-        attrs={
-            "title": "BR spectrum through the full hereditary model: (T, q, C) of Eq. (10) "
-                     "fitted to the paper's curves",
-            "paper": PAPER,
-            "data_note": "STAND-IN DATA: the Southern-Thomas measurements are not available; the "
-                         "paper's fitted curves (Fig. 4a t_i(X), Fig. 4b K(t_i)) at its balls "
-                         "and speeds stand in for them",
-            "equations": "Eqs. (1)-(6) with Eq. (10)'s spectrum (fit); Eq. (7) + Eqs. (8)-(9) "
-                         "(stand-in data)",
-            "solver": "viscoimpact.fit_full.fit_eq10_full (scipy least_squares in ln K, ln t_i; "
-                      f"solve_hereditary_fast_batch, rtol {rtol:g})",
-            "tolerance": f"fast hereditary solver rtol {rtol:g}; least_squares xtol 1e-10, "
-                         "ftol 1e-12, gtol 1e-10",
-            "rtol": float(rtol),
-            "G_e": float(Ge),
-            "rho_steel": float(mat["rho_steel"]),
-            "poisson_ratio": float(mat["nu"]),
-            "package_version": __version__,
-        },
+        coords=_coords(sd, mat, model, t),
+        attrs=_attrs(rtol, Ge, mat),
     )
     return ds
+
+
+def _coords(sd: dict, mat: dict, model: tuple, t: np.ndarray) -> dict:
+    """The coordinates of br_full.nc."""
+    return {
+        "impact": ("impact", np.arange(sd["K"].size), {"long_name": "impact", "units": "1"}),
+        "diameter": ("impact", sd["diameter"], {"long_name": "steel ball diameter",
+                                                "units": "m"}),
+        "speed": ("impact", sd["speed"], {"long_name": "impact speed U0", "units": "m/s"}),
+        "X": ("impact", _fig4a_abscissa(sd["diameter"], sd["speed"], mat["rho_steel"]),
+              {"long_name": "(M^2/(R U0))^(1/5), the abscissa of Fig. 4a",
+               "units": "kg^(2/5) m^(-2/5) s^(1/5)"}),
+        "reading": ("reading", np.array(READINGS), {"long_name": "Newtonian part C T of "
+                    "Eq. (10) in the full model", "units": ""}),
+        "model": ("model", np.array(model), {"long_name": "paper's (T, q, C) or the "
+                  "full-model fit with C T kept/dropped", "units": ""}),
+        "param": ("param", np.array(["T", "q", "C"]), {"long_name": "parameter",
+                                                       "units": ""}),
+        "param2": ("param2", np.array(["T", "q", "C"]), {"long_name": "parameter",
+                                                         "units": ""}),
+        "t": ("t", t, {"long_name": "impact duration t_i", "units": "s"}),
+
+    }
+
+
+def _attrs(rtol: float, Ge: float, mat: dict) -> dict:
+    """The global attributes of br_full.nc."""
+    return {
+        "title": "BR spectrum through the full hereditary model: (T, q, C) of Eq. (10) "
+                 "fitted to the paper's curves",
+        "paper": PAPER,
+        "data_note": "STAND-IN DATA: the Southern-Thomas measurements are not available; the "
+                     "paper's fitted curves (Fig. 4a t_i(X), Fig. 4b K(t_i)) at its balls "
+                     "and speeds stand in for them",
+        "equations": "Eqs. (1)-(6) with Eq. (10)'s spectrum (fit); Eq. (7) + Eqs. (8)-(9) "
+                     "(stand-in data)",
+        "solver": "viscoimpact.fit_full.fit_eq10_full (scipy least_squares in ln K, ln t_i; "
+                  f"solve_hereditary_fast_batch, rtol {rtol:g})",
+        "tolerance": f"fast hereditary solver rtol {rtol:g}; least_squares xtol 1e-10, "
+                     "ftol 1e-12, gtol 1e-10",
+        "rtol": float(rtol),
+        "G_e": float(Ge),
+        "rho_steel": float(mat["rho_steel"]),
+        "poisson_ratio": float(mat["nu"]),
+        "package_version": __version__,
+
+    }
 
 
 def _rms(model: tuple[np.ndarray, np.ndarray], sd: dict) -> float:
