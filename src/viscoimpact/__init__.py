@@ -23,13 +23,16 @@ API = {
     # physical units: scales after Eq. (9), Eq. (14)
     "impact": "scales", "DimensionalImpact": "scales", "impact_duration": "scales",
     # beyond the paper: Kelvin-Voigt (DEM codes) and the full hereditary model, Eqs. (1)-(6)
-    "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary", "Prony": "hereditary",
-    "prony_from_spectrum": "hereditary", "solve_hereditary_fast": "hereditary_fast",
+    "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary",
+    "solve_hereditary_fast": "hereditary_fast",
     "solve_hereditary_fast_batch": "hereditary_fast",
     # the ladder one level up: (7) + the universal curve, or the full hereditary model
-    "restitution": "ladder", "Restitution": "ladder", "Eq10Law": "ladder",
+    "restitution": "ladder", "Restitution": "ladder",
+    # the material laws, one home (hereditary.Prony, ladder.Eq10Law re-export them)
+    "ConstantLaw": "laws", "Eq10Law": "laws", "Prony": "laws", "prony_from_spectrum": "laws",
     # your own impact data
     "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
+    "invert_file": "runs",
     # the independent high-precision reference of Eqs. (8)-(9)
     "reference_impact": "reference",
 }
