@@ -34,7 +34,7 @@ import numpy as np
 from .. import universal
 from ..scales import similarity_parameter
 from ..universal import s_of_k
-from .fit import FIT_RTOL, FORWARD_MODELS, PARAMETRISATIONS, S_HI, S_LO, eq10_root, fit, law_of
+from .fit import FIT_RTOL, FORWARD_MODELS, PARAMETRISATIONS, S_HI, S_LO, fit, law_of
 from .full import (
     approx7_bounds,
     approx7_warning,
@@ -47,8 +47,6 @@ from .read import Impacts, MeasurementsError, MeasurementsWarning
 LAWS = ("spectrum", "constant")
 #: the parametrisation of :mod:`.fit` that serves each law
 PARAMETRISATION = {"spectrum": "eq10", "constant": "constant"}
-#: the root of Eq. (14) under Eq. (10) (its home: :func:`.fit.eq10_root`)
-_root_spectrum = eq10_root
 
 
 def shear_modulus(modulus: float, kind: str, nu: float) -> float:
