@@ -6,6 +6,7 @@ scales.impact solver."""
 
 import json
 import math
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -195,3 +196,21 @@ def test_scale_benchmark_file_reads_as_valid_impacts(tmp_path):
 
     imp = read_impacts(impacts_file(120, tmp_path / "x.csv"))
     assert imp.n == 120 and imp.all_times and np.all(imp.K < 1)
+
+
+def test_a_file_rewritten_while_read_leaves_no_result(tmp_path):
+    """runs.write: the result of a CSV whose bytes changed after parsing is removed."""
+    from viscoimpact import runs
+
+    src = REPO / "src" / "viscoimpact" / "data" / "examples" / "br_synthetic.csv"
+    csv = tmp_path / "x.csv"
+    csv.write_bytes(src.read_bytes())
+    e = runs.entry("x", str(csv), 0.5, model="approx7")
+    imp = runs.read(csv, e)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # (7)'s bound above the tolerance: not the point here
+        ds = runs.compute(imp, e)
+    csv.write_bytes(src.read_bytes() + b"0.0254,7800,1.7,0.002,0.2,true\n")
+    with pytest.raises(RuntimeError, match="changed while it was read"):
+        runs.write(ds, tmp_path / "spectrum.nc", e, imp)
+    assert not (tmp_path / "spectrum.nc").exists()

@@ -2,6 +2,9 @@
 for butyl rubber (README, docs/own-data.md).
 
 * :mod:`.read`: the CSV format and its checks (file, line and column named);
+* :mod:`.fit`: the one fitting path: forward models (approx7, full), material
+  parametrisations (constant, eq10, ...; :func:`.fit.register`), the least-squares driver and
+  its covariance;
 * :mod:`.invert`: beta of each impact from K through the universal curve (Fig. 2), the law
   beta = (T/t_i)^q, G_i from Eq. (14), C and H from Eq. (10);
 * :mod:`.dataset`: the results as an xarray Dataset beside the paper's BR law;
@@ -20,7 +23,9 @@ API = {
     "BetaFit": "invert", "fit_beta_law": "invert", "fit_constant": "invert",
     "Inversion": "invert", "invert_impacts": "invert", "modulus_from_duration": "invert",
     "paper_br_law": "invert",
-    "spectrum_dataset": "dataset", "time_grid": "dataset",
+    "spectrum_dataset": "dataset", "spectrum_fit": "dataset", "time_grid": "dataset",
+    "FitResult": "fit", "Parametrisation": "fit", "ForwardModel": "fit",
+    "PARAMETRISATIONS": "fit", "FORWARD_MODELS": "fit", "register": "fit",
     "bootstrap": "bootstrap", "bootstrap_dataset": "bootstrap",
     "forward_impacts": "synthetic", "write_impacts_csv": "synthetic",
     "br_synthetic_rows": "synthetic", "regenerate_br_synthetic_csv": "synthetic",
