@@ -26,11 +26,12 @@ API = {
     # solve_hereditary: the fast solver (method="fast", also solve_hereditary_fast); Radau's
     # reference as method="radau" or solve_hereditary_reference
     "solve_kelvin_voigt": "kelvin_voigt", "solve_hereditary": "hereditary_methods",
-    "Prony": "hereditary", "solve_hereditary_reference": "hereditary",
-    "prony_from_spectrum": "hereditary", "solve_hereditary_fast": "hereditary_fast",
+    "solve_hereditary_reference": "hereditary", "solve_hereditary_fast": "hereditary_fast",
     "solve_hereditary_fast_batch": "hereditary_fast",
     # the ladder one level up: (7) + the universal curve, or the full hereditary model
-    "restitution": "ladder", "Restitution": "ladder", "Eq10Law": "ladder",
+    "restitution": "ladder", "Restitution": "ladder",
+    # the material laws, one home (hereditary.Prony, ladder.Eq10Law re-export them)
+    "ConstantLaw": "laws", "Eq10Law": "laws", "Prony": "laws", "prony_from_spectrum": "laws",
     # your own material (issue 22): DMA master curves, relaxation curves, Prony series, Abaqus
     # cards, laws -> restitution through the ladder; the loss-tangent rule
     "read_material": "material_files", "restitution_from_file": "material_files",
@@ -38,6 +39,7 @@ API = {
     "tan_delta": "loss_tangent",
     # your own impact data
     "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
+    "invert_file": "runs",
     # the independent high-precision reference of Eqs. (8)-(9)
     "reference_impact": "reference",
 }
