@@ -241,7 +241,7 @@ def _rules_reading(section: str, key: str) -> set[str]:
     ("bench", "stability.n_s", {"bench_reference"}),
     ("materials", "poisson_ratio_glassy", {"fig3_compute", "contact_laws_compute"}),
     ("materials", "density_steel", {"fig4_compute", "approx7_br_part", "adequacy7_compute",
-                                    "br_full_compute"}),
+                                    "br_full_compute", "contact_laws_compute"}),
     ("materials", "poisson_ratio_rubber", {"fig4_compute", "approx7_br_part",
                                            "adequacy7_compute", "contact_laws_compute",
                                            "measurements_compute", "br_full_compute"}),

@@ -198,7 +198,7 @@ ALL.extend([*rules.adequacy7_compute.output, *rules.adequacy7_plot.output])
 # Which contact law should a DEM or multibody user pick?  The laws of the codes calibrated as
 # their users calibrate them, against the paper's model for the paper's materials and balls.
 LAWS_KEYS = ("laws_materials", "laws_n_speeds", "laws_tolerances")
-LAWS_MATERIALS_KEYS = ("poisson_ratio_glassy", "poisson_ratio_rubber")
+LAWS_MATERIALS_KEYS = ("poisson_ratio_glassy", "poisson_ratio_rubber", "density_steel")
 
 
 rule contact_laws_compute:

@@ -15,7 +15,8 @@ with script_log(smk.log[0]) as log:
     nu = {n: float(mcfg["poisson_ratio_rubber"] if n in ("BR", "NR")
                    else mcfg["poisson_ratio_glassy"]) for n in names}
     ds = paper_comparison(names, int(cfg["laws_n_speeds"]), nu,
-                          data=load_materials(smk.input.materials))
+                          data=load_materials(smk.input.materials),
+                          rho_steel=float(mcfg["density_steel"]))
     table = paper_adequacy(ds, [float(t) for t in cfg["laws_tolerances"]])
     log.info("adequacy:\n%s", table.to_string(index=False))
     write_netcdf(ds, smk.output.nc, config={"models": cfg, "materials": mcfg})

@@ -16,6 +16,7 @@ from .core import (
     DEFAULT_NU,
     LAWS,
     MATERIALS,
+    RHO_STEEL,
     _as_material,
     _poisson,
     _positive,
@@ -237,14 +238,16 @@ _CASE_ATTRS = {
 
 def paper_comparison(names: Sequence[str] = MATERIALS, n_speeds: int = 25,
                      nu: dict[str, float] | None = None, *, no_tension: bool = False,
-                     data: dict | None = None) -> xr.Dataset:
+                     data: dict | None = None, rho_steel: float = RHO_STEEL) -> xr.Dataset:
     """:func:`compare_laws` for the paper's materials with their balls and speeds
     (:func:`paper_case`: a 2.54 cm steel ball on BR, NR at 0.03-1.7 m/s; the PMMA and PS
     spheres at 35-200 m/s; laws calibrated at the geometric middle of each range), gathered
     over a ``material`` dimension; the speeds of a material are ``speed(material, point)``.
 
     ``nu``: Poisson ratio by material name (default :data:`DEFAULT_NU` for all);
-    ``data``: the contents of data/materials.yaml (default: the shipped file).
+    ``data``: the contents of data/materials.yaml (default: the shipped file);
+    ``rho_steel``: density of the steel balls on BR and NR, kg/m^3 (config
+    ``materials.density_steel``).
     """
     names = list(names)
     bad = [n for n in names if n not in MATERIALS]
@@ -255,7 +258,7 @@ def paper_comparison(names: Sequence[str] = MATERIALS, n_speeds: int = 25,
     nus = {n: DEFAULT_NU for n in names} | dict(nu or {})
     parts = []
     for n in names:
-        c = paper_case(n, n_speeds=int(n_speeds), nu=nus[n])
+        c = paper_case(n, n_speeds=int(n_speeds), nu=nus[n], rho_steel=rho_steel)
         mat = c["material"] if data is None else paper_material(n, nus[n], data)
         ds = compare_laws(mat, c["M"], c["R"], c["speeds"], c["U_ref"], nus[n],
                           no_tension=no_tension)

@@ -36,7 +36,8 @@ MATERIALS = ("BR", "NR", "PMMA", "PS")
 #: Poisson ratio when none is given: config/config.yaml materials.poisson_ratio_glassy and
 #: poisson_ratio_rubber (both 1/2; the paper gives none).
 DEFAULT_NU = 0.5
-#: Steel density of the balls of Southern & Thomas (config materials.density_steel).
+#: Steel density of the balls of Southern & Thomas: the default of :func:`paper_case`; the
+#: workflow passes config ``materials.density_steel``.
 RHO_STEEL = 7.8e3
 
 
@@ -160,15 +161,17 @@ def paper_material(name: str, nu: float = DEFAULT_NU, data: dict | None = None) 
 
 
 def paper_case(name: str, diameter: float | None = None, n_speeds: int = 25,
-               nu: float = DEFAULT_NU) -> dict:
+               nu: float = DEFAULT_NU, rho_steel: float = RHO_STEEL) -> dict:
     """Realistic impacts of the paper's experiments: ``material``, ``M`` (kg), ``R`` (m),
     ``speeds`` (m/s, log-spaced over the experiments' range) and ``U_ref`` (their geometric
     middle).
 
-    BR, NR: a steel ball (``diameter`` default 2.54 cm, the middle of Fig. 4's 0.64-5.08 cm) on
-    the rubber at 0.03-1.7 m/s (Southern & Thomas); PMMA, PS: spheres of the polymer, 9.8 and
-    9.85 mm, at 35-200 m/s (Okuda & Choi).
+    BR, NR: a steel ball (``diameter`` default 2.54 cm, the middle of Fig. 4's 0.64-5.08 cm;
+    density ``rho_steel``, kg/m^3, config ``materials.density_steel``) on the rubber at
+    0.03-1.7 m/s (Southern & Thomas); PMMA, PS: spheres of the polymer, 9.8 and 9.85 mm, at
+    35-200 m/s (Okuda & Choi).
     """
+    rho_steel = _positive("rho_steel", rho_steel)
     d = mt.load_materials()
     mat = paper_material(name, nu, d)
     if name in ("BR", "NR"):
@@ -176,7 +179,7 @@ def paper_case(name: str, diameter: float | None = None, n_speeds: int = 25,
         D = 0.0254 if diameter is None else _positive("diameter", diameter)
         lo, hi = mt.quantity(d, f"{st}.speed_range")
         R = D / 2
-        M = 4.0 / 3.0 * np.pi * RHO_STEEL * R**3
+        M = 4.0 / 3.0 * np.pi * rho_steel * R**3
     else:
         D = (float(np.max(mt.quantity(d, f"materials.{name}.sphere_diameter")))
              if diameter is None else _positive("diameter", diameter))
