@@ -31,7 +31,8 @@ MODEL_TOLERANCE = (1e-4, 0.3)  # viscoimpact.ladder.TOL_RANGE
 #: the materials and codes of ``export`` (viscoimpact.replication.contact_laws MATERIALS,
 #: CODES; spelled out so that ``--help`` does not import the library)
 EXPORT_MATERIALS = ("BR", "NR", "PMMA", "PS")
-EXPORT_CODES = ("lammps", "liggghts", "yade", "mercurydpm", "chrono", "drake", "simbody")
+EXPORT_CODES = ("lammps", "liggghts", "yade", "mercurydpm", "chrono", "drake", "simbody",
+                "musen")
 #: number of speeds of export's restitution table
 EXPORT_TABLE_SPEEDS = 15
 #: most speeds one ``impact`` call solves for (``--n``)
@@ -257,8 +258,10 @@ def build_parser() -> argparse.ArgumentParser:
                      metavar="U", help="speed at which the laws are matched to the model, m/s")
     exp.add_argument("--speed-range", nargs=2, type=_positive("impact speed"),
                      metavar=("UMIN", "UMAX"),
-                     help=("speeds of restitution_table.csv and of the Kelvin-Voigt fit, m/s, "
-                           "15 log-spaced (default: U/5 to 5 U)"))
+                     help=("the speed range, m/s, 15 log-spaced (default: U/5 to 5 U): each "
+                           "variant is also matched by least squares in e over it (beside the "
+                           "match at --speed-ref), both with their largest error in e there; "
+                           "the speeds of restitution_table.csv and of the Kelvin-Voigt fit"))
     exp.add_argument("--code", required=True, choices=(*EXPORT_CODES, "all"),
                      help="the code to write parameters for, or all")
     exp.add_argument("--out", required=True, type=Path, metavar="DIR",
@@ -616,9 +619,23 @@ def _export(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     first = json.loads(paths[codes[0]].read_text(encoding="utf-8"))["target"]
     print(f"{material.name}: ball D = {args.diameter:g} m, M = {M:.6g} kg; the model at "
           f"U_ref = {args.speed_ref:g} m/s: e = {first['e']:.6g}, t_i = {first['t_i_s']:.6g} s")
+    for code in codes:
+        _print_speed_range(json.loads(paths[code].read_text(encoding="utf-8")))
     for path in paths.values():
         print(f"wrote {path}")
     return 0
+
+
+def _print_speed_range(export: dict) -> None:
+    """One line per variant: its largest error in e over the speed range, matched at
+    --speed-ref and by least squares over the range."""
+    for v in export["variants"]:
+        sr = v["speed_range"]
+        one, ls = sr["match_at_U_ref"], sr["least_squares"]
+        print(f"  {export['code']}: {v['name']}: largest |e/e_model - 1| over "
+              f"{sr['U_min_m_s']:.4g}-{sr['U_max_m_s']:.4g} m/s: "
+              f"{100 * one['max_abs_rel_err_e']:.3g} % (matched at --speed-ref), "
+              f"{100 * ls['max_abs_rel_err_e']:.3g} % (least squares over the range)")
 
 
 # --- entry point -----------------------------------------------------------------------------

@@ -124,3 +124,35 @@ def test_bad_code_and_out_is_a_file(capsys, tmp_path):
     f.write_text("x")
     rc, _, err = run(capsys, *base, "--code", "yade", "--out", f)
     assert rc == 2 and "--out: not a directory" in err
+
+
+def test_speed_range_least_squares_is_the_least_squares(capsys, tmp_path):
+    # --speed-range: Simbody's Hunt-Crossley dissipation fitted over the range must minimise
+    # the squared e error against the model's e of restitution_table.csv, the law integrated
+    # independently (DOP853) at each speed; and the largest errors printed are those of the
+    # law as matched at U_ref and as fitted
+    rc, out, err = run(capsys, "export", "--material", "NR", "--diameter", 0.0254,
+                       "--density", 7800, "--speed-ref", 0.2, "--speed-range", 0.05, 1.7,
+                       "--code", "simbody", "--out", tmp_path)
+    assert rc == 0, err
+    d = json.loads((tmp_path / "simbody.json").read_text())
+    tab = pd.read_csv(tmp_path / "restitution_table.csv")
+    v = d["variants"][0]
+    ls = v["speed_range"]["least_squares"]
+    R, M = d["R_m"], d["M_kg"]
+    k = 4 / 3 * ls["parameters"]["stiffness"]["value"] * math.sqrt(R)
+
+    def e_of(c):
+        return np.array([cl.integrate_law(cl.hertz_hc_law(M, k, 1.5 * c * k), u)[0]
+                         for u in tab["U0_m_s"]])
+
+    c = ls["parameters"]["dissipation"]["value"]
+    sse = {f: float(np.sum((e_of(c * f) - tab["e"]) ** 2)) for f in (0.99, 1.0, 1.01)}
+    assert sse[1.0] < sse[0.99] and sse[1.0] < sse[1.01]
+    worst = np.max(np.abs(e_of(c) / tab["e"] - 1))
+    assert ls["max_abs_rel_err_e"] == pytest.approx(worst, rel=1e-6)
+    one = v["speed_range"]["match_at_U_ref"]["max_abs_rel_err_e"]
+    e_one = e_of(v["parameters"]["dissipation"]["value"])
+    assert one == pytest.approx(np.max(np.abs(e_one / tab["e"] - 1)), rel=1e-6)
+    assert ls["max_abs_rel_err_e"] < one  # the range fit spreads the error
+    assert f"{100 * one:.3g} % (matched at --speed-ref)" in out

@@ -250,11 +250,54 @@ def test_exports_reproduce_the_model_through_the_codes_formulas(tmp_path):
                            p("drake", 0, "hunt_crossley_dissipation"))
     er, tr = cl.integrate_law(law, U)
     assert er == pytest.approx(e0, rel=1e-8) and tr == pytest.approx(t0, rel=1e-8)
-    # Simbody: fH = 4/3 k d sqrt(R k d), f = fH (1 + 1.5 c v)
+    # Simbody (HuntCrossleyForce.h): k = (4/3) sqrt(R) E with E the stiffness (plane-strain
+    # modulus, Pa), f = k x^(3/2) (1 + 3/2 c xdot); e and t_c as exported
     ks, cs = p("simbody", 0, "stiffness"), p("simbody", 0, "dissipation")
-    kk = 4 / 3 * ks**1.5 * np.sqrt(r)
-    assert cl.integrate_law(cl.hertz_hc_law(m, kk, 1.5 * cs * kk), U)[0] == pytest.approx(
-        e0, rel=1e-8)
+    kk = 4 / 3 * ks * np.sqrt(r)
+    er, tr = cl.integrate_law(cl.hertz_hc_law(m, kk, 1.5 * cs * kk), U)
+    assert er == pytest.approx(e0, rel=1e-8)
+    assert tr == pytest.approx(ex["simbody"]["variants"][0]["realised_at_U_ref"]["t_c_s"],
+                               rel=1e-8)
+    # LAMMPS damping tsuji (pair_granular.rst): eta_n = alpha(e) sqrt(m k_n a), the
+    # polynomial alpha(e) of the entered e; hertz: F = k_n a d, a = sqrt(R d)
+    et = p("lammps", 4, "e_tsuji")
+    alpha = np.polyval([4.8218, -18.022, 27.467, -22.348, 11.087, -4.2783, 1.2728], et)
+    kn = p("lammps", 4, "kn") * np.sqrt(r)
+    assert cl.integrate_law(cl.ForceLaw(m, ((kn, 6, 0), (alpha * np.sqrt(m * kn), 1, 1))),
+                            U)[0] == pytest.approx(e0, rel=1e-8)
+    # LAMMPS damping viscoelastic: eta_n = eta_n0 a m_eff, against gran/hertz/history's
+    # F = sqrt(d R)(Kn d - m gamma_n v): the same law
+    assert p("lammps", 5, "eta_n0") == pytest.approx(p("lammps", 2, "gamma_n"), rel=1e-12)
+    # LAMMPS hooke + mass_velocity: F = kn d + eta_n0 m v
+    er, tr = cl.integrate_law(cl.linear_law(m, p("lammps", 6, "kn"),
+                                            p("lammps", 6, "eta_n0") * m), U)
+    assert er == pytest.approx(e0, rel=1e-8) and tr == pytest.approx(t0, rel=1e-8)
+    # Yade Mindlin (clipped): c_n = 2 betan sqrt(m 3/2 k_no d^(1/2)), k_no = 4/3 E sqrt(R/2)
+    # with E = young against a rigid wall (E_eff = young/(1 - nu^2)); and Yade 2023.02a's en
+    # -> betan (Thornton 2013, B6-B7, coefficients of HertzMindlin.cpp)
+    kno = 4 / 3 * p("yade", 1, "young") / (1 - c["nu"] ** 2) * np.sqrt(r / 2)
+    bn = p("yade", 1, "betan")
+    law = cl.ForceLaw(m, ((kno, 6, 0), (2 * bn * np.sqrt(1.5 * m * kno), 1, 1)))
+    assert cl.integrate_law(law, U, no_tension=True)[0] == pytest.approx(e0, rel=1e-7)
+    en = p("yade", 1, "en")
+    h = [-6.918798, -16.41105, 146.8049, -796.4559, 2928.711, -7206.864, 11494.29,
+         -11342.18, 6276.757, -1489.915]
+    a = en * sum(hi * en**i for i, hi in enumerate(h))
+    assert np.sqrt(1 / (1 - (1 + en) ** 2 * np.exp(a)) - 1) == pytest.approx(bn, rel=1e-10)
+    # MUSEN PW Hertz-Mindlin: F = 2/3 d K_n + 2 sqrt(5/6) |alpha| sqrt(K_n m) v,
+    # K_n = 2 E_eq sqrt(R d), alpha = ln e/sqrt(pi^2 + ln^2 e)
+    Eq = _yeff(p("musen", 0, "young_modulus"), c["nu"], 1e6 * p("musen", 0, "young_modulus"),
+               c["nu"])
+    ee = p("musen", 0, "restitution_coefficient")
+    al = abs(np.log(ee)) / np.sqrt(np.pi**2 + np.log(ee) ** 2)
+    law = cl.ForceLaw(m, ((4 / 3 * Eq * np.sqrt(r), 6, 0),
+                          (2 * np.sqrt(5 / 6) * al * np.sqrt(2 * Eq * np.sqrt(r) * m), 1, 1)))
+    assert cl.integrate_law(law, U)[0] == pytest.approx(e0, rel=1e-6)
+    # no placeholder left in a snippet, and every snippet states its units
+    for code, d in ex.items():
+        for v in d["variants"]:
+            assert "..." not in v["input"] and "mu_s" not in v["input"], (code, v["name"])
+            assert "units" in v["input"].lower(), (code, v["name"])
     # the writer: one JSON per code and the table
     paths = cl.write_exports(tmp_path, mat, m, r, U, codes=("drake", "yade"), nu=c["nu"])
     assert json.loads(paths["drake"].read_text())["code"] == "drake"

@@ -12,6 +12,7 @@ import pandas as pd
 from .codes import EXPORTERS
 from .core import DEFAULT_NU, _as_material, _poisson, _positive, _speeds, model_impact
 from .sources import CODE_SOURCES, CODES
+from .speed_range import add_speed_range
 from .target import _p, export_target
 
 
@@ -21,15 +22,19 @@ def export_parameters(material, M: float, R: float, U_ref: float, code: str, *,
     at ``U_ref`` for this sphere on a rigid flat, with units, the matching speed, the realised
     ``e``/``t_c`` at ``U_ref`` and where each name comes from (:data:`CODE_SOURCES`).
 
-    ``speeds`` (default ``U_ref`` x [0.2, 5], 15 points) is the range over which the
-    Kelvin-Voigt ``A`` is fitted (LAMMPS only).  Returns ``{"code", "material", "M_kg", "R_m",
-    "nu", "matched_at_speed", "target", "variants": [...], "sources"}``; each variant names the
-    law, its parameters ``{name: {value, unit, meaning}}``, an input snippet and notes.
+    ``speeds`` (m/s; default ``U_ref`` x [0.2, 5], 15 points) is the speed range: the
+    Kelvin-Voigt ``A`` is fitted over it, and each variant's ``speed_range`` gives the largest
+    relative error in e over it of the law as matched at ``U_ref`` beside the law matched by
+    least squares in e over it (:func:`~.speed_range.add_speed_range`).  Returns ``{"code",
+    "material", "M_kg", "R_m", "nu", "matched_at_speed", "target", "variants": [...],
+    "sources"}``; each variant names the law, its parameters ``{name: {value, unit,
+    meaning}}``, an input snippet (units and the version run stated), notes and
+    ``speed_range``.
     """
     if code not in CODES:
         raise ValueError(f"code must be one of {CODES}; got {code!r}")
     t = export_target(material, M, R, U_ref, nu=nu, speeds=speeds)
-    v = EXPORTERS[code](t)
+    v = add_speed_range(t, EXPORTERS[code](t), EXPORTERS[code])
     return {"code": code, "material": t.material.name, "M_kg": t.M, "R_m": t.R, "nu": t.nu,
             "matched_at_speed": _p(t.U_ref, "m/s", "speed at which the parameters reproduce "
                                    "the model"),

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import brentq
@@ -55,6 +55,53 @@ def _yade_viscel(kn: float, cn: float, massR: float) -> tuple[float, float]:
     return float(tc), float(np.exp(-b * tc))
 
 
+#: LAMMPS ``damping tsuji``: eta_n = alpha(e) sqrt(m_eff k_n) with this polynomial in the
+#: entered e (doc/src/pair_granular.rst; the same in the 29 Sep 2021 and 22 Jul 2025 releases)
+LAMMPS_TSUJI = (1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218)
+#: Yade 2023.02a ``Ip2_FrictMat_FrictMat_MindlinPhys(en=...)``: the damping ratio from Thornton,
+#: Cummins & Cleary (Powder Technol. 233, 2013), Eqs. (B6)-(B7), fitting coefficients h1..h10
+#: (pkg/dem/HertzMindlin.cpp; its docstring in libpkg_dem.so cites "(B6) from [Thornton2013]")
+YADE_THORNTON_H = (-6.918798, -16.41105, 146.8049, -796.4559, 2928.711, -7206.864, 11494.29,
+                   -11342.18, 6276.757, -1489.915)
+
+
+def tsuji_alpha(e: float) -> float:
+    """sqrt(5) |ln e| / sqrt(ln^2 e + pi^2): the exact coefficient of the constant-e Hertz law
+    ``F = k d^{3/2} + alpha sqrt(M k) d^{1/4} v`` (free force; module docstring)."""
+    lb = np.log(e)
+    return float(np.sqrt(5.0) * abs(lb) / np.sqrt(lb * lb + np.pi**2))
+
+
+def lammps_tsuji_input(alpha: float) -> float:
+    """The e to enter with LAMMPS ``damping tsuji`` so that its polynomial gives ``alpha``
+    (the polynomial falls from 1.2728 at e = 0 to 3e-4 at e = 1); NaN outside that range."""
+    def g(x):
+        return sum(c * x**i for i, c in enumerate(LAMMPS_TSUJI)) - alpha
+
+    if not (g(1.0) < 0.0 < g(0.0)):
+        return float("nan")
+    return float(brentq(g, 0.0, 1.0, xtol=1e-15, rtol=1e-15))
+
+
+def yade_thornton_betan(en: float) -> float:
+    """Yade 2023.02a's damping ratio for the restitution input ``en`` (Thornton 2013, B6-B7):
+    ``betan = sqrt(1/(1 - (1 + en)^2 exp(a)) - 1)``, ``a = en (h1 + en (h2 + ... h10))``."""
+    a = en * np.polyval(YADE_THORNTON_H[::-1], en)
+    return float(np.sqrt(1.0 / (1.0 - (1.0 + en) ** 2 * np.exp(a)) - 1.0))
+
+
+def yade_thornton_en(betan: float) -> float:
+    """The ``en`` for which Yade 2023.02a computes the damping ratio ``betan`` (the inverse
+    of :func:`yade_thornton_betan`, which falls monotonically on (0.01, 1)); NaN if none."""
+    def g(x):
+        return yade_thornton_betan(x) - betan
+
+    lo, hi = 0.01, 1.0 - 1e-12
+    if not (g(hi) < 0.0 < g(lo)):
+        return float("nan")
+    return float(brentq(g, lo, hi, xtol=1e-15, rtol=1e-15))
+
+
 @dataclass
 class Target:
     """What every code's exporter starts from: the sphere, the model at ``U_ref`` and the laws'
@@ -78,6 +125,18 @@ class Target:
     c_lin: float
     tsuji_free: tuple[float, float]
     tsuji_clip: tuple[float, float]
+    e_grid: np.ndarray
+    #: results shared by the variants of one export (the Kelvin-Voigt fit)
+    cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @property
+    def rho(self) -> float:
+        """Density of a sphere of mass M and radius R (kg/m^3), for codes that take one."""
+        return self.M / (4.0 / 3.0 * np.pi * self.R**3)
+
+    def tsuji(self, e_input: float, no_tension: bool) -> tuple[float, float]:
+        """(e, t_c) at U_ref of the Hertz constant-e law entered with ``e_input``."""
+        return integrate_law(hertz_tsuji_law(self.M, self.k, e_input), self.U_ref, no_tension)
 
     @property
     def common_t(self) -> str:
@@ -126,4 +185,5 @@ def export_target(material, M: float, R: float, U_ref: float, *, nu: float = DEF
     return Target(mat, M, R, U_ref, nu, grid, e_ref, t_ref, G, float(mod["eta_i"][0]), E_star,
                   2.0 * G * (1.0 + nu), k, 4.0 / 3.0 * E_star, M * w0 * w0, 2.0 * z * w0 * M,
                   integrate_law(hertz_tsuji_law(M, k, e_ref), U_ref, False),
-                  integrate_law(hertz_tsuji_law(M, k, e_ref), U_ref, True))
+                  integrate_law(hertz_tsuji_law(M, k, e_ref), U_ref, True),
+                  model_impact(mat, M, R, grid, nu)["e"])
