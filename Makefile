@@ -6,7 +6,7 @@ STAMP   := $(VENV)/.installed
 CORES   ?= all
 
 .PHONY: results report test test-unit test-faults test-release test-all test-slurm lint clean \
-	venv bench
+	venv bench engines
 
 venv: $(STAMP)
 
@@ -44,8 +44,17 @@ test: $(STAMP)
 test-faults: $(STAMP)
 	$(BIN)/python -m pytest -m faults
 
+# the codes the exports are for, run by the release tests (tests/integration/test_engines.py):
+# Debian yade, lammps (29 Sep 2021), libsimbody-dev with g++ (as root; ~3.5 min and ~4.8 GB
+# here) and PyPI lammps 22 Jul 2025 (the .4.0 wheel needs MPI) and drake 1.51.1 (~0.5 GB);
+# what cannot be installed is skipped by those tests with the reason
+engines: $(STAMP)
+	(apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq yade lammps \
+		libsimbody-dev g++ > /dev/null) || echo "Debian yade, lammps, libsimbody-dev not installed: their release tests are skipped"
+	$(BIN)/python -m pip install --quiet lammps==2025.7.22.0.0 drake==1.51.1 || echo "PyPI lammps, drake not installed: their release tests are skipped"
+
 # the package and workflow as shipped: the installed wheel, reuse as a Snakemake module, the
-# report after `snakemake bench`, byte-identical reruns
+# report after `snakemake bench`, byte-identical reruns, the exports run in the codes
 test-release: $(STAMP)
 	$(BIN)/python -m pytest -m release
 

@@ -18,6 +18,11 @@ from .laws import (
     chi_exact,
     hc_contact_time,
     hc_restitution,
+    hertz_hc_law,
+    hertz_tsuji_law,
+    kelvin_voigt_law,
+    linear_hc_law,
+    linear_law,
 )
 from .target import (
     Target,
@@ -25,6 +30,7 @@ from .target import (
     _p,
     _tsuji_input_for,
     _yade_viscel,
+    force_law_json,
     lammps_tsuji_input,
     tsuji_alpha,
     yade_thornton_en,
@@ -79,6 +85,7 @@ def lammps(t: Target) -> list[dict]:
               "input": _LAMMPS_UNITS + f"fix wall all wall/gran granular hooke {t.k_lin:.6g} "
                        f"{e_ref:.6g} {_TANG} damping coeff_restitution zplane 0.0 NULL",
               "realised_at_U_ref": {"e": e_ref, "t_c_s": t.t_ref},
+              "force_law": force_law_json(linear_law(t.M, t.k_lin, t.c_lin), False),
               "notes": ["contact time independent of speed (the model's falls as "
                         "U^-1/5)", _LAMMPS_NEW.format(alt="mass_velocity")]})
     v += _lammps_any_version(t)
@@ -101,6 +108,7 @@ def _lammps_any_version(t: Target) -> list[dict]:
             "input": _LAMMPS_UNITS + f"fix wall all wall/gran granular hertz "
                      f"{t.k_pressure:.9g} {e_ts:.9g} {_TANG} damping tsuji zplane 0.0 NULL",
             "realised_at_U_ref": {"e": t.tsuji_free[0], "t_c_s": t.tsuji_free[1]},
+            "force_law": force_law_json(hertz_tsuji_law(t.M, t.k, t.e_ref), False),
             "notes": [_LAMMPS_ANY, "e_tsuji is not e: it is the input at which Tsuji's "
                       "fitted polynomial gives the exact damping", t.common_t]},
            {"name": "hertz + viscoelastic (pair/fix granular, Kelvin-Voigt)",
@@ -115,6 +123,7 @@ def _lammps_any_version(t: Target) -> list[dict]:
                      "NULL",
             "realised_at_U_ref": {"e": float(e_kv[0]), "t_c_s": float(t_kv[0])},
             "_e_grid": kv.evaluate(t.grid)[0],
+            "force_law": force_law_json(kelvin_voigt_law(t.M, t.k, kv.params["A"]), False),
             "notes": [_LAMMPS_ANY, "hertz (pressure-unit k_n) rather than hertz/material: "
                       "the two versions differ in the wall's E_eff"]},
            {"name": "hooke + mass_velocity (linear, constant e, any version)",
@@ -126,6 +135,7 @@ def _lammps_any_version(t: Target) -> list[dict]:
             "input": _LAMMPS_UNITS + f"fix wall all wall/gran granular hooke {t.k_lin:.9g} "
                      f"{t.c_lin / t.M:.9g} {_TANG} damping mass_velocity zplane 0.0 NULL",
             "realised_at_U_ref": {"e": t.e_ref, "t_c_s": t.t_ref},
+            "force_law": force_law_json(linear_law(t.M, t.k_lin, t.c_lin), False),
             "notes": [_LAMMPS_ANY]}]
     return out
 
@@ -158,6 +168,7 @@ def _lammps_kv(t: Target) -> dict:
                      f"NULL {gam:.6g} NULL 0.0 0 zplane 0.0 NULL",
             "realised_at_U_ref": {"e": float(e_kv[0]), "t_c_s": float(t_kv[0])},
             "_e_grid": cal.evaluate(t.grid)[0],
+            "force_law": force_law_json(kelvin_voigt_law(t.M, t.k, A), False),
             "notes": ["e varies with speed as the model's loading stage does; "
                       "pair granular: the hertz + viscoelastic variant (eta_n0 = gamma_n)",
                       _LAMMPS_ANY]}
@@ -230,6 +241,7 @@ def _yade_viscel_variant(t: Target) -> dict:
                       + "ip2 = Ip2_ViscElMat_ViscElMat_ViscElPhys()\n"
                       "law2 = Law2_ScGeom_ViscElPhys_Basic()"),
             "realised_at_U_ref": {"e": e_ref, "t_c_s": t.t_ref},
+            "force_law": force_law_json(linear_law(M, kn_c, cn_c), True),
             "notes": ["Law2_ScGeom_ViscElPhys_Basic clips the normal force at zero; tc, "
                       "en above include that (Schwager & Poschel), so e_ref and t_i are "
                       "met at every speed / at U_ref",
@@ -268,8 +280,6 @@ def _yade_mindlin_variant(t: Target) -> dict:
         True, ["Law2_ScGeom_MindlinPhys_Mindlin clips the normal force at zero: betan (or "
                "en) above includes that", "e_for_exact_match is the en of a Yade that "
                "converts en by Tsuji's relation (before Thornton's)", _WALL])
-    e_r, t_r = t.tsuji(e_use, True)
-    d["realised_at_U_ref"] = {"e": e_r, "t_c_s": t_r}
     return d
 
 
@@ -294,6 +304,7 @@ def mercurydpm(t: Target) -> list[dict]:
          "input": si + f"species->setCollisionTimeAndRestitutionCoefficient({t.t_ref:.6g}, "
                   f"{e_ref:.6g}, {2.0 * M:.6g});",
          "realised_at_U_ref": {"e": e_ref, "t_c_s": t.t_ref},
+         "force_law": force_law_json(linear_law(M, t.k_lin, t.c_lin), False),
          "notes": ["speed-independent e and t_c"]}]
 
 
@@ -318,7 +329,6 @@ def chrono(t: Target) -> list[dict]:
                "SetDefaultEffectiveCurvatureRadius otherwise): check it is R",
                "ContactForceModel::Flores is not implemented (falls through to Hooke)",
                "not run here: PyChrono is neither on PyPI nor in Debian"])
-    d["realised_at_U_ref"] = dict(zip(("e", "t_c_s"), t.tsuji(e_use, True), strict=True))
     return [d]
 
 
@@ -368,6 +378,7 @@ def drake(t: Target) -> list[dict]:
                       f"<drake:hunt_crossley_dissipation>{dd:.9g}"
                       "</drake:hunt_crossley_dissipation></drake:proximity_properties>",
              "realised_at_U_ref": {"e": t.e_ref, "t_c_s": t.t_ref},
+             "force_law": force_law_json(linear_hc_law(t.M, k, dd), False),
              "notes": ["Drake's point contact is linear in x, not Hertz: t_c is "
                        "speed independent, e falls with d U",
                        "the ground: the same dissipation and a 1e9 x stiffness (k is the "
@@ -399,6 +410,7 @@ def simbody(t: Target) -> list[dict]:
              "realised_at_U_ref": {"e": e_ref,
                                    "t_c_s": float(hc_contact_time(xe) * _hertz_time_unit(
                                        t.M, t.k, np.array([U_ref]))[0])},
+             "force_law": force_law_json(hertz_hc_law(t.M, t.k, 1.5 * c * t.k), False),
              "notes": ["e varies with speed as x0 = chi U/U_ref (compare_laws)",
                        "earlier exports gave stiffness as E*^(2/3) (Pa^(2/3)); Simbody takes "
                        "E* in Pa (measured: t_c 7.56 x too long with the former)"]}]

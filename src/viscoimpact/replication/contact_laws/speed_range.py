@@ -100,5 +100,6 @@ def add_speed_range(t: Target, variants: list[dict],
                 "e_at_U_ref": _p(e_star, "1", "e the law realises at U_ref when fitted by "
                                  "least squares in e over the range"),
                 "parameters": w["parameters"], "input": w["input"],
+                "force_law": w["force_law"],
                 **_worst(U, matched_restitution(law, e_star, ratio), e_model)}}
     return variants

@@ -18,11 +18,28 @@ from .core import (
     hertz_stiffness,
     model_impact,
 )
-from .laws import damping_ratio, hertz_tsuji_law, integrate_law, linear_response
+from .laws import ForceLaw, damping_ratio, hertz_tsuji_law, integrate_law, linear_response
 
 
 def _p(value: float, unit: str, meaning: str) -> dict:
     return {"value": float(value), "unit": unit, "meaning": meaning}
+
+
+def force_law_json(law: ForceLaw, no_tension: bool) -> dict:
+    """The normal force a code computes with a variant's inputs, for the sphere on the wall:
+    ``F = sum c d^(i/4) v^j`` (N; ``terms`` = [c, i, j], SI), the force clipped at zero if
+    ``no_tension``: the law :func:`~.laws.integrate_law` predicts the code's e, t_c with."""
+    return {"mass_kg": float(law.M), "terms": [[float(c), int(i), int(j)] for c, i, j in
+                                                 law.terms],
+            "no_tension": bool(no_tension),
+            "meaning": "F = sum c d^(i/4) v^j (N), d the overlap (m), v its rate (m/s)"}
+
+
+def force_law_from_json(d: dict) -> tuple[ForceLaw, bool]:
+    """(law, no_tension) of a variant's ``force_law`` (:func:`force_law_json`)."""
+    return (ForceLaw(float(d["mass_kg"]), tuple((float(c), int(i), int(j))
+                                                for c, i, j in d["terms"])),
+            bool(d["no_tension"]))
 
 
 def _tsuji_input_for(e_target: float, no_tension: bool) -> float:
@@ -147,15 +164,18 @@ class Target:
                         notes: list[str]) -> dict:
         """A variant of the Hertz constant-e law (Tsuji damping) with its realised e, t_c and
         the inputs that match e (clipped force) and t_c as well."""
-        e_real, t_real = self.tsuji_clip if no_tension else self.tsuji_free
         d = {"name": name, "law": "hertz_const_e", "parameters": params, "input": snippet,
-             "realised_at_U_ref": {"e": e_real, "t_c_s": t_real}, "notes": list(notes)}
+             "realised_at_U_ref": None, "notes": list(notes)}
         e_use = self.e_ref
         if no_tension:
             e_use = _tsuji_input_for(self.e_ref, True)
             d["parameters"]["e_for_exact_match"] = _p(
                 e_use, "1", "restitution input that makes the clipped law realise e_ref "
                             f"= {self.e_ref:.6g} (the code clips the force at zero)")
+        # the snippets of clipping codes enter e_for_exact_match: they realise e_ref
+        e_real, t_real = self.tsuji(e_use, True) if no_tension else self.tsuji_free
+        d["realised_at_U_ref"] = {"e": e_real, "t_c_s": t_real}
+        d["force_law"] = force_law_json(hertz_tsuji_law(self.M, self.k, e_use), no_tension)
         # e does not depend on the modulus, t_c ~ k^(-2/5): the modulus that also gives t_i
         t_use = integrate_law(hertz_tsuji_law(self.M, self.k, e_use), self.U_ref, no_tension)[1]
         key = next(iter(params))
