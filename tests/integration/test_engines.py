@@ -16,6 +16,7 @@ import functools
 import pytest
 from engine_scenes import (
     EngineMissing,
+    drake_version,
     lammps_executables,
     lammps_version,
     run_drake,
@@ -136,28 +137,23 @@ def test_yade(index, material, where):
     check("Yade", version, material, v, where, run_yade, 3e-4, 2e-3)
 
 
-@pytest.mark.parametrize("where", WHERE)
-@pytest.mark.parametrize("material", MATERIALS)
-def test_drake(material, where):
-    try:
-        from engine_scenes import drake_version
-
-        version = drake_version()
-    except EngineMissing as err:
-        pytest.skip(str(err))
-    v = export(material, "drake")["variants"][0]
-    check("Drake", version, material, v, where, run_drake, 1e-6, 2e-4)
+MULTIBODY = {"drake": ("Drake", drake_version, run_drake),
+             "simbody": ("Simbody", simbody_version, run_simbody)}
 
 
 @pytest.mark.parametrize("where", WHERE)
 @pytest.mark.parametrize("material", MATERIALS)
-def test_simbody(material, where):
+@pytest.mark.parametrize("code", list(MULTIBODY))
+def test_multibody(code, material, where):
+    """Drake's point contact and Simbody's Hunt-Crossley force: adaptive integrators at 1e-10,
+    so e to 1e-6 and t_c to the sampling (3 t_c / 20000-30000)."""
+    label, version_of, run = MULTIBODY[code]
     try:
-        version = simbody_version()
+        version = version_of()
     except EngineMissing as err:
         pytest.skip(str(err))
-    v = export(material, "simbody")["variants"][0]
-    check("Simbody", version, material, v, where, run_simbody, 1e-6, 2e-4)
+    check(label, version, material, export(material, code)["variants"][0], where, run, 1e-6,
+          2e-4)
 
 
 @pytest.mark.parametrize("code", ["liggghts", "mercurydpm", "chrono", "musen"])

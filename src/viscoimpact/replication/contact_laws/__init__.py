@@ -57,8 +57,8 @@ The laws (``d`` the overlap, ``v = dd/dt`` > 0 on approach; force per particle m
     on the whole path).  The chi formulas are approximations of that root: the HC and LN ones
     are exact only as ``e -> 1`` (errors O((1 - e)^2)); Flores's and Gonthier's are built to
     hold at lower ``e`` too (:func:`chi_exact` gives the exact inverse).  Simbody's
-    ``HuntCrossleyForce`` is this law with ``stiffness^{3/2} = E*`` and
-    ``dissipation = chi / (1.5 v0)`` (Simbody/src/HuntCrossleyForce.cpp).
+    ``HuntCrossleyForce`` is this law with ``stiffness = E*`` (Pa, the plane-strain modulus;
+    simbody/internal/HuntCrossleyForce.h) and ``dissipation = chi / (1.5 v0)``.
 ``kelvin_voigt``
     The viscoelastic Hertz law of Kuwabara & Kono and Brilliantov et al. (Phys. Rev. E 53,
     5382, 1996), ``F = k (d^{3/2} + A (3/2) d^{1/2} v)``, the paper's loading stage (Eq. 8 with
