@@ -323,3 +323,23 @@ def test_exports_reproduce_the_model_through_the_codes_formulas(tmp_path):
 def test_bad_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_speed_range_of_an_export_against_compare_laws():
+    # the largest e error over the range of the laws as matched at U_ref, from the export's
+    # speed_range, against compare_laws over the same speeds (Calibration.evaluate: another
+    # route); the least-squares constant e is the mean of the model's e there
+    c = cl.paper_case("NR", n_speeds=7)
+    mat, m, r, U = c["material"], c["M"], c["R"], c["U_ref"]
+    speeds = np.union1d(c["speeds"], [U])
+    ds = cl.compare_laws(mat, m, r, speeds, U, c["nu"], laws=("linear_const_e", "drake_point"))
+    for code, law in (("drake", "drake_point"), ("mercurydpm", "linear_const_e")):
+        ex = cl.export_parameters(mat, m, r, U, code, nu=c["nu"], speeds=speeds)
+        v = next(v for v in ex["variants"] if v["law"] == law)
+        err = np.abs(ds["rel_err_e"].sel(law=law).values)
+        sr = v["speed_range"]
+        assert sr["match_at_U_ref"]["max_abs_rel_err_e"] == pytest.approx(err.max(), rel=1e-8)
+        assert sr["match_at_U_ref"]["at_speed_m_s"] == speeds[int(np.argmax(err))]
+    ls = v["speed_range"]["least_squares"]
+    assert ls["e_at_U_ref"]["value"] == pytest.approx(float(ds["e_model"].mean()), rel=1e-12)
+    assert ls["parameters"]["e"]["value"] == pytest.approx(ls["e_at_U_ref"]["value"])
