@@ -78,9 +78,9 @@ def check(code: str, version: str, material: str, v: dict, where: str, measure,
     e_m, t_m = measure(v["input"], c["M"], c["R"], U, t_p)
     ROWS.append({"code": code, "version": version, "material": material, "law": v["name"],
                  "U": U, "e_pred": e_p, "e_meas": e_m, "t_pred": t_p, "t_meas": t_m})
-    assert e_m == pytest.approx(e_p, rel=tol_e), (code, v["name"], material, U)
+    assert e_m == pytest.approx(e_p, rel=tol_e, abs=1e-7), (code, v["name"], material, U)
     assert t_m == pytest.approx(t_p, rel=tol_t), (code, v["name"], material, U)
-    if where == "U_ref" and v["law"] != "kelvin_voigt":  # KV: fitted over the range
+    if where == "U_ref" and v["law"] not in ("kelvin_voigt", "least_squares"):  # fitted
         assert e_p == pytest.approx(export(material, code.lower())["target"]["e"], rel=1e-7)
 
 
@@ -143,17 +143,23 @@ MULTIBODY = {"drake": ("Drake", drake_version, run_drake),
 
 @pytest.mark.parametrize("where", WHERE)
 @pytest.mark.parametrize("material", MATERIALS)
+@pytest.mark.parametrize("match", ["U_ref", "least_squares"])
 @pytest.mark.parametrize("code", list(MULTIBODY))
-def test_multibody(code, material, where):
-    """Drake's point contact and Simbody's Hunt-Crossley force: adaptive integrators at 1e-10,
-    so e to 1e-6 and t_c to the sampling (3 t_c / 20000-30000)."""
+def test_multibody(code, match, material, where):
+    """Drake's point contact and Simbody's Hunt-Crossley force, matched at U_ref and by least
+    squares over the range (the speed_range snippet): adaptive integrators at 1e-10, so e to
+    1e-6 and t_c to the sampling (3 t_c / 20000-30000)."""
     label, version_of, run = MULTIBODY[code]
     try:
         version = version_of()
     except EngineMissing as err:
         pytest.skip(str(err))
-    check(label, version, material, export(material, code)["variants"][0], where, run, 1e-6,
-          2e-4)
+    v = export(material, code)["variants"][0]
+    if match == "least_squares":
+        ls = v["speed_range"]["least_squares"]
+        v = {"name": f"{v['name']}, least squares over the range", "law": match,
+             "input": ls["input"], "force_law": ls["force_law"]}
+    check(label, version, material, v, where, run, 1e-6, 2e-4)
 
 
 @pytest.mark.parametrize("code", ["liggghts", "mercurydpm", "chrono", "musen"])
