@@ -306,7 +306,7 @@ def test_exports_reproduce_the_model_through_the_codes_formulas(tmp_path):
 
 
 @pytest.mark.parametrize("call,match", [
-    (lambda: cl.compare_laws("PMMA", -1.0, R, [1, 2], 1.5), "M must be a positive"),
+    (lambda: cl.compare_laws("PMMA", -1.0, R, [1, 2], 1.5), "M must be finite and > 0"),
     (lambda: cl.compare_laws("PMMA", M, R, [2, 1], 1.5), "strictly increasing"),
     (lambda: cl.compare_laws("PMMA", M, R, [1, 2], 3.0), "U_ref must lie within"),
     (lambda: cl.compare_laws("PMMA", M, R, [1, 2], 1.5, nu=0.7), r"nu must .*0\.7"),
@@ -318,7 +318,7 @@ def test_exports_reproduce_the_model_through_the_codes_formulas(tmp_path):
     (lambda: cl.export_parameters("PMMA", M, R, 50.0, "pfc"), "code must be one of"),
     (lambda: cl.hc_restitution(-1.0), "x0 must be finite"),
     (lambda: cl.damping_ratio(1.2), r"e must be a number in \(0, 1\); got 1\.2"),
-    (lambda: cl.integrate_law(cl.linear_law(M, 1.0, 0.0), 0.0), "U must be a positive"),
+    (lambda: cl.integrate_law(cl.linear_law(M, 1.0, 0.0), 0.0), "U must be finite and > 0"),
 ])
 def test_bad_input(call, match):
     with pytest.raises(ValueError, match=match):

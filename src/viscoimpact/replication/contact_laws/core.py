@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ... import checks
 from ... import materials as mt
 
 #: The laws compared, in the order of the dataset's ``law`` coordinate.
@@ -51,33 +52,15 @@ _STICK = 1e-12
 # --------------------------------------------------------------------------------------------
 
 def _positive(name: str, x) -> float:
-    try:
-        v = float(x)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a positive finite number; got {x!r}") from None
-    if not (np.isfinite(v) and v > 0):
-        raise ValueError(f"{name} must be a positive finite number; got {x!r}")
-    return v
+    return checks.real_scalar(name, x, 0.0, low_open=True)
 
 
 def _restitution(name: str, e) -> float:
-    try:
-        v = float(e)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number in (0, 1); got {e!r}") from None
-    if not (0.0 < v < 1.0):
-        raise ValueError(f"{name} must be a number in (0, 1); got {e!r}")
-    return v
+    return checks.real_scalar(name, e, 0.0, 1.0, low_open=True, high_open=True)
 
 
 def _poisson(nu) -> float:
-    try:
-        v = float(nu)
-    except (TypeError, ValueError):
-        raise ValueError(f"nu must be a number in [0, 0.5]; got {nu!r}") from None
-    if not (0.0 <= v <= 0.5):
-        raise ValueError(f"nu must be a number in [0, 0.5]; got {nu!r}")
-    return v
+    return checks.real_scalar("nu", nu, 0.0, 0.5)
 
 
 def _speeds(speeds) -> np.ndarray:
