@@ -1,0 +1,452 @@
+"""The relaxation spectrum from impacts without a family: a regularised Prony inversion
+through the full hereditary model (issue 23).
+
+The spectrum is a set of non-negative weights ``G_k`` on a log-spaced grid of relaxation
+times ``lambda_k`` (``per_decade`` per decade over the data's t_i range widened by ``pad``
+each side), plus the equilibrium modulus ``G_inf`` and an optional Newtonian part ``eta`` (a
+mode ``FAST_BELOW`` times faster than the grid, which the impacts see as a viscosity).  The
+weights are fitted to ln K and ln t_i of every impact (to ln K alone when ``G_inf`` is given)
+through the full model, Eqs. (1)-(6) (:func:`viscoimpact.hereditary_fast.
+hereditary_sensitivities` gives the model and its Jacobian), with the Tikhonov penalty
+``alpha |L w|^2`` on the second differences of the weights over ln lambda (a smooth H):
+
+* **Gauss-Newton with non-negativity**: each step solves the linearised, penalised problem
+  exactly as a non-negative least-squares problem (scipy ``nnls``, as pyvisco's Prony fit but
+  linearised about the iterate), then halves the step until the penalised objective falls.
+* **alpha by generalised cross-validation** (GCV, Golub-Heath-Wahba 1979) of the linearised
+  problem about the current iterate: ``V(alpha) = m |r|^2 / (m - tr A)^2`` with ``A`` the
+  influence matrix of the free (non-zero) weights; GCV is re-evaluated after each re-fit
+  until alpha settles.  Why GCV: it needs no noise level (the users' data come without one)
+  and estimates the prediction error, so its minimum is a defined number even on the few
+  dozen data of an impact series; the L-curve's corner is ill-defined with the kinks the
+  non-negativity puts into the curve, and pyReSpect's Bayesian criterion needs a prior on
+  the noise and a sampling of the evidence that costs more Jacobians.  A minimum on the edge
+  of the alpha grid is "no minimum found" (an error, nothing written).
+* **uncertainty**: a parametric bootstrap of the linearised, constrained problem at the
+  chosen alpha: data redrawn with the residual scale ``s^2 = |r|^2 / (m - tr A)``, each draw
+  solved by nnls (no model solves), their covariance gives the 1-sd bands on H, G_i, eta_i.
+  Unlike the posterior covariance ``s^2 (J^T J + alpha L^T L)^{-1}`` it carries the
+  non-negativity (which constrains a spectrum far more than a small alpha does); like it, it
+  does not carry the smoothing bias (the band is that of the resolved spectrum).
+* **the window the impacts sense**: the model-resolution matrix ``R = (J^T J + alpha L^T
+  L)^{-1} J^T J`` over all parameters (``G_inf`` and ``eta`` included: a slow mode the data
+  cannot tell from ``G_inf``, or a fast one from ``eta``, has a small diagonal ``R_kk``).
+  The window is the span of lambda around the largest ``R_kk`` where ``R_kk`` >= WINDOW_LEVEL
+  times it; outside, the weights are set by the penalty (the prior: the smooth continuation),
+  not by the data.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import nnls
+
+from ..hereditary import Prony
+from ..hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_batch
+from ..scales import sphere_mass
+
+#: grid modes per decade and its widening beyond the data's t_i range (each side, factor)
+PER_DECADE, PAD = 6.0, 100.0
+#: the Newtonian mode sits this factor below the grid's fastest mode
+FAST_BELOW = 1e3
+#: solver tolerance of the fit (~3e-8 in K and t_i, far below any data error)
+RTOL = 1e-6
+#: alpha grid of the GCV scan, relative to trace(J^T J)/trace(L^T L)
+ALPHA_GRID = np.geomspace(1e-9, 1e1, 41)
+#: resolution level bounding the sensed window (fraction of the largest diagonal element)
+WINDOW_LEVEL = 0.5
+#: fewest impacts, and fewest per decade of the data's t_i range
+MIN_IMPACTS, MIN_PER_DECADE = 6, 4
+#: the t_i range must span at least this factor (one time scale gives no spectrum)
+MIN_T_RATIO = 2.0
+#: chord (Gauss-Newton with a held Jacobian) iterations per alpha, and GCV rounds
+GN_ITER, GCV_ROUNDS = 8, 3
+#: draws of the band's bootstrap and its seed (bands reproducible)
+BOOT_DRAWS, BOOT_SEED = 300, 23
+#: lower bound of G_inf relative to the modulus scale (the solver needs G_inf > 0)
+GINF_FLOOR = 1e-4
+
+
+class SpectrumInversionError(ValueError):
+    """The data cannot give a spectrum (too few impacts, one time scale, a grid outside the
+    data, no GCV minimum); the message gives the numbers."""
+
+
+@dataclass(frozen=True)
+class PronyFit:
+    """A spectrum found from impacts (SI units): the grid ``lam`` (s) and weights ``G`` (Pa),
+    ``G_inf`` (Pa), ``eta`` (Pa s, the Newtonian part) with ``cov`` (of G..., G_inf, eta),
+    the chosen ``alpha`` with the GCV curve (``alphas``, ``gcv``), the resolution diagonal
+    ``resolution`` over the grid and the sensed ``window`` (s, s), the model at the solution
+    (``K_fit``, ``t_fit``), the residuals (ln model - ln data, K then t_i), the residual scale
+    ``sigma`` (of ln K, ln t_i), the number of Jacobians and the wall time (s)."""
+
+    lam: np.ndarray
+    G: np.ndarray
+    G_inf: float
+    eta: float
+    lam_fast: float
+    cov: np.ndarray
+    alpha: float
+    alphas: np.ndarray
+    gcv: np.ndarray
+    resolution: np.ndarray
+    window: tuple[float, float]
+    K_fit: np.ndarray
+    t_fit: np.ndarray
+    residuals: np.ndarray
+    sigma: float
+    dof: float
+    n_jacobians: int
+    seconds: float
+    info: dict = field(default_factory=dict)
+
+    @property
+    def dln(self) -> float:
+        """Grid spacing in ln lambda."""
+        return float(np.log(self.lam[1] / self.lam[0]))
+
+    def prony(self) -> Prony:
+        """The spectrum as a Prony series (the Newtonian part as its fast mode)."""
+        return to_prony(self.lam, self.G, self.G_inf, self.eta, self.lam_fast)
+
+    def H(self) -> tuple[np.ndarray, np.ndarray]:
+        """H(lambda_k) = G_k / dln lambda (Pa) and its 1-sd band."""
+        n = self.lam.size
+        sd = np.sqrt(np.clip(np.diag(self.cov)[:n], 0, None))
+        return self.G / self.dln, sd / self.dln
+
+    def relaxation(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """The relaxation modulus G(t) = G_inf + sum G_k exp(-t/lam_k) (Pa) and its 1-sd
+        band (the Newtonian part, a delta at t = 0, left out)."""
+        t = np.atleast_1d(np.asarray(t, float))
+        a = np.concatenate([np.exp(-t[:, None] / self.lam[None, :]), np.ones((t.size, 1)),
+                            np.zeros((t.size, 1))], axis=1)
+        x = np.concatenate([self.G, [self.G_inf, self.eta]])
+        return a @ x, np.sqrt(np.clip(np.einsum("ij,jk,ik->i", a, self.cov, a), 0, None))
+
+    def moduli(self, t) -> dict[str, np.ndarray]:
+        """G_i(t) = G_inf + sum_{lam_k >= t} G_k (Pa) and eta_i(t) = eta + sum_{lam_k < t}
+        G_k lam_k (Pa s), approximation (7)'s split of the spectrum, with 1-sd bands."""
+        t = np.atleast_1d(np.asarray(t, float))
+        slow = self.lam[None, :] >= t[:, None]
+        aG = np.concatenate([slow, np.ones((t.size, 1)), np.zeros((t.size, 1))], axis=1)
+        aE = np.concatenate([np.where(slow, 0.0, self.lam[None, :]), np.zeros((t.size, 1)),
+                             np.ones((t.size, 1))], axis=1)
+        x = np.concatenate([self.G, [self.G_inf, self.eta]])
+        band = [np.sqrt(np.clip(np.einsum("ij,jk,ik->i", a, self.cov, a), 0, None))
+                for a in (aG, aE)]
+        return {"G_i": aG @ x, "G_i_sd": band[0], "eta_i": aE @ x, "eta_i_sd": band[1]}
+
+
+def to_prony(lam, G, G_inf: float, eta: float, lam_fast: float) -> Prony:
+    """A Prony series of grid weights, G_inf and the Newtonian part (mode at lam_fast)."""
+    lam = np.asarray(lam, float)
+    G = np.asarray(G, float)
+    if eta > 0:
+        return Prony(float(G_inf), np.concatenate([[eta / lam_fast], G]),
+                     np.concatenate([[lam_fast], lam]))
+    return Prony(float(G_inf), G, lam)
+
+
+def grid_for(t_i, per_decade: float = PER_DECADE, pad: float = PAD,
+             lam_range: tuple[float, float] | None = None) -> np.ndarray:
+    """The log-spaced grid of relaxation times (s) for impact durations ``t_i`` (s): over
+    [min t_i / pad, max t_i * pad], or ``lam_range``, which must contain the t_i range."""
+    t = np.asarray(t_i, float)
+    lo_t, hi_t = float(t.min()), float(t.max())
+    if lam_range is None:
+        lo, hi = lo_t / pad, hi_t * pad
+    else:
+        lo, hi = (float(v) for v in lam_range)
+        if not (0 < lo < hi):
+            raise SpectrumInversionError(f"lam_range must satisfy 0 < lo < hi; got {lam_range}")
+        if lo > lo_t or hi < hi_t:
+            raise SpectrumInversionError(
+                f"the grid [{lo:.3g}, {hi:.3g}] s does not contain the data's window: impact "
+                f"durations t_i from {lo_t:.3g} to {hi_t:.3g} s (the impacts sense relaxation "
+                f"times around t_i); widen lam_range to include it")
+    if not (isinstance(per_decade, (int, float)) and 1 <= per_decade <= 30):
+        raise SpectrumInversionError(f"per_decade must lie in [1, 30]; got {per_decade!r}")
+    n = max(int(math.ceil(math.log10(hi / lo) * per_decade)), 3)
+    return np.geomspace(lo, hi, n)
+
+
+def _second_difference(n: int, extra: int) -> np.ndarray:
+    L = np.zeros((n - 2, n + extra))
+    for i in range(n - 2):
+        L[i, i:i + 3] = (1.0, -2.0, 1.0)
+    return L
+
+
+def _hertz_modulus(M, R, U0, nu, t_i) -> np.ndarray:
+    """The elastic shear modulus whose Hertz impact lasts t_i (t_i ~ G^(-2/5))."""
+    b = solve_hereditary_fast_batch(Prony(1.0, np.zeros(0), np.zeros(0)), M, R, U0, nu,
+                                    rtol=1e-8)
+    return (b.t_i / np.asarray(t_i, float)) ** 2.5
+
+
+def check_data(t_i, n_impacts: int, per_decade: float = PER_DECADE) -> None:
+    """Bad data for a spectrum: too few impacts, or all at one time scale (the numbers)."""
+    t = np.asarray(t_i, float)
+    ratio = float(t.max() / t.min())
+    if ratio < MIN_T_RATIO:
+        raise SpectrumInversionError(
+            f"the impacts are all at one time scale: t_i from {t.min():.4g} to {t.max():.4g} s "
+            f"(ratio {ratio:.3g}, need >= {MIN_T_RATIO:g}); a spectrum needs impacts of "
+            "different durations (balls of several sizes, a range of speeds)")
+    dec = math.log10(ratio)
+    need = max(MIN_IMPACTS, int(math.ceil(MIN_PER_DECADE * dec)))
+    if n_impacts < need:
+        raise SpectrumInversionError(
+            f"too few impacts for a spectrum: {n_impacts} given; their t_i span {dec:.2f} "
+            f"decades ({t.min():.3g}-{t.max():.3g} s), which needs at least {need} impacts "
+            f"({MIN_PER_DECADE} per decade, at least {MIN_IMPACTS})")
+
+
+def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: float | None = None,
+              per_decade: float = PER_DECADE, pad: float = PAD,
+              lam_range: tuple[float, float] | None = None, newtonian: bool = True,
+              sigma_lnK: float | None = None, sigma_lnt: float | None = None,
+              alpha: float | None = None, rtol: float = RTOL, log=None) -> PronyFit:
+    """The relaxation spectrum of a polymer from ball impacts (module docstring).
+
+    Parameters
+    ----------
+    diameter, density, speed : array_like
+        Ball diameter (m), density (kg/m^3, scalar or per impact), impact speed (m/s).
+    K : array_like
+        Restitution coefficient (energy ratio) of each impact, in (0, 1).
+    t_i : array_like, optional
+        Impact durations (s).  Without them ``G_inf`` (Pa) must be given (K alone does not
+        fix the time scale) and the grid spans the durations the model gives.
+    nu : float
+        Poisson ratio of the polymer.
+    G_inf : float, optional
+        Equilibrium shear modulus (Pa), held fixed when given.
+    per_decade, pad, lam_range : grid: modes per decade over [min t_i / pad, max t_i * pad] s
+        or over ``lam_range`` (s, s), which must contain the t_i range.
+    newtonian : bool
+        Fit a Newtonian part (viscosity) below the grid.
+    sigma_lnK, sigma_lnt : float, optional
+        Standard deviations of ln K and ln t_i (relative weights of the two; equal by default).
+    alpha : float, optional
+        Penalty strength relative to trace(J^T J)/trace(L^T L); by default chosen by GCV.
+
+    Raises
+    ------
+    SpectrumInversionError
+        Before any solve for bad data or grid; after the fit if GCV has no interior minimum.
+    """
+    t_start = time.perf_counter()
+    say = log or (lambda *_a: None)
+    d = np.atleast_1d(np.asarray(diameter, float))
+    n_imp = d.size
+    rho = np.broadcast_to(np.asarray(density, float), (n_imp,))
+    u = np.broadcast_to(np.asarray(speed, float), (n_imp,))
+    k = np.atleast_1d(np.asarray(K, float))
+    for name, a in (("diameter", d), ("density", rho), ("speed", u), ("K", k)):
+        if a.shape != (n_imp,) or not np.all(np.isfinite(a) & (a > 0)):
+            raise SpectrumInversionError(f"{name} must be {n_imp} finite values > 0")
+    if np.any(k >= 1):
+        i = int(np.argmax(k >= 1))
+        raise SpectrumInversionError(f"K[{i}] must lie in (0, 1); got {k[i]!r}")
+    R = d / 2
+    M = sphere_mass(R, rho)
+    if t_i is None:
+        if G_inf is None:
+            raise SpectrumInversionError(
+                "K alone does not fix the time scale of the spectrum: give the impact "
+                "durations t_i or the equilibrium modulus G_inf")
+        t_est = _hertz_duration(M, R, u, nu, G_inf)
+    else:
+        t_est = np.atleast_1d(np.asarray(t_i, float))
+        if t_est.shape != (n_imp,) or not np.all(np.isfinite(t_est) & (t_est > 0)):
+            raise SpectrumInversionError(f"t_i must be {n_imp} finite values > 0")
+    check_data(t_est, n_imp, per_decade)
+    lam = grid_for(t_est, per_decade, pad, lam_range)
+    n = lam.size
+    lam_fast = float(lam[0] / FAST_BELOW)
+    G_ref = float(np.median(_hertz_modulus(M, R, u, nu, t_est))) if G_inf is None \
+        else float(G_inf)
+    wK = 1.0 / (sigma_lnK or 1.0)
+    wt = 1.0 / (sigma_lnt or 1.0)
+    fixed_inf = G_inf is not None
+    # parameters x = [w_1..w_n, w_inf, w_N]: G_k = w_k G_ref, G_inf = w_inf G_ref, the
+    # Newtonian mode's weight w_N G_ref at lam_fast (eta = w_N G_ref lam_fast)
+    lb = np.zeros(n + 2)
+    lb[n] = GINF_FLOOR
+    free = np.ones(n + 2, bool)
+    if fixed_inf:
+        free[n] = False
+    if not newtonian:
+        free[n + 1] = False
+    L = _second_difference(n, 2)
+    counter = {"jac": 0}
+
+    def prony_of(x):
+        return Prony(float(x[n]) * G_ref, np.concatenate([[x[n + 1]], x[:n]]) * G_ref,
+                     np.concatenate([[lam_fast], lam]))
+
+    def residual(Km, tm):
+        r = [wK * (np.log(Km) - np.log(k))]
+        if t_i is not None:
+            r.append(wt * (np.log(tm) - np.log(t_est)))
+        return np.concatenate(r)
+
+    def evaluate(x):
+        b = solve_hereditary_fast_batch(prony_of(x), M, R, u, nu, rtol=rtol)
+        return residual(b.K, b.t_i), b
+
+    def jacobian(x):
+        counter["jac"] += 1
+        s = hereditary_sensitivities(prony_of(x), M, R, u, nu, rtol=rtol)
+        # columns in x order: grid, G_inf, Newtonian mode
+        dK = np.concatenate([s.dK_dG[:, 1:], s.dK_dginf[:, None], s.dK_dG[:, :1]], axis=1)
+        dt = np.concatenate([s.dt_dG[:, 1:], s.dt_dginf[:, None], s.dt_dG[:, :1]], axis=1)
+        rows = [wK * dK / s.K[:, None]]
+        if t_i is not None:
+            rows.append(wt * dt / s.t_i[:, None])
+        J = np.concatenate(rows) * G_ref
+        J[:, ~free] = 0.0
+        return residual(s.K, s.t_i), J
+
+    def solve_linear(J, r, x0, a):
+        """argmin |r + J (x - x0)|^2 + a |L x|^2 over x >= lb (free ones; others fixed)."""
+        A = np.vstack([J[:, free], math.sqrt(a) * L[:, free]])
+        xf = x0.copy()
+        xf[free] = lb[free]
+        b = np.concatenate([J @ x0 - r, np.zeros(L.shape[0])]) - \
+            np.vstack([J, math.sqrt(a) * L]) @ xf
+        z, _ = nnls(A, b, maxiter=50 * A.shape[1])
+        out = xf.copy()
+        out[free] = lb[free] + z
+        return out
+
+    def objective(r, x, a):
+        return float(r @ r + a * np.sum((L @ x) ** 2))
+
+    def gauss_newton(x, a, r, J, iters):
+        """Chord iterations with the Jacobian J of the start (each costs one evaluation of
+        the model, the Jacobian ~n + 2), then the Jacobian at the end."""
+        for _ in range(iters):
+            xn = solve_linear(J, r, x, a)
+            phi = objective(r, x, a)
+            step = 1.0
+            while step > 1e-3:
+                xt = x + step * (xn - x)
+                rt, _ = evaluate(xt)
+                if objective(rt, xt, a) <= phi:
+                    break
+                step *= 0.5
+            else:
+                break
+            moved = np.max(np.abs(xt - x)) / max(np.max(np.abs(x)), 1e-12)
+            x, r = xt, rt
+            if moved < 1e-5:
+                break
+        r, J = jacobian(x)
+        return x, r, J
+
+    def gcv_curve(J, r, x0, scale):
+        m = r.size
+        out = np.empty(ALPHA_GRID.size)
+        for i, ar in enumerate(ALPHA_GRID):
+            a = ar * scale
+            xa = solve_linear(J, r, x0, a)
+            rl = r + J @ (xa - x0)
+            act = free & ((xa > lb + 1e-12 * max(1.0, np.max(xa))) | (np.arange(n + 2) >= n))
+            act &= free
+            Jf, Lf = J[:, act], L[:, act]
+            Hm = Jf @ np.linalg.pinv(Jf.T @ Jf + a * Lf.T @ Lf) @ Jf.T
+            out[i] = m * float(rl @ rl) / max(m - np.trace(Hm), 1e-3) ** 2
+        return out
+
+    # start: half the modulus in G_inf, the rest spread evenly, a little viscosity
+    x = np.zeros(n + 2)
+    x[:n] = 0.5 / n
+    x[n] = 1.0 if fixed_inf else 0.5
+    x[n + 1] = 1e-3 if newtonian else 0.0
+    r0, J0 = jacobian(x)
+    scale = float(np.trace(J0.T @ J0) / np.trace(L.T @ L))
+    if alpha is None:
+        a = 1e-2 * scale
+        x, r, J = gauss_newton(x, a, r0, J0, GN_ITER)
+        gcv = gcv_curve(J, r, x, scale)
+        for rnd in range(GCV_ROUNDS):
+            i = int(np.argmin(gcv))
+            if i in (0, ALPHA_GRID.size - 1):
+                raise SpectrumInversionError(
+                    f"GCV has no interior minimum on alpha/alpha_ref in [{ALPHA_GRID[0]:.0e}, "
+                    f"{ALPHA_GRID[-1]:.0e}] (minimum at the {'lower' if i == 0 else 'upper'} "
+                    f"end, V = {gcv[i]:.3g}; {r.size} data, {n} weights): the data do not "
+                    "fix the penalty; no spectrum written")
+            a_new = ALPHA_GRID[i] * scale
+            say("GCV round %d: alpha/alpha_ref = %.3g", rnd, ALPHA_GRID[i])
+            if rnd > 0 and abs(math.log(a_new / a)) < math.log(3.0):
+                a = a_new
+                break
+            a = a_new
+            x, r, J = gauss_newton(x, a, r, J, GN_ITER)
+            gcv = gcv_curve(J, r, x, scale)
+    else:
+        a = float(alpha) * scale
+        x, r, J = gauss_newton(x, a, r0, J0, GN_ITER)
+        x, r, J = gauss_newton(x, a, r, J, GN_ITER)
+        gcv = gcv_curve(J, r, x, scale)
+    # band: a parametric bootstrap of the linearised, constrained problem at the chosen
+    # alpha (data redrawn with the residual scale, each draw solved by nnls: no new solves
+    # of the model), so the band carries the non-negativity; s^2 = |r|^2 / (m - tr A)
+    m = r.size
+    act = free & ((x > lb + 1e-12) | (np.arange(n + 2) >= n))
+    Ja, La = J[:, act], L[:, act]
+    tr = float(np.trace(Ja @ np.linalg.pinv(Ja.T @ Ja + a * La.T @ La) @ Ja.T))
+    s2 = float(r @ r) / max(m - tr, 1.0)
+    rng = np.random.default_rng(BOOT_SEED)
+    draws = np.array([solve_linear(J, r - math.sqrt(s2) * rng.standard_normal(m), x, a)
+                      for _ in range(BOOT_DRAWS)])
+    cov_x = np.cov(draws.T)
+    Jf, Lf = J[:, free], L[:, free]
+    Rm = np.zeros((n + 2, n + 2))
+    Rm[np.ix_(free, free)] = np.linalg.pinv(Jf.T @ Jf + a * Lf.T @ Lf) @ (Jf.T @ Jf)
+    res = np.diag(Rm)[:n].copy()
+    window = _window(lam, res)
+    # SI: G..., G_inf, eta
+    D = np.concatenate([np.full(n, G_ref), [G_ref, G_ref * lam_fast]])
+    cov = cov_x * np.outer(D, D)
+    _, b = evaluate(x)
+    wsd = np.sqrt(s2)
+    return PronyFit(
+        lam=lam, G=x[:n] * G_ref, G_inf=float(x[n] * G_ref), eta=float(x[n + 1] * G_ref *
+                                                                     lam_fast),
+        lam_fast=lam_fast, cov=cov, alpha=float(a / scale), alphas=ALPHA_GRID.copy(), gcv=gcv,
+        resolution=res, window=window, K_fit=b.K, t_fit=b.t_i, residuals=r / np.concatenate(
+            [np.full(n_imp, wK)] + ([np.full(n_imp, wt)] if t_i is not None else [])),
+        sigma=float(wsd), dof=tr, n_jacobians=counter["jac"],
+        seconds=time.perf_counter() - t_start, info={"G_ref": G_ref, "rtol": rtol,
+                                                     "alpha_ref": scale})
+
+
+def _hertz_duration(M, R, u, nu, G) -> np.ndarray:
+    b = solve_hereditary_fast_batch(Prony(float(G), np.zeros(0), np.zeros(0)), M, R, u, nu,
+                                    rtol=1e-8)
+    return b.t_i
+
+
+def _window(lam, res) -> tuple[float, float]:
+    """The contiguous span of lambda around the largest resolution where it is >=
+    WINDOW_LEVEL times that (edges half a grid cell out, geometric)."""
+    i = int(np.argmax(res))
+    lev = WINDOW_LEVEL * res[i]
+    lo = i
+    while lo > 0 and res[lo - 1] >= lev:
+        lo -= 1
+    hi = i
+    while hi < res.size - 1 and res[hi + 1] >= lev:
+        hi += 1
+    half = math.sqrt(lam[1] / lam[0])
+    return float(lam[lo] / half), float(lam[hi] * half)

@@ -1,0 +1,121 @@
+"""The spectrum from impacts (issue 23): the sensitivities of the full model against central
+differences of the Radau reference and of the fast solver at a tight tolerance, the bad-input
+messages, and round trips on impacts synthesised by the full model with 1 % noise."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from viscoimpact.hereditary import Prony, solve_hereditary
+from viscoimpact.hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_batch
+from viscoimpact.measurements.prony_fit import (
+    SpectrumInversionError,
+    check_data,
+    fit_prony,
+    grid_for,
+)
+from viscoimpact.scales import sphere_mass
+
+RHO = 7.8e3
+SERIES = Prony(1e6, np.array([2e6, 1e6, 5e5]), np.array([1e-5, 1e-4, 1e-3]))
+BALL = (float(sphere_mass(0.0127 / 2, RHO)), 0.0127 / 2, 0.5)
+
+
+def _central(solve, prony, k, h):
+    """Central difference of (K, t_i) in G_k (k = -1: g_inf) with step h (Pa)."""
+    out = []
+    for sgn in (1, -1):
+        if k < 0:
+            p = Prony(prony.g_inf + sgn * h, prony.G, prony.lam)
+        else:
+            G = prony.G.copy()
+            G[k] += sgn * h
+            p = Prony(prony.g_inf, G, prony.lam)
+        r = solve(p)
+        out.append((r.K, r.t_i))
+    return [(a - b) / (2 * h) for a, b in zip(*out, strict=True)]
+
+
+def _check(s, k, ref, tol):
+    got = (s.dK_dG[0, k], s.dt_dG[0, k]) if k >= 0 else (s.dK_dginf[0], s.dt_dginf[0])
+    for g, r in zip(got, ref, strict=True):
+        assert abs(g / float(np.squeeze(r)) - 1) < tol
+
+
+def test_sensitivities_against_tight_central_differences():
+    s = hereditary_sensitivities(SERIES, *BALL, 0.5)
+    for k in (-1, 0, 1, 2):
+        ref = _central(lambda p: solve_hereditary_fast_batch(p, *BALL, 0.5, rtol=1e-11),
+                       SERIES, k, 1e3)
+        _check(s, k, ref, 3e-3)  # forward step 1e-3 g_inf: O(step) error
+
+
+@pytest.mark.slow
+def test_sensitivities_against_radau_reference():
+    s = hereditary_sensitivities(SERIES, *BALL, 0.5)
+    for k in (-1, 1):
+        ref = _central(lambda p: solve_hereditary(p, *BALL, 0.5, rtol=1e-10), SERIES, k, 1e4)
+        _check(s, k, ref, 1e-2)
+
+
+def test_bad_input_messages():
+    with pytest.raises(SpectrumInversionError, match=r"one time scale.*ratio 1\.1"):
+        check_data(np.array([1e-3, 1.1e-3] * 5), 10)
+    with pytest.raises(SpectrumInversionError, match=r"too few impacts.*7 given.*needs at "
+                       r"least 8"):
+        check_data(np.geomspace(1e-3, 1e-1, 7), 7)
+    with pytest.raises(SpectrumInversionError, match=r"does not contain the data's window"):
+        grid_for(np.geomspace(1e-3, 1e-2, 10), lam_range=(1e-6, 1e-3))
+    with pytest.raises(SpectrumInversionError, match="K alone"):
+        fit_prony([0.01] * 8, RHO, np.geomspace(0.1, 1, 8), [0.5] * 8)
+
+
+def two_peak() -> Prony:
+    """A spectrum Eq. (10) cannot represent: two log-normal peaks (1e-4 s and 1e-2 s)."""
+    lam = np.geomspace(1e-7, 1e2, 91)
+    x = np.log10(lam)
+    H = 3e6 * np.exp(-0.5 * ((x + 4) / 0.35) ** 2) + 1e6 * np.exp(-0.5 * ((x + 2) / 0.35) ** 2)
+    return Prony(1e6, H * np.log(lam[1] / lam[0]), lam)
+
+
+def synthesise(truth: Prony, noise=0.01, seed=1):
+    d = np.repeat(np.geomspace(0.0064, 0.0508, 6), 6)
+    u = np.tile(np.geomspace(0.03, 1.7, 6), 6)
+    b = solve_hereditary_fast_batch(truth, sphere_mass(d / 2, RHO), d / 2, u, 0.5, rtol=1e-8)
+    rng = np.random.default_rng(seed)
+    return (d, u, b.K * np.exp(noise * rng.standard_normal(d.size)),
+            b.t_i * np.exp(noise * rng.standard_normal(d.size)))
+
+
+def relaxation(prony: Prony, t):
+    return prony.g_inf + np.sum(prony.G * np.exp(-np.asarray(t)[:, None] / prony.lam), axis=1)
+
+
+def _round_trip(truth: Prony):
+    d, u, K, t = synthesise(truth)
+    f = fit_prony(d, RHO, u, K, t, nu=0.5)
+    lo, hi = f.window
+    assert lo < 0.3 * t.min() and hi > t.max() / 3  # the window brackets the data's scale
+    tt = np.geomspace(lo, hi, 9)
+    g, sd = f.relaxation(tt)
+    gt = relaxation(truth, tt)
+    # inside the window: the relaxation modulus within 3 sd of the band and 5 %
+    assert np.all(np.abs(g - gt) <= 3 * sd)
+    assert np.all(np.abs(g / gt - 1) < 0.05)
+    # GCV's penalty leaves residuals at the noise put in (1 %), not below (overfit)
+    assert 0.007 < f.sigma < 0.013
+    return f
+
+
+@pytest.mark.slow
+def test_round_trip_two_peak_spectrum():
+    _round_trip(two_peak())
+
+
+@pytest.mark.slow
+def test_round_trip_broad_prony_series():
+    from viscoimpact.replication.approx7 import br_material, br_prony
+
+    mat = br_material()
+    _round_trip(br_prony(mat["C"], mat["T"], mat["q"], 1e-9, 1e3, 4, dashpot=False))
