@@ -64,6 +64,7 @@ include: "workflow/rules/fig3.smk"
 include: "workflow/rules/fig4.smk"
 include: "workflow/rules/models.smk"
 include: "workflow/rules/br_full.smk"
+include: "workflow/rules/spectrum.smk"
 include: "workflow/rules/replication.smk"
 include: "workflow/rules/report.smk"
 

@@ -30,6 +30,9 @@ API = {
     "restitution": "ladder", "Restitution": "ladder", "Eq10Law": "ladder",
     # your own impact data
     "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
+    # the spectrum from impacts without a family (issue 23)
+    "fit_prony": "measurements.prony_fit", "read_prony": "measurements.prony_fit",
+    "hereditary_sensitivities": "hereditary_fast",
     # the independent high-precision reference of Eqs. (8)-(9)
     "reference_impact": "reference",
 }

@@ -119,3 +119,24 @@ def test_round_trip_broad_prony_series():
 
     mat = br_material()
     _round_trip(br_prony(mat["C"], mat["T"], mat["q"], 1e-9, 1e3, 4, dashpot=False))
+
+
+@pytest.mark.slow
+def test_written_spectrum_reads_back_for_restitution(tmp_path):
+    import viscoimpact
+    from viscoimpact.io import write_netcdf
+    from viscoimpact.measurements.prony_fit import prony_dataset
+
+    d, u, K, t = synthesise(two_peak())
+    f = fit_prony(d, RHO, u, K, t, nu=0.5, alpha=1e-4)
+    path = write_netcdf(prony_dataset(f), tmp_path / "spectrum.nc")
+    p = viscoimpact.read_prony(path)
+    ref = f.prony()
+    assert np.array_equal(p.G, ref.G) and np.array_equal(p.lam, ref.lam)
+    r = viscoimpact.restitution(p, *BALL, 0.5)
+    # the ladder (any level) against the full model on the same series
+    b = solve_hereditary_fast_batch(p, *BALL, 0.5, rtol=1e-8)
+    assert abs(r.K / float(b.K) - 1) < 0.05
+    bad = write_netcdf(prony_dataset(f).drop_vars("G"), tmp_path / "bad.nc")
+    with pytest.raises(ValueError, match="not a Prony spectrum.*missing G"):
+        viscoimpact.read_prony(bad)

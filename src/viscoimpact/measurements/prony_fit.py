@@ -43,6 +43,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import xarray as xr
 from scipy.optimize import nnls
 
 from ..hereditary import Prony
@@ -243,7 +244,7 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
         Before any solve for bad data or grid; after the fit if GCV has no interior minimum.
     """
     t_start = time.perf_counter()
-    say = log or (lambda *_a: None)
+    say = log.info if log is not None else (lambda *_a: None)
     d = np.atleast_1d(np.asarray(diameter, float))
     n_imp = d.size
     rho = np.broadcast_to(np.asarray(density, float), (n_imp,))
@@ -450,3 +451,38 @@ def _window(lam, res) -> tuple[float, float]:
         hi += 1
     half = math.sqrt(lam[1] / lam[0])
     return float(lam[lo] / half), float(lam[hi] * half)
+
+
+def prony_dataset(fit: PronyFit) -> xr.Dataset:
+    """The spectrum of a fit as a small Dataset that :func:`read_prony` reads back: the grid
+    ``lam`` (s), weights ``G`` (Pa) with their band ``G_sd``, the resolution, and the
+    attributes ``G_inf_Pa``, ``eta_Pa_s``, ``lam_fast_s``, ``window_lo_s``, ``window_hi_s``."""
+    sd = np.sqrt(np.clip(np.diag(fit.cov)[:fit.lam.size], 0, None))
+    return xr.Dataset(
+        {"G": (("lam",), fit.G, {"long_name": "Prony weight G_k", "units": "Pa"}),
+         "G_sd": (("lam",), sd, {"long_name": "1-sd band of G_k (bootstrap)", "units": "Pa"}),
+         "resolution": (("lam",), fit.resolution, {"long_name": "diagonal of the "
+                        "model-resolution matrix", "units": "1"})},
+        coords={"lam": ("lam", fit.lam, {"long_name": "relaxation time", "units": "s"})},
+        attrs={"title": "relaxation spectrum from impacts (Prony inversion through the full "
+               "hereditary model)", "G_inf_Pa": fit.G_inf, "eta_Pa_s": fit.eta,
+               "lam_fast_s": fit.lam_fast, "window_lo_s": fit.window[0],
+               "window_hi_s": fit.window[1], "alpha": fit.alpha,
+               "solver": f"fit_prony, solve_hereditary_fast rtol {fit.info['rtol']:g}"})
+
+
+def read_prony(path) -> Prony:
+    """The spectrum written by the Prony inversion (:func:`prony_dataset`, or the
+    ``results/models/br_spectrum.nc`` of the pipeline) as a :class:`viscoimpact.Prony`
+    (Pa, s) that :func:`viscoimpact.restitution` accepts; the Newtonian part is its fast
+    mode.  Raises ValueError naming the file and what is missing."""
+    from ..io import read_netcdf
+
+    ds = read_netcdf(path)
+    missing = [k for k in ("G", "lam") if k not in ds.variables] + \
+        [k for k in ("G_inf_Pa", "eta_Pa_s", "lam_fast_s") if k not in ds.attrs]
+    if missing:
+        raise ValueError(f"{path}: not a Prony spectrum of viscoimpact (missing "
+                         f"{', '.join(missing)})")
+    return to_prony(ds["lam"].values, ds["G"].values, float(ds.attrs["G_inf_Pa"]),
+                    float(ds.attrs["eta_Pa_s"]), float(ds.attrs["lam_fast_s"]))

@@ -1,0 +1,106 @@
+"""The BR spectrum from the impacts without Eq. (10) (results/models/br_spectrum.nc): the
+Prony inversion through the full model with its band and the window the impacts sense, beside
+the paper's Eq. (10) and the full-model Eq. (10) fit; the GCV curve and the residuals."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import matplotlib
+import matplotlib.figure
+import matplotlib.pyplot as plt
+import numpy as np
+import xarray as xr
+
+from .br_full import STAND_IN_LABEL
+from .common import STYLE, save_figure
+
+_STYLE = {"paper": {"color": "k", "ls": "-", "label": "paper, Eq. (10) with (7)"},
+          "eq10_full": {"color": "tab:red", "ls": "--",
+                        "label": "Eq. (10) fitted through the full model"},
+          "prony": {"color": "tab:blue", "ls": "-", "label": "Prony inversion, full model"}}
+
+
+def plot_br_spectrum(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
+    """Six panels: (a) H, (b) G_i, (c) eta_i against relaxation time / t_i, each with the
+    Prony band and the sensed window (outside it grey: the prior); (d) the resolution
+    diagonal; (e) the GCV curve with the chosen alpha; (f) residuals ln(model/data) of K and
+    t_i.  Writes stem.png and stem.pdf."""
+    with matplotlib.rc_context(STYLE):
+        fig = draw_br_spectrum(ds)
+        try:
+            return save_figure(fig, stem)
+        finally:
+            plt.close(fig)
+
+
+def _window(ax, ds):
+    lo, hi = ds.attrs["window_lo_s"], ds.attrs["window_hi_s"]
+    x0, x1 = float(ds["t"].min()), float(ds["t"].max())
+    for a, b in ((x0, lo), (hi, x1)):
+        ax.axvspan(a, b, color="0.85", zorder=0, lw=0)
+    ax.set_xlim(x0, x1)
+
+
+def draw_br_spectrum(ds: xr.Dataset) -> matplotlib.figure.Figure:
+    fig, axs = plt.subplots(2, 3, figsize=(11, 6.6), layout="constrained")
+    (aH, aG, aE), (aR, aV, aF) = axs
+    t, lam = ds["t"].values, ds["lam"].values
+    for m in ("paper", "eq10_full"):
+        st = _STYLE[m]
+        aH.loglog(t, ds["H_eq10"].sel(model10=m), color=st["color"], ls=st["ls"],
+                  label=st["label"])
+    H, Hs = ds["H"].values, ds["H_sd"].values
+    pst = _STYLE["prony"]
+    aH.fill_between(lam, np.maximum(H - Hs, H * 1e-3 + 1e-30), H + Hs, color=pst["color"],
+                    alpha=0.25, lw=0, label="Prony, 1-sd band")
+    aH.loglog(lam, np.where(H > 0, H, np.nan), color=pst["color"], marker=".", ms=3,
+              label=pst["label"])
+    aH.set(xlabel=r"relaxation time $\tau$, s", ylabel=r"$H(\tau)$, Pa",
+           title="(a) relaxation spectrum")
+    top = np.nanmax(np.concatenate([H + Hs, ds["H_eq10"].values.ravel()]))
+    aH.set_ylim(top * 1e-4, top * 2)
+    for ax, var, sdv, ylab, title in ((aG, "G_i", "G_i_sd", r"$G_i(t_i)$, Pa", "(b) G_i"),
+                                      (aE, "eta_i", "eta_i_sd", r"$\eta_i(t_i)$, Pa s",
+                                       r"(c) $\eta_i$")):
+        for m, st in _STYLE.items():
+            ax.loglog(t, ds[var].sel(model=m), color=st["color"], ls=st["ls"],
+                      label=st["label"])
+        y, s = ds[var].sel(model="prony").values, ds[sdv].values
+        ax.fill_between(t, np.maximum(y - s, y * 0.05), y + s, color=pst["color"], alpha=0.25,
+                        lw=0)
+        ax.set(xlabel=r"impact duration $t_i$, s", ylabel=ylab, title=title)
+    for ax in (aH, aG, aE):
+        _window(ax, ds)
+    aH.legend(loc="lower left", fontsize=7)
+    aR.semilogx(lam, ds["resolution"], color=pst["color"], marker=".")
+    aR.axhline(0.5 * float(ds["resolution"].max()), color="0.4", lw=0.8, ls=":",
+               label="half maximum: window edges")
+    _window(aR, ds)
+    aR.set(xlabel=r"relaxation time $\lambda_k$, s", ylabel=r"resolution $R_{kk}$",
+           title=f"(d) window {1e3 * ds.attrs['window_lo_s']:.2g}-"
+                 f"{1e3 * ds.attrs['window_hi_s']:.3g} ms (grey: prior)")
+    aR.legend(loc="upper right", fontsize=7)
+    al = ds["alpha"].values
+    aV.semilogx(al, ds["gcv"] / float(ds["gcv"].min()), color="k")
+    aV.axvline(ds.attrs["alpha"], color=pst["color"], ls="--",
+               label=rf"chosen $\alpha$ = {ds.attrs['alpha']:.2g}")
+    aV.set(xlabel=r"penalty $\alpha$ (relative)", ylabel=r"GCV $V(\alpha)/V_{min}$",
+           title="(e) GCV criterion")
+    aV.legend(loc="upper left", fontsize=7)
+    td = ds["t_data"].values
+    for m, st in _STYLE.items():
+        rK = np.log(ds["K_model"].sel(model=m).values / ds["K_data"].values)
+        rt = np.log(ds["t_model"].sel(model=m).values / td)
+        aF.semilogx(td, 100 * rK, ls="none", marker="o", ms=3, mfc="none", color=st["color"])
+        aF.semilogx(td, 100 * rt, ls="none", marker="x", ms=3, color=st["color"])
+    aF.plot([], [], "ko", mfc="none", ms=3, label="K")
+    aF.plot([], [], "kx", ms=3, label=r"$t_i$")
+    aF.set(xlabel=r"$t_i$ (stand-in), s", ylabel="ln(model/data), %",
+           title="(f) residuals (stand-in data)")
+    aF.plot([], [], ls="none", label=STAND_IN_LABEL)
+    aF.legend(loc="lower right", fontsize=7)
+    fig.suptitle("BR spectrum from impacts without Eq. (10) - STAND-IN DATA (the paper's "
+                 "curves, not measurements)", fontsize=10)
+    return fig
