@@ -202,9 +202,11 @@ def build_parser() -> argparse.ArgumentParser:
                      help="number of pairs-bootstrap resamples of the fit (0: none; default 2000)")
     inv.add_argument("--seed", type=_integer("seed", *SEED), default=1, metavar="SEED",
                      help="seed of the bootstrap's random numbers, an integer (default 1)")
-    inv.add_argument("--law", choices=("spectrum", "constant"), default="spectrum",
+    inv.add_argument("--law", choices=("spectrum", "constant", "prony"), default="spectrum",
                      help=("material law of the restitution-only fit (rows without contact "
-                           "times): spectrum = Eq. (10), constant = constant G_i, eta_i"))
+                           "times): spectrum = Eq. (10), constant = constant G_i, eta_i; "
+                           "prony = no family: a regularised Prony spectrum through the full "
+                           "model (every row with a contact time, or --modulus as G_inf)"))
     inv.add_argument("--modulus", type=_positive("modulus"), metavar="PA",
                      help=("a known modulus, Pa: G_i (constant) or the relaxed C (spectrum); "
                            "selects the restitution-only fit"))
@@ -424,6 +426,8 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
         parser.error(f"argument CSV: {err}")
     from .measurements.identify import plan, shear_modulus, uses_identify
 
+    if args.law == "prony":
+        return _invert_prony(parser, args, imp)
     rentry = {"law": args.law, "poisson_ratio": args.poisson, "model": args.model,
               "model_tolerance": args.model_tolerance,
               "modulus_Pa": None if args.modulus is None else shear_modulus(
@@ -484,6 +488,43 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     ds = read_netcdf(nc)
     written += plot_measurement(ds, out / "spectrum", boot=boot)
     written.append(write_fragment([measurements_numbers(ds, boot)], out / "spectrum_numbers.rst"))
+    for path in written:
+        print(f"wrote {path}")
+    return 0
+
+
+def _invert_prony(parser, args, imp) -> int:
+    """--law prony: the Prony inversion through the full model into --out (spectrum_prony.nc,
+    which viscoimpact.read_prony reads, and its plot)."""
+    from .io import write_netcdf
+    from .measurements.identify import shear_modulus
+    from .measurements.prony_fit import SpectrumInversionError, impacts_prony_dataset
+    from .plots.br_spectrum import plot_prony
+
+    G_inf = None if args.modulus is None else shear_modulus(args.modulus, args.modulus_kind,
+                                                            args.poisson)
+    if not imp.all_times and G_inf is None:
+        parser.error("argument --law prony: rows without a contact time need --modulus (the "
+                     "equilibrium modulus G_inf: K alone does not fix the time scale)")
+    name = args.name if args.name is not None else args.csv.stem
+    print(f"read {imp.n} impacts from {imp.path}: Prony inversion through the full model")
+    try:
+        ds = impacts_prony_dataset(imp, args.poisson, G_inf=G_inf, name=name)
+    except SpectrumInversionError as err:
+        parser.error(f"argument CSV: {err}")
+    try:
+        args.out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        parser.error(f"argument --out: cannot create {str(args.out)!r}: {err.strerror}")
+    a = ds.attrs
+    print(f"G_inf = {a['G_inf_Pa']:.4g} Pa, eta = {a['eta_Pa_s']:.4g} Pa s, {ds.sizes['lam']} "
+          f"weights, alpha (GCV) {a['alpha']:.3g}, rms ln residual {a['sigma_ln']:.3g}; the "
+          f"impacts sense relaxation times {a['window_lo_s']:.3g}-{a['window_hi_s']:.3g} s")
+    written = [write_netcdf(ds, args.out / "spectrum_prony.nc",
+                            config={"measurement": {"name": name, "file": str(args.csv),
+                                                    "law": "prony",
+                                                    "poisson_ratio": args.poisson}})]
+    written += plot_prony(ds, args.out / "spectrum_prony")
     for path in written:
         print(f"wrote {path}")
     return 0

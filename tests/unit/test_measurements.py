@@ -255,6 +255,7 @@ def test_fit_outside_the_law_is_refused(truth):
     with pytest.raises(m.MeasurementsError, match="0 < q < 1") as err:
         m.invert_impacts(_impacts(truth, truth["t"][::-1].copy(), truth["K"]), NU)
     assert "percentages are one cause" in str(err.value)
+    assert "--law prony" in str(err.value)  # the law, not the data, is the likely cause
 
 
 # --- malformed files ----------------------------------------------------------------------------

@@ -140,3 +140,38 @@ def test_written_spectrum_reads_back_for_restitution(tmp_path):
     bad = write_netcdf(prony_dataset(f).drop_vars("G"), tmp_path / "bad.nc")
     with pytest.raises(ValueError, match="not a Prony spectrum.*missing G"):
         viscoimpact.read_prony(bad)
+
+
+def _cli(capsys, *argv):
+    from viscoimpact.cli import main
+
+    try:
+        rc = main(list(argv))
+    except SystemExit as e:
+        rc = e.code
+    out = capsys.readouterr()
+    return rc, out.out, out.err
+
+
+@pytest.mark.slow
+def test_cli_law_prony_writes_a_spectrum_read_prony_reads(capsys, tmp_path):
+    import viscoimpact
+
+    rc, out, err = _cli(capsys, "invert", "viscoimpact:examples/br_synthetic.csv", "--poisson",
+                        "0.5", "--law", "prony", "--out", str(tmp_path))
+    assert rc == 0, err
+    assert "the impacts sense relaxation times" in out
+    p = viscoimpact.read_prony(tmp_path / "spectrum_prony.nc")
+    assert p.G.size > 20 and p.g_inf > 0
+    assert (tmp_path / "spectrum_prony.png").exists()
+
+
+def test_cli_law_prony_bad_input_writes_nothing(capsys, tmp_path):
+    csv = tmp_path / "one_scale.csv"
+    csv.write_text("ball_diameter_m,ball_density_kg_m3,speed_m_s,contact_time_s,K\n"
+                   + "".join(f"0.0127,7800,{0.5 + 0.01 * i},0.001{i},0.5\n" for i in range(8)))
+    out_dir = tmp_path / "out"
+    rc, _, err = _cli(capsys, "invert", str(csv), "--poisson", "0.5", "--law", "prony",
+                      "--out", str(out_dir))
+    assert rc == 2 and "one time scale" in err and "ratio" in err
+    assert not out_dir.exists()

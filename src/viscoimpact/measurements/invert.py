@@ -82,8 +82,9 @@ def _check_q(q: float, q_se: float) -> None:
     if not 0 < q < 1:
         raise MeasurementsError(
             f"the fit gives q = {q:.4g} +- {q_se:.2g}: Eq. (10) needs 0 < q < 1 (beta falling "
-            "with t_i, a positive spectrum H); these impacts do not follow the BR-type law, "
-            f"or K is mis-scaled: {PERCENT_HINT}"
+            "with t_i, a positive spectrum H): the Eq. (10) law cannot fit these impacts; "
+            "`viscoimpact invert --law prony` (or law: prony) fits a spectrum without a "
+            f"family. Unless K is mis-scaled: {PERCENT_HINT}"
         )
 
 

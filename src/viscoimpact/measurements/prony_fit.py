@@ -57,7 +57,7 @@ FAST_BELOW = 1e3
 #: solver tolerance of the fit (~3e-8 in K and t_i, far below any data error)
 RTOL = 1e-6
 #: alpha grid of the GCV scan, relative to trace(J^T J)/trace(L^T L)
-ALPHA_GRID = np.geomspace(1e-9, 1e1, 41)
+ALPHA_GRID = np.geomspace(1e-9, 1e5, 57)
 #: resolution level bounding the sensed window (fraction of the largest diagonal element)
 WINDOW_LEVEL = 0.5
 #: fewest impacts, and fewest per decade of the data's t_i range
@@ -469,6 +469,46 @@ def prony_dataset(fit: PronyFit) -> xr.Dataset:
                "lam_fast_s": fit.lam_fast, "window_lo_s": fit.window[0],
                "window_hi_s": fit.window[1], "alpha": fit.alpha,
                "solver": f"fit_prony, solve_hereditary_fast rtol {fit.info['rtol']:g}"})
+
+
+def impacts_prony_dataset(imp, nu: float, G_inf: float | None = None, name: str = "",
+                          log=None) -> xr.Dataset:
+    """The Prony inversion of a measurement file (:class:`~viscoimpact.measurements.read.
+    Impacts`): :func:`fit_prony` on its rows (ln K and ln t_i when every row has a contact
+    time, else K alone with ``G_inf``, Pa), as :func:`prony_dataset` with the data, the model
+    at the solution, G_i and eta_i with their bands and the GCV curve."""
+    t_i = imp.contact_time_s if imp.all_times else None
+    fit = fit_prony(imp.ball_diameter_m, imp.ball_density_kg_m3, imp.speed_m_s, imp.K, t_i,
+                    nu=nu, G_inf=G_inf, log=log)
+    ds = prony_dataset(fit)
+    t = np.geomspace(fit.lam[0], fit.lam[-1], 61)
+    mo = fit.moduli(t)
+    H, Hs = fit.H()
+    imp_d = ("impact",)
+    extra = {
+        "K_data": (imp_d, imp.K, "measured K", "1"),
+        "K_fit": (imp_d, fit.K_fit, "K of the full model with the spectrum", "1"),
+        "t_data": (imp_d, imp.contact_time_s, "measured t_i (NaN: none)", "s"),
+        "t_fit": (imp_d, fit.t_fit, "t_i of the full model with the spectrum", "s"),
+        "H": (("lam",), H, "H(lambda_k) = G_k / dln lambda", "Pa"),
+        "H_sd": (("lam",), Hs, "1-sd band of H", "Pa"),
+        "G_i": (("t",), mo["G_i"], "G_i(t_i) = G_inf + sum_{lambda_k >= t_i} G_k", "Pa"),
+        "G_i_sd": (("t",), mo["G_i_sd"], "1-sd band of G_i", "Pa"),
+        "eta_i": (("t",), mo["eta_i"], "eta_i(t_i) = eta + sum_{lambda_k < t_i} G_k "
+                  "lambda_k", "Pa s"),
+        "eta_i_sd": (("t",), mo["eta_i_sd"], "1-sd band of eta_i", "Pa s"),
+        "gcv": (("alpha",), fit.gcv, "generalised cross-validation V(alpha)", "1"),
+    }
+    for k, (dims, val, ln, un) in extra.items():
+        ds[k] = (dims, np.asarray(val, float), {"long_name": ln, "units": un})
+    ds = ds.assign_coords(
+        impact=("impact", np.arange(imp.n), {"long_name": "impact", "units": "1"}),
+        t=("t", t, {"long_name": "impact duration t_i", "units": "s"}),
+        alpha=("alpha", fit.alphas, {"long_name": "penalty / alpha_ref", "units": "1"}))
+    ds.attrs.update({"name": name, "source": str(imp.path), "poisson_ratio": float(nu),
+                     "sigma_ln": fit.sigma, "n_jacobians": fit.n_jacobians,
+                     "equations": "Eqs. (1)-(6) with a Prony spectrum"})
+    return ds
 
 
 def read_prony(path) -> Prony:

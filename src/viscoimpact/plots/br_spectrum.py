@@ -104,3 +104,40 @@ def draw_br_spectrum(ds: xr.Dataset) -> matplotlib.figure.Figure:
     fig.suptitle("BR spectrum from impacts without Eq. (10) - STAND-IN DATA (the paper's "
                  "curves, not measurements)", fontsize=10)
     return fig
+
+
+def plot_prony(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
+    """A Prony inversion of one measurement file (measurements.prony_fit.
+    impacts_prony_dataset): (a) H with band, (b) G_i, (c) eta_i, each with the sensed window
+    (outside it grey: the prior), (d) GCV, (e) residuals.  Writes stem.png and stem.pdf."""
+    with matplotlib.rc_context(STYLE):
+        fig, axs = plt.subplots(1, 5, figsize=(14, 3.2), layout="constrained")
+        lam, t = ds["lam"].values, ds["t"].values
+        st = _STYLE["prony"]
+        H, Hs = ds["H"].values, ds["H_sd"].values
+        axs[0].fill_between(lam, np.maximum(H - Hs, H * 1e-3 + 1e-30), H + Hs,
+                            color=st["color"], alpha=0.25, lw=0)
+        axs[0].loglog(lam, np.where(H > 0, H, np.nan), color=st["color"], marker=".")
+        axs[0].set(xlabel=r"$\tau$, s", ylabel=r"$H(\tau)$, Pa", title="(a) spectrum")
+        for ax, v, lab in ((axs[1], "G_i", r"$G_i$, Pa"), (axs[2], "eta_i", r"$\eta_i$, Pa s")):
+            y, s = ds[v].values, ds[v + "_sd"].values
+            ax.fill_between(t, np.maximum(y - s, y * 0.05), y + s, color=st["color"],
+                            alpha=0.25, lw=0)
+            ax.loglog(t, y, color=st["color"])
+            ax.set(xlabel=r"$t_i$, s", ylabel=lab, title=f"({'b' if v == 'G_i' else 'c'}) {lab}")
+        for ax in axs[:3]:
+            _window(ax, ds)
+        axs[3].semilogx(ds["alpha"], ds["gcv"] / float(ds["gcv"].min()), color="k")
+        axs[3].axvline(ds.attrs["alpha"], color=st["color"], ls="--")
+        axs[3].set(xlabel=r"$\alpha$ (relative)", ylabel=r"$V/V_{min}$", title="(d) GCV")
+        x = np.arange(ds.sizes["impact"])
+        axs[4].plot(x, 100 * np.log(ds["K_fit"] / ds["K_data"]), "o", mfc="none", ms=3,
+                    label="K")
+        if np.all(np.isfinite(ds["t_data"])):
+            axs[4].plot(x, 100 * np.log(ds["t_fit"] / ds["t_data"]), "x", ms=3, label="$t_i$")
+        axs[4].set(xlabel="impact", ylabel="ln(model/data), %", title="(e) residuals")
+        axs[4].legend(fontsize=7)
+        try:
+            return save_figure(fig, stem)
+        finally:
+            plt.close(fig)
