@@ -49,6 +49,7 @@ from scipy.optimize import nnls
 from ..hereditary import Prony
 from ..hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_batch
 from ..scales import sphere_mass
+from .fit import FORWARD_MODELS, Parametrisation, register, scenes
 
 #: grid modes per decade and its widening beyond the data's t_i range (each side, factor)
 PER_DECADE, PAD = 6.0, 100.0
@@ -152,6 +153,24 @@ def to_prony(lam, G, G_inf: float, eta: float, lam_fast: float) -> Prony:
         return Prony(float(G_inf), np.concatenate([[eta / lam_fast], G]),
                      np.concatenate([[lam_fast], lam]))
     return Prony(float(G_inf), G, lam)
+
+
+def prony_parametrisation(lam, lam_fast: float) -> Parametrisation:
+    """The Prony-weights spectrum on the grid ``lam`` (s) as a parametrisation of the one
+    fitting path (:mod:`.fit`), registered as ``prony_weights``: parameters ``G_0`` ...
+    ``G_{n-1}`` (Pa, >= 0), ``G_inf`` (Pa, > 0) and ``eta`` (Pa s, >= 0, the Newtonian mode at
+    ``lam_fast`` s); ``law(theta)`` is the :class:`~viscoimpact.laws.Prony` series.  The grid
+    is the data's (:func:`grid_for`), so each inversion registers its own."""
+    lam = np.asarray(lam, float)
+    names = tuple(f"G_{k}" for k in range(lam.size)) + ("G_inf", "eta")
+
+    def law(theta):
+        return to_prony(lam, [theta[f"G_{k}"] for k in range(lam.size)], theta["G_inf"],
+                        theta["eta"], lam_fast)
+
+    bounds = {k: (0.0, np.inf) for k in names}
+    return register(Parametrisation("prony_weights", names, law, bounds=bounds,
+                                    units={k: " Pa" for k in names[:-1]} | {"eta": " Pa s"}))
 
 
 def grid_for(t_i, per_decade: float = PER_DECADE, pad: float = PAD,
@@ -289,9 +308,20 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
     L = _second_difference(n, 2)
     counter = {"jac": 0}
 
+    par = prony_parametrisation(lam, lam_fast)
+    imp = scenes(d, rho, u, k, t_i)
+    full = FORWARD_MODELS["full"]
+    t_range = (float(t_est.min()), float(t_est.max()))
+
     def prony_of(x):
+        # the Newtonian mode always present (weight 0 allowed): the Jacobian's column order
         return Prony(float(x[n]) * G_ref, np.concatenate([[x[n + 1]], x[:n]]) * G_ref,
                      np.concatenate([[lam_fast], lam]))
+
+    def theta_of(x):
+        th = {f"G_{j}": float(x[j] * G_ref) for j in range(n)}
+        th.update(G_inf=float(x[n] * G_ref), eta=float(x[n + 1] * G_ref * lam_fast))
+        return th
 
     def residual(Km, tm):
         r = [wK * (np.log(Km) - np.log(k))]
@@ -300,8 +330,9 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
         return np.concatenate(r)
 
     def evaluate(x):
-        b = solve_hereditary_fast_batch(prony_of(x), M, R, u, nu, rtol=rtol)
-        return residual(b.K, b.t_i), b
+        """The model at x through the fitting path's full forward model."""
+        v = full.evaluate(par, theta_of(x), imp, nu, t_range=t_range, rtol=rtol)
+        return residual(v["K"], v["t_i"]), v
 
     def jacobian(x):
         counter["jac"] += 1
@@ -419,13 +450,13 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
     # SI: G..., G_inf, eta
     D = np.concatenate([np.full(n, G_ref), [G_ref, G_ref * lam_fast]])
     cov = cov_x * np.outer(D, D)
-    _, b = evaluate(x)
+    _, at = evaluate(x)
     wsd = np.sqrt(s2)
     return PronyFit(
         lam=lam, G=x[:n] * G_ref, G_inf=float(x[n] * G_ref), eta=float(x[n + 1] * G_ref *
                                                                      lam_fast),
         lam_fast=lam_fast, cov=cov, alpha=float(a / scale), alphas=ALPHA_GRID.copy(), gcv=gcv,
-        resolution=res, window=window, K_fit=b.K, t_fit=b.t_i, residuals=r / np.concatenate(
+        resolution=res, window=window, K_fit=at["K"], t_fit=at["t_i"], residuals=r / np.concatenate(
             [np.full(n_imp, wK)] + ([np.full(n_imp, wt)] if t_i is not None else [])),
         sigma=float(wsd), dof=tr, n_jacobians=counter["jac"],
         seconds=time.perf_counter() - t_start, info={"G_ref": G_ref, "rtol": rtol,
