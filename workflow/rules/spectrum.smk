@@ -15,7 +15,8 @@ rule spectrum_compute:
         nc="results/models/br_spectrum.nc",
         csv="results/models/br_spectrum_rows.csv",
     params:
-        br_full=config_keys("br_full", ("n_speeds",)),
+        # n_speeds: the stand-in data's; tolerance: the table's rule for the rows
+        br_full=config_keys("br_full", ("n_speeds", "tolerance")),
         materials=config_keys("materials", BR_FULL_MATERIALS_KEYS),
     log:
         "logs/spectrum_compute.log",

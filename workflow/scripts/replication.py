@@ -24,7 +24,8 @@ with script_log(smk.log[0]) as log:
     # beyond-the-paper rows: (7)'s adequacy, and the BR (T, q, C) through the full model
     br_full = br_full_rows(read_netcdf(smk.input.br_full),
                            tol=float(smk.params.br_full["tolerance"]))
-    extra = pd.concat([pd.read_csv(smk.input.approx7), br_full], ignore_index=True)
+    extra = pd.concat([pd.read_csv(smk.input.approx7), br_full,
+                       pd.read_csv(smk.input.br_spectrum)], ignore_index=True)
     df = with_extra_rows(replication_table(paper, rep), extra)
     log.info("verdicts: %s", df["verdict"].value_counts().to_dict())
     write_csv(df, smk.output.csv)

@@ -14,7 +14,7 @@ with script_log(smk.log[0]) as log:
                              materials=load_materials(smk.input.materials),
                              nu=float(mcfg["poisson_ratio_rubber"]),
                              rho_steel=float(mcfg["density_steel"]), log=log)
-    rows = br_spectrum_rows(ds)
+    rows = br_spectrum_rows(ds, tol=float(cfg["tolerance"]))
     log.info("rows:\n%s", rows.to_string())
     write_netcdf(ds, smk.output.nc, config={"br_full": cfg, "materials": mcfg})
     write_csv(rows, smk.output.csv)

@@ -100,7 +100,7 @@ def draw_br_spectrum(ds: xr.Dataset) -> matplotlib.figure.Figure:
     aF.set(xlabel=r"$t_i$ (stand-in), s", ylabel="ln(model/data), %",
            title="(f) residuals (stand-in data)")
     aF.plot([], [], ls="none", label=STAND_IN_LABEL)
-    aF.legend(loc="lower right", fontsize=7)
+    aF.legend(loc="center right", fontsize=7)
     fig.suptitle("BR spectrum from impacts without Eq. (10) - STAND-IN DATA (the paper's "
                  "curves, not measurements)", fontsize=10)
     return fig

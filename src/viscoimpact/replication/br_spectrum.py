@@ -11,6 +11,8 @@ full-model Eq. (10) fit of ``results/models/br_full.nc``, with the residuals of 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -132,32 +134,44 @@ def _rms(ds: xr.Dataset, model: str) -> float:
     return float(np.sqrt(np.mean(r ** 2)))
 
 
-def br_spectrum_rows(ds: xr.Dataset) -> pd.DataFrame:
-    """Replication-table rows (beyond the paper, STAND-IN DATA): the rms residual of each
-    spectrum through the full model (verdict by the table's rule for beyond-the-paper rows:
-    'agrees' when the Prony spectrum fits within 1 % rms, the paper's data scatter, and the
-    Eq. (10) ones do not claim agreement), and the Prony G_i(t_i) against the paper's Eq. (10)
-    at t_i = T (within the band at 2 sd: 'agrees')."""
-    rows = []
+#: the impact durations (s) of the table rows: the paper's T and a long impact, both inside
+#: the sensed window of the stand-in data
+ROW_TIMES = (1.517e-3, 1.0e-2)
+
+
+def br_spectrum_rows(ds: xr.Dataset, tol: float = 0.1) -> pd.DataFrame:
+    """Replication-table rows (beyond the paper, STAND-IN DATA): the paper's G_i and eta_i of
+    Eq. (10) at the durations ROW_TIMES against the Prony inversion through the full model;
+    verdict by the table's ``tolerance`` rule (``agrees`` if abs(rel_diff) <= ``tol``, the
+    br_full stage's), the band, window and the rms residuals of the three spectra in the
+    note."""
+    if not (isinstance(tol, (int, float)) and 0 < tol < 1):
+        raise ValueError(f"tol must lie in (0, 1); got {tol!r}")
     rms = {m: _rms(ds, m) for m in MODELS}
-    for m in MODELS:
-        rows.append({
-            "id": f"br_spectrum.rms.{m}", "quantity": f"rms ln(model/data) of K and t_i, full "
-            f"model with the {m} spectrum (stand-in data)", "paper_value": np.nan,
-            "reproduced_value": rms[m], "unit": "1", "rel_diff": np.nan,
-            "verdict": "agrees" if rms[m] <= 0.01 else "differs",
-            "note": "STAND-IN DATA: the paper's Fig. 4 curves at its balls and speeds; window "
-                    f"{ds.attrs['window_lo_s']:.2g}-{ds.attrs['window_hi_s']:.2g} s"})
-    T = float(np.atleast_1d(ds.attrs["paper_T_q_C"])[0])
-    t = ds["t"].values
-    j = int(np.argmin(np.abs(np.log(t / T))))
-    gp = float(ds["G_i"].sel(model="paper")[j])
-    gf = float(ds["G_i"].sel(model="prony")[j])
-    sdv = float(ds["G_i_sd"][j])
-    rows.append({
-        "id": "br_spectrum.G_i_at_T", "quantity": f"BR G_i at t_i = {1e3 * t[j]:.3g} ms, Prony "
-        "inversion through the full model against the paper's Eq. (10)",
-        "paper_value": gp, "reproduced_value": gf, "unit": "Pa", "rel_diff": gf / gp - 1,
-        "verdict": "agrees" if abs(gf - gp) <= 2 * sdv else "differs",
-        "note": f"band +- {sdv:.3g} Pa (1 sd); STAND-IN DATA"})
+    lo, hi = ds.attrs["window_lo_s"], ds.attrs["window_hi_s"]
+    rows = []
+    paper = Eq10Law(*(float(x) for x in np.atleast_1d(ds.attrs["paper_T_q_C"])), True)
+    lt = np.log(ds["t"].values)
+    for ti in ROW_TIMES:
+        for var, sdv, unit, what in (("G_i", "G_i_sd", "Pa", "G_i"),
+                                     ("eta_i", "eta_i_sd", "Pa s", "eta_i")):
+            p = float(getattr(paper, what)(ti))
+            # the Prony curve and band at ti: log-interpolated between the drawn times
+            v = float(np.exp(np.interp(math.log(ti), lt, np.log(ds[var].sel(model="prony")))))
+            sd_i = float(np.interp(math.log(ti), lt, ds[sdv].values))
+            rel = v / p - 1
+            rows.append({
+                "id": f"br_spectrum.{what}.{1e3 * ti:.3g}ms",
+                "quantity": f"BR {what}(t_i = {1e3 * ti:.3g} ms) of the Prony spectrum "
+                            "found through the full hereditary model from the paper's curves "
+                            "(stand-in data), against the paper's Eq. (10)",
+                "paper_value": p, "reproduced_value": v, "unit": unit, "rel_diff": rel,
+                "verdict": "agrees" if abs(rel) <= tol else "differs",
+                "note": f"band +- {sd_i:.2g} {unit} (1 sd); rule tolerance "
+                        f"{tol:g}; window the impacts sense {1e3 * lo:.2g}-{1e3 * hi:.3g} ms; "
+                        "rms ln(model/data) through the full model: Prony "
+                        f"{100 * rms['prony']:.2g} %, Eq. (10) fitted "
+                        f"{100 * rms['eq10_full']:.2g} %, paper's Eq. (10) "
+                        f"{100 * rms['paper']:.2g} %; STAND-IN DATA: the paper's Fig. 4 curves "
+                        "at its balls and speeds, not the measurements"})
     return pd.DataFrame(rows)
