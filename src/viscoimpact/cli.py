@@ -499,7 +499,7 @@ def _invert_prony(parser, args, imp) -> int:
     from .io import write_netcdf
     from .measurements.identify import shear_modulus
     from .measurements.prony_fit import SpectrumInversionError, impacts_prony_dataset
-    from .plots.br_spectrum import plot_prony
+    from .plots.br_prony import plot_prony
 
     G_inf = None if args.modulus is None else shear_modulus(args.modulus, args.modulus_kind,
                                                             args.poisson)

@@ -34,7 +34,9 @@ OUTPUTS = ["results/fig2/k_beta.nc", "results/fig2/asymptote_validity.csv",
            "results/models/approx7.png", "results/models/approx7_adequacy.nc",
            "results/models/approx7_adequacy.png", "results/models/br_full.nc",
            "results/models/br_full_params.csv", "results/models/br_full.png",
-           "results/models/br_full.pdf", "results/models/br_full_numbers.rst"]
+           "results/models/br_full.pdf", "results/models/br_full_numbers.rst",
+           "results/models/br_prony.nc", "results/models/br_prony_rows.csv",
+           "results/models/br_prony.png", "results/models/br_prony.pdf"]
 VARIABLES = ["K", "s", "tau_i", "tau_m", "y_m", "K_small_beta", "K_large_beta"]
 CSV_COLUMNS = ["asymptote", "beta_min", "beta_max", "K_min", "K_max", "tolerance",
                "paper_claim", "rel_err_at_paper_bound", "confirmed"]

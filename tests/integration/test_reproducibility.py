@@ -241,14 +241,15 @@ def _rules_reading(section: str, key: str) -> set[str]:
     ("bench", "stability.n_s", {"bench_reference"}),
     ("materials", "poisson_ratio_glassy", {"fig3_compute", "contact_laws_compute"}),
     ("materials", "density_steel", {"fig4_compute", "approx7_br_part", "adequacy7_compute",
-                                    "br_full_compute"}),
+                                    "br_full_compute", "spectrum_compute"}),
     ("materials", "poisson_ratio_rubber", {"fig4_compute", "approx7_br_part",
                                            "adequacy7_compute", "contact_laws_compute",
-                                           "measurements_compute", "br_full_compute"}),
+                                           "measurements_compute", "br_full_compute",
+                                           "spectrum_compute"}),
     ("hereditary", "one_mode_g1", {"approx7_one_mode_part"}),
     ("hereditary", "tolerance", {"approx7_compute"}),
-    ("br_full", "n_speeds", {"br_full_compute"}),
-    ("br_full", "tolerance", {"replication"}),
+    ("br_full", "n_speeds", {"br_full_compute", "spectrum_compute"}),
+    ("br_full", "tolerance", {"replication", "spectrum_compute"}),
 ])
 def test_a_setting_is_in_the_params_of_its_readers_only(section, key, readers):
     """The params of the rules outside the test run (bench) and of those sharing a section:

@@ -13,7 +13,7 @@ rule replication:
         impact=rules.fig4_compute.output.impact,
         approx7=rules.approx7_compute.output.rows,
         br_full=rules.br_full_compute.output.nc,
-        br_spectrum=rules.spectrum_compute.output.csv,
+        br_prony=rules.spectrum_compute.output.csv,
         paper_numbers=data_path(config, "replication", "paper_numbers"),
         data=data_path(config, "materials", "data_file"),
         src=pkg_deps("replication.table", "replication.br_full", "replication.captions",

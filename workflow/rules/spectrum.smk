@@ -2,6 +2,9 @@
 # Eq. (10): a regularised non-negative Prony inversion through the full hereditary model
 # (viscoimpact.measurements.prony_fit), beside the paper's Eq. (10) and the full-model Eq. (10)
 # fit of results/models/br_full.nc; the GCV criterion and the window the impacts sense.
+# n_speeds: the stand-in data's (as br_full); tolerance: the table's rule for the rows
+SPECTRUM_BR_FULL_KEYS = ("n_speeds", "tolerance")
+SPECTRUM_MATERIALS_KEYS = ("poisson_ratio_rubber", "density_steel")
 
 
 rule spectrum_compute:
@@ -10,14 +13,13 @@ rule spectrum_compute:
     input:
         br_full=rules.br_full_compute.output.nc,
         materials=data_path(config, "materials", "data_file"),
-        src=pkg_deps("replication.br_spectrum", "materials", "io"),
+        src=pkg_deps("replication.br_prony", "materials", "io"),
     output:
-        nc="results/models/br_spectrum.nc",
-        csv="results/models/br_spectrum_rows.csv",
+        nc="results/models/br_prony.nc",
+        csv="results/models/br_prony_rows.csv",
     params:
-        # n_speeds: the stand-in data's; tolerance: the table's rule for the rows
-        br_full=config_keys("br_full", ("n_speeds", "tolerance")),
-        materials=config_keys("materials", BR_FULL_MATERIALS_KEYS),
+        br_full=config_keys("br_full", SPECTRUM_BR_FULL_KEYS),
+        materials=config_keys("materials", SPECTRUM_MATERIALS_KEYS),
     log:
         "logs/spectrum_compute.log",
     script:
@@ -29,16 +31,16 @@ rule spectrum_plot:
     re-fit)."""
     input:
         nc=rules.spectrum_compute.output.nc,
-        src=pkg_deps("plots.br_spectrum", "io"),
+        src=pkg_deps("plots.br_prony", "io"),
     output:
         png=report(
-            "results/models/br_spectrum.png",
-            caption="../report/br_spectrum.rst",
+            "results/models/br_prony.png",
+            caption="../report/br_prony.rst",
             category="Beyond the paper",
         ),
         pdf=report(
-            "results/models/br_spectrum.pdf",
-            caption="../report/br_spectrum.rst",
+            "results/models/br_prony.pdf",
+            caption="../report/br_prony.rst",
             category="Beyond the paper",
         ),
     params:

@@ -25,7 +25,7 @@ with script_log(smk.log[0]) as log:
     br_full = br_full_rows(read_netcdf(smk.input.br_full),
                            tol=float(smk.params.br_full["tolerance"]))
     extra = pd.concat([pd.read_csv(smk.input.approx7), br_full,
-                       pd.read_csv(smk.input.br_spectrum)], ignore_index=True)
+                       pd.read_csv(smk.input.br_prony)], ignore_index=True)
     df = with_extra_rows(replication_table(paper, rep), extra)
     log.info("verdicts: %s", df["verdict"].value_counts().to_dict())
     write_csv(df, smk.output.csv)

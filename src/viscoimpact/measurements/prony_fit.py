@@ -544,7 +544,7 @@ def impacts_prony_dataset(imp, nu: float, G_inf: float | None = None, name: str 
 
 def read_prony(path) -> Prony:
     """The spectrum written by the Prony inversion (:func:`prony_dataset`, or the
-    ``results/models/br_spectrum.nc`` of the pipeline) as a :class:`viscoimpact.Prony`
+    ``results/models/br_prony.nc`` of the pipeline) as a :class:`viscoimpact.Prony`
     (Pa, s) that :func:`viscoimpact.restitution` accepts; the Newtonian part is its fast
     mode.  Raises ValueError naming the file and what is missing."""
     from ..io import read_netcdf

@@ -472,7 +472,7 @@ EXTRA_ROW_IDS = ("approx7.K.max_over_range", "approx7.K.max_over_range.other_das
                  *(f"br_full.{p}.{r}" for r in ("kept", "dropped")
                    for p in ("T", "q", "C_over_G_e")),
                  # the BR spectrum by the Prony inversion through the full model (issue 23)
-                 *(f"br_spectrum.{p}.{t}" for t in ("1.52ms", "10ms") for p in ("G_i", "eta_i")))
+                 *(f"br_prony.{p}.{t}" for t in ("1.52ms", "10ms") for p in ("G_i", "eta_i")))
 
 
 def with_extra_rows(df: pd.DataFrame, extra: pd.DataFrame) -> pd.DataFrame:

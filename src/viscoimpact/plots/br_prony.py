@@ -1,4 +1,4 @@
-"""The BR spectrum from the impacts without Eq. (10) (results/models/br_spectrum.nc): the
+"""The BR spectrum from the impacts without Eq. (10) (results/models/br_prony.nc): the
 Prony inversion through the full model with its band and the window the impacts sense, beside
 the paper's Eq. (10) and the full-model Eq. (10) fit; the GCV curve and the residuals."""
 
@@ -22,13 +22,13 @@ _STYLE = {"paper": {"color": "k", "ls": "-", "label": "paper, Eq. (10) with (7)"
           "prony": {"color": "tab:blue", "ls": "-", "label": "Prony inversion, full model"}}
 
 
-def plot_br_spectrum(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
+def plot_br_prony(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
     """Six panels: (a) H, (b) G_i, (c) eta_i against relaxation time / t_i, each with the
     Prony band and the sensed window (outside it grey: the prior); (d) the resolution
     diagonal; (e) the GCV curve with the chosen alpha; (f) residuals ln(model/data) of K and
     t_i.  Writes stem.png and stem.pdf."""
     with matplotlib.rc_context(STYLE):
-        fig = draw_br_spectrum(ds)
+        fig = draw_br_prony(ds)
         try:
             return save_figure(fig, stem)
         finally:
@@ -43,7 +43,7 @@ def _window(ax, ds):
     ax.set_xlim(x0, x1)
 
 
-def draw_br_spectrum(ds: xr.Dataset) -> matplotlib.figure.Figure:
+def draw_br_prony(ds: xr.Dataset) -> matplotlib.figure.Figure:
     fig, axs = plt.subplots(2, 3, figsize=(11, 6.6), layout="constrained")
     (aH, aG, aE), (aR, aV, aF) = axs
     t, lam = ds["t"].values, ds["lam"].values

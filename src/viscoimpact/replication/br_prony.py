@@ -3,7 +3,7 @@ impacts through the full hereditary model (issue 23).
 
 The Southern-Thomas measurements are not available; the paper's own Fig. 4 curves at its balls
 and speeds stand in for them (**STAND-IN DATA**, :func:`.br_full.stand_in_data`).
-:func:`br_spectrum_dataset` fits a non-negative Prony spectrum to their ln K and ln t_i
+:func:`br_prony_dataset` fits a non-negative Prony spectrum to their ln K and ln t_i
 (:func:`viscoimpact.measurements.prony_fit.fit_prony`: GCV penalty, bootstrap band, the window
 the impacts sense) and sets H(tau), G_i(t_i), eta_i(t_i) beside the paper's Eq. (10) and the
 full-model Eq. (10) fit of ``results/models/br_full.nc``, with the residuals of all three.
@@ -30,7 +30,7 @@ from .br_full import stand_in_data
 MODELS = ("paper", "eq10_full", "prony")
 
 
-def br_spectrum_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | None = None,
+def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | None = None,
                         nu: float = 0.5, rho_steel: float = 7.8e3,
                         per_decade: float = PER_DECADE, n_t: int = 61, log=None) -> xr.Dataset:
     """The Prony inversion of the stand-in data beside the paper's and the full-model
@@ -139,7 +139,7 @@ def _rms(ds: xr.Dataset, model: str) -> float:
 ROW_TIMES = (1.517e-3, 1.0e-2)
 
 
-def br_spectrum_rows(ds: xr.Dataset, tol: float = 0.1) -> pd.DataFrame:
+def br_prony_rows(ds: xr.Dataset, tol: float = 0.1) -> pd.DataFrame:
     """Replication-table rows (beyond the paper, STAND-IN DATA): the paper's G_i and eta_i of
     Eq. (10) at the durations ROW_TIMES against the Prony inversion through the full model;
     verdict by the table's ``tolerance`` rule (``agrees`` if abs(rel_diff) <= ``tol``, the
@@ -161,7 +161,7 @@ def br_spectrum_rows(ds: xr.Dataset, tol: float = 0.1) -> pd.DataFrame:
             sd_i = float(np.interp(math.log(ti), lt, ds[sdv].values))
             rel = v / p - 1
             rows.append({
-                "id": f"br_spectrum.{what}.{1e3 * ti:.3g}ms",
+                "id": f"br_prony.{what}.{1e3 * ti:.3g}ms",
                 "quantity": f"BR {what}(t_i = {1e3 * ti:.3g} ms) of the Prony spectrum "
                             "found through the full hereditary model from the paper's curves "
                             "(stand-in data), against the paper's Eq. (10)",
