@@ -210,3 +210,77 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+
+
+def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1e-6,
+                          log: Callable[[str], None] | None = None) -> dict[str, float]:
+    """The speed targets of issue 23, measured side by side in one run (CPU seconds of the
+    process, best of ``repeats``; one thread):
+
+    * one solve of the 37-mode BR series (:func:`viscoimpact.replication.approx7.br_prony`,
+      3 per decade on [1e-9, 1e3] s, Newtonian mode kept) at ``rtol``, the middle scene;
+    * the 36 impacts of the Southern-Thomas balls (0.64-5.08 cm) and speeds (0.03-1.7 m/s)
+      in one batch, per impact, against one at a time;
+    * the sensitivities of K and t_i to ``n_weights`` weights
+      (:func:`viscoimpact.hereditary_fast.hereditary_sensitivities`) against one solve, at
+      the 36 impacts;
+    * the Prony inversion (:func:`viscoimpact.measurements.prony_fit.fit_prony`, GCV
+      included) of those 36 impacts (synthesised by the full model from the BR series, 1 %
+      noise) with a grid of ``n_weights`` weights.
+
+    Returns a dict of the numbers (ms, ratios, s) with the targets."""
+    from ..hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_batch
+    from ..laws import Prony
+    from ..measurements.prony_fit import PAD, fit_prony
+
+    say = log or (lambda _msg: None)
+    mat = br_material()
+    nu = mat["nu"]
+    prony = br_prony(mat["C"], mat["T"], mat["q"], 1e-9, 1e3, 3, dashpot=True)
+    M, R, U0 = (float(sphere_mass(0.0254 / 2, mat["rho_steel"])), 0.0254 / 2, 0.3)
+    d = np.repeat(np.geomspace(0.0064, 0.0508, 6), 6)
+    u = np.tile(np.geomspace(0.03, 1.7, 6), 6)
+    Mb = sphere_mass(d / 2, mat["rho_steel"])
+    solve_hereditary_fast(prony, M, R, U0, nu, rtol=rtol)  # compile / load the caches
+    base = solve_hereditary_fast_batch(prony, Mb, d / 2, u, nu, rtol=rtol)
+    lam = np.geomspace(base.t_i.min() / PAD, base.t_i.max() * PAD, n_weights)
+    grid = Prony(prony.g_inf, np.interp(np.log(lam), np.log(prony.lam), prony.G), lam)
+    hereditary_sensitivities(grid, Mb[:1], d[:1] / 2, u[:1], nu, rtol=rtol)
+
+    def best(fn, n=repeats):
+        out = np.inf
+        for _ in range(n):
+            c = time.process_time()
+            fn()
+            out = min(out, time.process_time() - c)
+        return out
+
+    one = best(lambda: [solve_hereditary_fast(prony, M, R, U0, nu, rtol=rtol)
+                        for _ in range(20)]) / 20
+    singles = best(lambda: [solve_hereditary_fast(prony, float(m), r, v, nu, rtol=rtol)
+                            for m, r, v in zip(Mb, d / 2, u, strict=True)]) / d.size
+    batch = best(lambda: solve_hereditary_fast_batch(prony, Mb, d / 2, u, nu,
+                                                     rtol=rtol)) / d.size
+    grid_one = best(lambda: solve_hereditary_fast_batch(grid, Mb, d / 2, u, nu,
+                                                        rtol=rtol)) / d.size
+    sens = best(lambda: hereditary_sensitivities(grid, Mb, d / 2, u, nu, rtol=rtol),
+                max(1, repeats // 3)) / d.size
+    rng = np.random.default_rng(23)
+    K = base.K * np.exp(0.01 * rng.standard_normal(d.size))
+    t = base.t_i * np.exp(0.01 * rng.standard_normal(d.size))
+    per_decade = (n_weights - 0.5) / np.log10(lam[-1] / lam[0])
+    w = time.perf_counter()
+    c = time.process_time()
+    f = fit_prony(d, mat["rho_steel"], u, K, t, nu=nu, per_decade=per_decade)
+    inv_cpu, inv_wall = time.process_time() - c, time.perf_counter() - w
+    out = {
+        "one_solve_ms": 1e3 * one, "one_solve_target_ms": 0.3,
+        "single_per_impact_ms": 1e3 * singles, "batch_per_impact_ms": 1e3 * batch,
+        "sensitivity_weights": float(n_weights),
+        "sensitivity_ratio": sens / grid_one, "sensitivity_ratio_target": 3.0,
+        "inversion_cpu_s": inv_cpu, "inversion_wall_s": inv_wall,
+        "inversion_weights": float(f.lam.size), "inversion_impacts": float(d.size),
+        "inversion_target_s": 30.0, "inversion_jacobians": float(f.n_jacobians),
+    }
+    say(", ".join(f"{k} {v:.4g}" for k, v in out.items()))
+    return out
