@@ -175,3 +175,30 @@ def test_cli_law_prony_bad_input_writes_nothing(capsys, tmp_path):
                       "--out", str(out_dir))
     assert rc == 2 and "one time scale" in err and "ratio" in err
     assert not out_dir.exists()
+
+
+def dynamic_moduli(prony: Prony, omega):
+    """G'(omega), G''(omega) of a Prony series (closed form)."""
+    wl = np.asarray(omega)[:, None] * prony.lam[None, :]
+    return (prony.g_inf + np.sum(prony.G * wl**2 / (1 + wl**2), axis=1),
+            np.sum(prony.G * wl / (1 + wl**2), axis=1))
+
+
+@pytest.mark.slow
+def test_joint_inversion_with_a_master_curve_recovers_beyond_the_impacts_window():
+    truth = two_peak()
+    d, u, K, t = synthesise(truth)
+    om = np.geomspace(1e-1, 1e5, 25)
+    Gs, Gl = dynamic_moduli(truth, om)
+    rng = np.random.default_rng(5)
+    dma = {"omega": om, "G_stor": Gs * np.exp(0.01 * rng.standard_normal(om.size)),
+           "G_loss": Gl * np.exp(0.01 * rng.standard_normal(om.size))}
+    f = fit_prony(d, RHO, u, K, t, nu=0.5, dma=dma)
+    tt = np.geomspace(1e-5, 3, 12)  # the impacts alone sense ~3e-5-1e-2 s
+    g, sd = f.relaxation(tt)
+    gt = relaxation(truth, tt)
+    assert np.all(np.abs(g / gt - 1) < 0.02)
+    assert np.all(np.abs(g - gt) <= 3 * sd)
+    assert 0.005 < np.sqrt(np.mean(f.info["dma_residuals"] ** 2)) < 0.015  # the 1 % put in
+    # the window is the impacts': not widened by the master curve
+    assert f.window[1] < 0.1

@@ -232,7 +232,8 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
               per_decade: float = PER_DECADE, pad: float = PAD,
               lam_range: tuple[float, float] | None = None, newtonian: bool = True,
               sigma_lnK: float | None = None, sigma_lnt: float | None = None,
-              alpha: float | None = None, rtol: float = RTOL, log=None) -> PronyFit:
+              alpha: float | None = None, rtol: float = RTOL, dma: dict | None = None,
+              sigma_dma: float | None = None, log=None) -> PronyFit:
     """The relaxation spectrum of a polymer from ball impacts (module docstring).
 
     Parameters
@@ -256,6 +257,13 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
         Standard deviations of ln K and ln t_i (relative weights of the two; equal by default).
     alpha : float, optional
         Penalty strength relative to trace(J^T J)/trace(L^T L); by default chosen by GCV.
+    dma : dict, optional
+        A master curve for a joint inversion: ``omega`` (rad/s), ``G_stor``, ``G_loss`` (shear,
+        Pa; e.g. the ``curve`` of :func:`viscoimpact.read_material`).  Its ln G' and ln G''
+        are fitted beside the impacts (linear in the weights: G' = G_inf + sum G_k w^2 l^2/
+        (1 + w^2 l^2), G'' = eta w + sum G_k w l/(1 + w^2 l^2)) with standard deviation
+        ``sigma_dma`` (default: that of ln K), and the grid widened to cover 1/omega.  The
+        window stays the one the impacts sense (the resolution of their rows alone).
 
     Raises
     ------
@@ -288,6 +296,18 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
         if t_est.shape != (n_imp,) or not np.all(np.isfinite(t_est) & (t_est > 0)):
             raise SpectrumInversionError(f"t_i must be {n_imp} finite values > 0")
     check_data(t_est, n_imp, per_decade)
+    if dma is not None:
+        om, Gs, Gl = (np.atleast_1d(np.asarray(dma[key], float))
+                      for key in ("omega", "G_stor", "G_loss"))
+        if not (om.shape == Gs.shape == Gl.shape and om.size >= 3
+                and np.all(np.isfinite(np.concatenate([om, Gs, Gl])))
+                and np.all(om > 0) and np.all(Gs > 0) and np.all(Gl > 0)):
+            raise SpectrumInversionError(
+                "dma: omega, G_stor, G_loss must be equal-length arrays of >= 3 finite values "
+                f"> 0; got sizes {om.size}, {Gs.size}, {Gl.size}")
+        if lam_range is None:
+            t_lo, t_hi = float(t_est.min()) / pad, float(t_est.max()) * pad
+            lam_range = (min(t_lo, 1.0 / float(om.max())), max(t_hi, 1.0 / float(om.min())))
     lam = grid_for(t_est, per_decade, pad, lam_range)
     n = lam.size
     lam_fast = float(lam[0] / FAST_BELOW)
@@ -323,16 +343,25 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
         th.update(G_inf=float(x[n] * G_ref), eta=float(x[n + 1] * G_ref * lam_fast))
         return th
 
-    def residual(Km, tm):
+    if dma is not None:
+        wd = 1.0 / (sigma_dma or sigma_lnK or 1.0)
+        wl = om[:, None] * np.concatenate([lam, [0.0, lam_fast]])[None, :]
+        A_s = G_ref * np.where(np.arange(n + 2) == n, 1.0, wl**2 / (1 + wl**2))
+        A_l = G_ref * np.where(np.arange(n + 2) == n, 0.0, wl / (1 + wl**2))
+    n_imp_rows = n_imp * (1 if t_i is None else 2)
+
+    def residual(Km, tm, x):
         r = [wK * (np.log(Km) - np.log(k))]
         if t_i is not None:
             r.append(wt * (np.log(tm) - np.log(t_est)))
+        if dma is not None:
+            r += [wd * (np.log(A_s @ x) - np.log(Gs)), wd * (np.log(A_l @ x) - np.log(Gl))]
         return np.concatenate(r)
 
     def evaluate(x):
         """The model at x through the fitting path's full forward model."""
         v = full.evaluate(par, theta_of(x), imp, nu, t_range=t_range, rtol=rtol)
-        return residual(v["K"], v["t_i"]), v
+        return residual(v["K"], v["t_i"], x), v
 
     def jacobian(x):
         counter["jac"] += 1
@@ -344,8 +373,10 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
         if t_i is not None:
             rows.append(wt * dt / s.t_i[:, None])
         J = np.concatenate(rows) * G_ref
+        if dma is not None:
+            J = np.vstack([J, wd * A_s / (A_s @ x)[:, None], wd * A_l / (A_l @ x)[:, None]])
         J[:, ~free] = 0.0
-        return residual(s.K, s.t_i), J
+        return residual(s.K, s.t_i, x), J
 
     def solve_linear(J, r, x0, a):
         """argmin |r + J (x - x0)|^2 + a |L x|^2 over x >= lb (free ones; others fixed)."""
@@ -442,7 +473,7 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
     draws = np.array([solve_linear(J, r - math.sqrt(s2) * rng.standard_normal(m), x, a)
                       for _ in range(BOOT_DRAWS)])
     cov_x = np.cov(draws.T)
-    Jf, Lf = J[:, free], L[:, free]
+    Jf, Lf = J[:n_imp_rows][:, free], L[:, free]  # the impacts' rows: the window they sense
     Rm = np.zeros((n + 2, n + 2))
     Rm[np.ix_(free, free)] = np.linalg.pinv(Jf.T @ Jf + a * Lf.T @ Lf) @ (Jf.T @ Jf)
     res = np.diag(Rm)[:n].copy()
@@ -456,11 +487,14 @@ def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: flo
         lam=lam, G=x[:n] * G_ref, G_inf=float(x[n] * G_ref), eta=float(x[n + 1] * G_ref *
                                                                      lam_fast),
         lam_fast=lam_fast, cov=cov, alpha=float(a / scale), alphas=ALPHA_GRID.copy(), gcv=gcv,
-        resolution=res, window=window, K_fit=at["K"], t_fit=at["t_i"], residuals=r / np.concatenate(
+        resolution=res, window=window, K_fit=at["K"], t_fit=at["t_i"],
+        residuals=r[:n_imp_rows] / np.concatenate(
             [np.full(n_imp, wK)] + ([np.full(n_imp, wt)] if t_i is not None else [])),
         sigma=float(wsd), dof=tr, n_jacobians=counter["jac"],
         seconds=time.perf_counter() - t_start, info={"G_ref": G_ref, "rtol": rtol,
-                                                     "alpha_ref": scale})
+                                                     "alpha_ref": scale,
+                                                     "dma_residuals": r[n_imp_rows:] / wd
+                                                     if dma is not None else None})
 
 
 def _hertz_duration(M, R, u, nu, G) -> np.ndarray:
