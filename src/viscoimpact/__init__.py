@@ -31,7 +31,7 @@ API = {
     # your own impact data
     "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
     # the spectrum from impacts without a family (issue 23)
-    "fit_prony": "measurements.prony_fit", "read_prony": "measurements.prony_fit",
+    "invert_prony": "measurements.prony_fit", "read_prony": "measurements.prony_fit",
     "hereditary_sensitivities": "hereditary_fast",
     # the independent high-precision reference of Eqs. (8)-(9)
     "reference_impact": "reference",

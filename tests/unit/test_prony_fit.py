@@ -12,8 +12,8 @@ from viscoimpact.hereditary_fast import hereditary_sensitivities, solve_heredita
 from viscoimpact.measurements.prony_fit import (
     SpectrumInversionError,
     check_data,
-    fit_prony,
     grid_for,
+    invert_prony,
 )
 from viscoimpact.scales import sphere_mass
 
@@ -68,7 +68,7 @@ def test_bad_input_messages():
     with pytest.raises(SpectrumInversionError, match=r"does not contain the data's window"):
         grid_for(np.geomspace(1e-3, 1e-2, 10), lam_range=(1e-6, 1e-3))
     with pytest.raises(SpectrumInversionError, match="K alone"):
-        fit_prony([0.01] * 8, RHO, np.geomspace(0.1, 1, 8), [0.5] * 8)
+        invert_prony([0.01] * 8, RHO, np.geomspace(0.1, 1, 8), [0.5] * 8)
 
 
 def two_peak() -> Prony:
@@ -94,7 +94,7 @@ def relaxation(prony: Prony, t):
 
 def _round_trip(truth: Prony):
     d, u, K, t = synthesise(truth)
-    f = fit_prony(d, RHO, u, K, t, nu=0.5)
+    f = invert_prony(d, RHO, u, K, t, nu=0.5)
     lo, hi = f.window
     assert lo < 0.3 * t.min() and hi > t.max() / 3  # the window brackets the data's scale
     tt = np.geomspace(lo, hi, 9)
@@ -128,7 +128,7 @@ def test_written_spectrum_reads_back_for_restitution(tmp_path):
     from viscoimpact.measurements.prony_fit import prony_dataset
 
     d, u, K, t = synthesise(two_peak())
-    f = fit_prony(d, RHO, u, K, t, nu=0.5, alpha=1e-4)
+    f = invert_prony(d, RHO, u, K, t, nu=0.5, alpha=1e-4)
     path = write_netcdf(prony_dataset(f), tmp_path / "spectrum.nc")
     p = viscoimpact.read_prony(path)
     ref = f.prony()
@@ -193,7 +193,7 @@ def test_joint_inversion_with_a_master_curve_recovers_beyond_the_impacts_window(
     rng = np.random.default_rng(5)
     dma = {"omega": om, "G_stor": Gs * np.exp(0.01 * rng.standard_normal(om.size)),
            "G_loss": Gl * np.exp(0.01 * rng.standard_normal(om.size))}
-    f = fit_prony(d, RHO, u, K, t, nu=0.5, dma=dma)
+    f = invert_prony(d, RHO, u, K, t, nu=0.5, dma=dma)
     tt = np.geomspace(1e-5, 3, 12)  # the impacts alone sense ~3e-5-1e-2 s
     g, sd = f.relaxation(tt)
     gt = relaxation(truth, tt)

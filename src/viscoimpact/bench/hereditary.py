@@ -224,14 +224,14 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
     * the sensitivities of K and t_i to ``n_weights`` weights
       (:func:`viscoimpact.hereditary_fast.hereditary_sensitivities`) against one solve, at
       the 36 impacts;
-    * the Prony inversion (:func:`viscoimpact.measurements.prony_fit.fit_prony`, GCV
+    * the Prony inversion (:func:`viscoimpact.measurements.prony_fit.invert_prony`, GCV
       included) of those 36 impacts (synthesised by the full model from the BR series, 1 %
       noise) with a grid of ``n_weights`` weights.
 
     Returns a dict of the numbers (ms, ratios, s) with the targets."""
     from ..hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_batch
     from ..laws import Prony
-    from ..measurements.prony_fit import PAD, fit_prony
+    from ..measurements.prony_fit import PAD, invert_prony
 
     say = log or (lambda _msg: None)
     mat = br_material()
@@ -271,7 +271,7 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
     per_decade = (n_weights - 0.5) / np.log10(lam[-1] / lam[0])
     w = time.perf_counter()
     c = time.process_time()
-    f = fit_prony(d, mat["rho_steel"], u, K, t, nu=nu, per_decade=per_decade)
+    f = invert_prony(d, mat["rho_steel"], u, K, t, nu=nu, per_decade=per_decade)
     inv_cpu, inv_wall = time.process_time() - c, time.perf_counter() - w
     out = {
         "one_solve_ms": 1e3 * one, "one_solve_target_ms": 0.3,

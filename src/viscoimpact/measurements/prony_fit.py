@@ -228,7 +228,7 @@ def check_data(t_i, n_impacts: int, per_decade: float = PER_DECADE) -> None:
             f"({MIN_PER_DECADE} per decade, at least {MIN_IMPACTS})")
 
 
-def fit_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: float | None = None,
+def invert_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: float | None = None,
               per_decade: float = PER_DECADE, pad: float = PAD,
               lam_range: tuple[float, float] | None = None, newtonian: bool = True,
               sigma_lnK: float | None = None, sigma_lnt: float | None = None,
@@ -533,17 +533,17 @@ def prony_dataset(fit: PronyFit) -> xr.Dataset:
                "hereditary model)", "G_inf_Pa": fit.G_inf, "eta_Pa_s": fit.eta,
                "lam_fast_s": fit.lam_fast, "window_lo_s": fit.window[0],
                "window_hi_s": fit.window[1], "alpha": fit.alpha,
-               "solver": f"fit_prony, solve_hereditary_fast rtol {fit.info['rtol']:g}"})
+               "solver": f"invert_prony, solve_hereditary_fast rtol {fit.info['rtol']:g}"})
 
 
 def impacts_prony_dataset(imp, nu: float, G_inf: float | None = None, name: str = "",
                           log=None) -> xr.Dataset:
     """The Prony inversion of a measurement file (:class:`~viscoimpact.measurements.read.
-    Impacts`): :func:`fit_prony` on its rows (ln K and ln t_i when every row has a contact
+    Impacts`): :func:`invert_prony` on its rows (ln K and ln t_i when every row has a contact
     time, else K alone with ``G_inf``, Pa), as :func:`prony_dataset` with the data, the model
     at the solution, G_i and eta_i with their bands and the GCV curve."""
     t_i = imp.contact_time_s if imp.all_times else None
-    fit = fit_prony(imp.ball_diameter_m, imp.ball_density_kg_m3, imp.speed_m_s, imp.K, t_i,
+    fit = invert_prony(imp.ball_diameter_m, imp.ball_density_kg_m3, imp.speed_m_s, imp.K, t_i,
                     nu=nu, G_inf=G_inf, log=log)
     ds = prony_dataset(fit)
     t = np.geomspace(fit.lam[0], fit.lam[-1], 61)

@@ -4,7 +4,7 @@ impacts through the full hereditary model (issue 23).
 The Southern-Thomas measurements are not available; the paper's own Fig. 4 curves at its balls
 and speeds stand in for them (**STAND-IN DATA**, :func:`.br_full.stand_in_data`).
 :func:`br_prony_dataset` fits a non-negative Prony spectrum to their ln K and ln t_i
-(:func:`viscoimpact.measurements.prony_fit.fit_prony`: GCV penalty, bootstrap band, the window
+(:func:`viscoimpact.measurements.prony_fit.invert_prony`: GCV penalty, bootstrap band, the window
 the impacts sense) and sets H(tau), G_i(t_i), eta_i(t_i) beside the paper's Eq. (10) and the
 full-model Eq. (10) fit of ``results/models/br_full.nc``, with the residuals of all three.
 """
@@ -20,7 +20,7 @@ import xarray as xr
 from .. import __version__
 from ..fit_full import eq10_full_model
 from ..ladder import Eq10Law
-from ..measurements.prony_fit import PER_DECADE, fit_prony
+from ..measurements.prony_fit import PER_DECADE, invert_prony
 from ..paper import PAPER
 from ..spectrum import spectrum as H_of
 from .br_full import stand_in_data
@@ -38,7 +38,7 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
     Curves on ``n_t`` log-spaced times over the Prony grid."""
     sd = stand_in_data(n_speeds, materials, nu, rho_steel)
     mat = sd["material"]
-    fit = fit_prony(sd["diameter"], mat["rho_steel"], sd["speed"], sd["K"], sd["t_i"],
+    fit = invert_prony(sd["diameter"], mat["rho_steel"], sd["speed"], sd["K"], sd["t_i"],
                     nu=mat["nu"], per_decade=per_decade, log=log)
     if log is not None:
         log.info("Prony inversion: %d weights, alpha %.3g, window %.3g-%.3g s, rms %.3g, "
@@ -112,7 +112,7 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
                          "stand in for them",
             "equations": "Eqs. (1)-(6) with a Prony spectrum (fit); Eq. (10) (paper, full-model "
                          "fit); Eq. (7) split for G_i, eta_i",
-            "solver": "viscoimpact.measurements.prony_fit.fit_prony (Gauss-Newton with nnls, "
+            "solver": "viscoimpact.measurements.prony_fit.invert_prony (Gauss-Newton with nnls, "
                       "GCV, bootstrap band; solve_hereditary_fast_batch, "
                       f"rtol {fit.info['rtol']:g})",
             "tolerance": f"fast hereditary solver rtol {fit.info['rtol']:g}",
