@@ -570,7 +570,8 @@ def impacts_prony_dataset(imp, nu: float, G_inf: float | None = None, name: str 
         impact=("impact", np.arange(imp.n), {"long_name": "impact", "units": "1"}),
         t=("t", t, {"long_name": "impact duration t_i", "units": "s"}),
         alpha=("alpha", fit.alphas, {"long_name": "penalty / alpha_ref", "units": "1"}))
-    ds.attrs.update({"name": name, "source": str(imp.path), "poisson_ratio": float(nu),
+    ds.attrs.update({"inversion": "prony", "name": name, "source": str(imp.path),
+                     "poisson_ratio": float(nu),
                      "sigma_ln": fit.sigma, "n_jacobians": fit.n_jacobians,
                      "equations": "Eqs. (1)-(6) with a Prony spectrum"})
     return ds
