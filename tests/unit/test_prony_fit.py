@@ -202,3 +202,26 @@ def test_joint_inversion_with_a_master_curve_recovers_beyond_the_impacts_window(
     assert 0.005 < np.sqrt(np.mean(f.info["dma_residuals"] ** 2)) < 0.015  # the 1 % put in
     # the window is the impacts': not widened by the master curve
     assert f.window[1] < 0.1
+
+
+def test_measurement_entry_law_prony_checked_before_any_job(tmp_path):
+    from viscoimpact.measurements.entries import check_entries
+    from viscoimpact.measurements.read import MeasurementsError
+
+    csv = tmp_path / "one_scale.csv"
+    csv.write_text("ball_diameter_m,ball_density_kg_m3,speed_m_s,contact_time_s,K\n"
+                   + "".join(f"0.0127,7800,{0.5 + 0.01 * i},0.001{i},0.5\n" for i in range(8)))
+    e = {"name": "x", "file": str(csv), "poisson_ratio": 0.5, "law": "prony",
+         "model": "auto", "model_tolerance": 0.01}
+    with pytest.raises(MeasurementsError, match=r"measurements\[0\] \(x\).*one time scale"):
+        check_entries([e])
+    no_t = tmp_path / "no_times.csv"
+    no_t.write_text("ball_diameter_m,ball_density_kg_m3,speed_m_s,K\n"
+                    + "".join(f"0.0127,7800,{0.1 * (i + 1)},0.5\n" for i in range(8)))
+    with pytest.raises(MeasurementsError, match="8 of 8 rows have no contact time"):
+        check_entries([{**e, "file": str(no_t)}])
+    good = tmp_path / "good.csv"
+    d, u, K, t = synthesise(two_peak())
+    good.write_text("ball_diameter_m,ball_density_kg_m3,speed_m_s,contact_time_s,K\n" + "".join(
+        f"{a},7800,{b},{c},{k}\n" for a, b, c, k in zip(d, u, t, K, strict=True)))
+    assert check_entries([{**e, "file": str(good)}])[0]["inversion"] == "prony"

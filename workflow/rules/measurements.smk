@@ -138,8 +138,57 @@ rule measurements_restitution_plot:
         "../scripts/measurements_restitution_plot.py"
 
 
+rule measurements_prony:
+    """law prony: the spectrum without a family, a regularised Prony inversion through the
+    full hereditary model (viscoimpact.measurements.prony_fit; GCV, band, sensed window)."""
+    input:
+        csv=lambda wildcards: measurement_file(measurement(wildcards)),
+        src=pkg_deps("runs", "measurements.read", "measurements.prony_fit", "io"),
+    output:
+        nc="results/measurements/{name}/spectrum_prony.nc",
+    wildcard_constraints:
+        name=MEASUREMENT_NAME,
+    params:
+        entry=measurement,
+    log:
+        "logs/measurements_prony/{name}.log",
+    script:
+        "../scripts/measurements_restitution.py"
+
+
+rule measurements_prony_plot:
+    """Draw the Prony spectrum with its band and the window the impacts sense."""
+    input:
+        nc=rules.measurements_prony.output.nc,
+        src=pkg_deps("runs", "plots.br_prony", "io"),
+    output:
+        png=report(
+            "results/measurements/{name}/spectrum_prony.png",
+            caption="../report/measurements_prony.rst",
+            category="Bring your own impact data",
+            subcategory="{name}",
+        ),
+        pdf=report(
+            "results/measurements/{name}/spectrum_prony.pdf",
+            caption="../report/measurements_prony.rst",
+            category="Bring your own impact data",
+            subcategory="{name}",
+        ),
+    wildcard_constraints:
+        name=MEASUREMENT_NAME,
+    params:
+        stem=lambda wildcards, output: output.png.removesuffix(".png"),
+    log:
+        "logs/measurements_prony_plot/{name}.log",
+    script:
+        "../scripts/measurements_prony_plot.py"
+
+
 for _name, _entry in MEASUREMENTS.items():
     _dir = f"results/measurements/{_name}"
+    if _entry["inversion"] == "prony":
+        ALL.extend(f"{_dir}/spectrum_prony.{x}" for x in ("nc", "png", "pdf"))
+        continue
     if _entry["inversion"] == "restitution":
         ALL.extend(f"{_dir}/restitution_fit.{x}" for x in ("nc", "png", "pdf"))
         ALL.append(f"{_dir}/restitution_fit_numbers.rst")

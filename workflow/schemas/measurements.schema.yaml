@@ -56,8 +56,11 @@ items:
         modulus): spectrum = Eq. (10)'s beta = (T/t_i)^q, G_i = C (1 + beta)^((1-q)/q);
         constant = the paper's two-parameter model with constant G_i, eta_i (docs/own-data.md).
         A file with a contact time on every row and law spectrum is inverted as the paper does.
+        prony = no family: a regularised Prony spectrum through the full hereditary model
+        (every row with a contact time, or modulus_Pa as the equilibrium modulus G_inf;
+        results/measurements/<name>/spectrum_prony.nc, docs/beyond-the-paper.md).
       type: string
-      enum: [spectrum, constant]
+      enum: [spectrum, constant, prony]
       default: spectrum
     modulus_Pa:
       description: >

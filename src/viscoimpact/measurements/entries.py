@@ -91,8 +91,10 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements",
                 with warnings.catch_warnings(record=True) as caught:
                     warnings.simplefilter("always", MeasurementsWarning)
                     imp = read.parse_impacts(path, data, g)
-                restitution = uses_identify(imp, e)
-                if restitution:
+                restitution = uses_identify(imp, e) and e.get("law") != "prony"
+                if e.get("law") == "prony":
+                    _check_prony(imp, e)
+                elif restitution:
                     plan(imp, e.get("law", "spectrum"), entry_modulus(e))
                 msgs = [str(w.message) for w in caught if w.category is MeasurementsWarning]
                 for w in caught:
@@ -101,7 +103,28 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements",
                     known_good[digest] = msgs + ([_RESTITUTION_MARK] if restitution else [])
         except MeasurementsError as err:
             raise MeasurementsError(f"{where} ({name}): {err}") from None
-        # the restitution-only fit has no bootstrap (its covariance gives the errors)
-        out.append({**e, "inversion": "restitution" if restitution else "times",
-                    **({"bootstrap_resamples": 0} if restitution else {})})
+        # the restitution-only fit has no bootstrap (its covariance gives the errors), nor
+        # the Prony inversion (its band is a bootstrap of the linearised fit)
+        prony = e.get("law") == "prony"
+        out.append({**e, "inversion": "prony" if prony else
+                    "restitution" if restitution else "times",
+                    **({"bootstrap_resamples": 0} if restitution or prony else {})})
     return out
+
+
+def _check_prony(imp, e: Mapping) -> None:
+    """law prony: contact times on every row (or modulus_Pa as G_inf) and enough impacts
+    over enough durations for a spectrum (:func:`.prony_fit.check_data`), before any job."""
+    from .prony_fit import SpectrumInversionError, check_data
+
+    if not imp.all_times:
+        if entry_modulus(e) is None:
+            raise MeasurementsError(
+                f"law prony: {int((~imp.has_time).sum())} of {imp.n} rows have no contact "
+                "time; give every contact time, or modulus_Pa (the equilibrium modulus "
+                "G_inf): K alone does not fix the time scale of a spectrum")
+        return
+    try:
+        check_data(imp.contact_time_s, imp.n)
+    except SpectrumInversionError as err:
+        raise MeasurementsError(str(err)) from None
