@@ -40,6 +40,13 @@ the mechanics left for the collocation is non-stiff.  The loading history that s
 at ``tau_1`` is evaluated exactly from the same per-step polynomials and knot memories (no
 spline), so both stages use one consistent representation.
 
+Sensitivities (:func:`hereditary_sensitivities`, issue 23): dK/dG_k and dt_i/dG_k for every
+Prony weight and for g_inf, by forward differences of this solver in one compiled loop (the
+scales and l_k shared by the modes + 2 solves of each impact): ~1e-3 relative at rtol 1e-6
+against central differences at rtol 1e-11 and of the Radau reference.  A tangent propagated
+with the solution would cost ~2-3 solves instead of modes + 2; not done (the stage-2 history
+terms make it long).
+
 Steps are controlled by an embedded quadrature (the Lobatto rule without its middle node) on
 ``u`` and ``y`` in absolute terms (both are O(1)); ``rtol`` is that local tolerance.  Events
 (``u = 0``, ``zeta = y_m``) are roots of the step polynomials, refined by re-solving the step

@@ -119,7 +119,7 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
             "alpha": fit.alpha, "window_lo_s": fit.window[0], "window_hi_s": fit.window[1],
             "G_inf_Pa": fit.G_inf, "eta_Pa_s": fit.eta, "lam_fast_s": fit.lam_fast,
             "sigma_ln": fit.sigma, "dof": fit.dof, "n_jacobians": fit.n_jacobians,
-            "fit_seconds": fit.seconds, "G_e": Ge, "eq10_full_T_q_C": [T, q, C],
+            "G_e": Ge, "eq10_full_T_q_C": [T, q, C],
             "paper_T_q_C": [float(sd["law"].T), float(sd["law"].q), float(sd["law"].C)],
             "poisson_ratio": float(mat["nu"]), "rho_steel": float(mat["rho_steel"]),
             "package_version": __version__,
