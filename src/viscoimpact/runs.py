@@ -129,6 +129,16 @@ def compute(imp: Impacts, e: Mapping, paper: Mapping | None = None,
             ds = restitution_dataset(imp, e, name=e["name"])
     if time.perf_counter() - start > PROGRESS_SECONDS:
         say(f"fit done in {time.perf_counter() - start:.1f} s")
+    if k == "spectrum" and "residual_sd_full" in ds.attrs:  # Eq. (10) through the full model
+        import warnings
+
+        from .measurements.prony_fit import law_misfit_message
+        from .measurements.read import MeasurementsWarning
+
+        msg = law_misfit_message(imp.ball_diameter_m, imp.speed_m_s, ds["res_lnK"].values,
+                                 ds["res_lnt"].values, float(ds.attrs["residual_sd_full"]))
+        if msg is not None:
+            warnings.warn(f"{imp.path}: {msg}", MeasurementsWarning, stacklevel=2)
     ds.attrs["source_sha256"] = imp.sha256
     summary(ds, say)
     return ds

@@ -225,3 +225,21 @@ def test_measurement_entry_law_prony_checked_before_any_job(tmp_path):
     good.write_text("ball_diameter_m,ball_density_kg_m3,speed_m_s,contact_time_s,K\n" + "".join(
         f"{a},7800,{b},{c},{k}\n" for a, b, c, k in zip(d, u, t, K, strict=True)))
     assert check_entries([{**e, "file": str(good)}])[0]["inversion"] == "prony"
+
+
+def test_law_misfit_message_against_the_scatter_of_repeats():
+    from viscoimpact.measurements.prony_fit import law_misfit_message
+
+    rng = np.random.default_rng(3)
+    d = np.repeat([0.01, 0.02, 0.04], 4)
+    u = np.tile([0.5, 0.5, 1.0, 1.0], 3)
+    noise = 0.01 * rng.standard_normal((2, d.size))
+    # a systematic misfit of 10 % by ball, 1 % scatter in the repeats: 10x the scatter
+    sysK = np.repeat([0.1, -0.1, 0.1], 4)
+    msg = law_misfit_message(d, u, sysK + noise[0], noise[1], 0.08)
+    assert msg is not None and "--law prony" in msg and "times the scatter" in msg
+    assert law_misfit_message(d, u, noise[0], noise[1], 0.012) is None
+    # no repeats: the absolute bound
+    d1, u1 = np.geomspace(0.01, 0.05, 6), np.geomspace(0.1, 1, 6)
+    assert "above 0.1" in law_misfit_message(d1, u1, np.zeros(6) + 0.2, np.zeros(6), 0.2)
+    assert law_misfit_message(d1, u1, np.zeros(6), np.zeros(6), 0.05) is None
