@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from viscoimpact.hereditary import Prony, solve_hereditary
+from viscoimpact.hereditary import Prony, solve_hereditary_reference
 from viscoimpact.hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_batch
 from viscoimpact.measurements.prony_fit import (
     SpectrumInversionError,
@@ -55,7 +55,8 @@ def test_sensitivities_against_tight_central_differences():
 def test_sensitivities_against_radau_reference():
     s = hereditary_sensitivities(SERIES, *BALL, 0.5)
     for k in (-1, 1):
-        ref = _central(lambda p: solve_hereditary(p, *BALL, 0.5, rtol=1e-10), SERIES, k, 1e4)
+        ref = _central(lambda p: solve_hereditary_reference(p, *BALL, 0.5, rtol=1e-10),
+                       SERIES, k, 1e4)
         _check(s, k, ref, 1e-2)
 
 
