@@ -65,6 +65,7 @@ include: "workflow/rules/fig4.smk"
 include: "workflow/rules/models.smk"
 include: "workflow/rules/br_full.smk"
 include: "workflow/rules/spectrum.smk"
+include: "workflow/rules/material.smk"
 include: "workflow/rules/replication.smk"
 include: "workflow/rules/report.smk"
 

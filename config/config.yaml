@@ -23,7 +23,7 @@ fig2:
   served_tolerance: 1.0e-3
 
 materials:
-  # data files: viscoimpact:NAME is shipped in src/viscoimpact/data/; any other relative path
+  # data files: viscoimpact:NAME is shipped in data/; any other relative path
   # is relative to the working directory (docs/paths.md)
   data_file: viscoimpact:materials.yaml          # every quantity the paper quotes, with its sentence
   ed_table: viscoimpact:okuda_choi_1979_Ed.csv   # E_d(U0) of PMMA and PS (Fig. 3; reconstructed)
@@ -55,7 +55,7 @@ replication:
   # each number printed in the paper that the pipeline recomputes, with its sentence
   paper_numbers: viscoimpact:paper_numbers.yaml
 
-# Bring your own impact data (README "Bring your own impact data"): a list of CSV files of
+# Bring your own impact data (docs/own-data.md): a list of CSV files of
 # ball-drop measurements to invert, e.g.
 #   measurements:
 #     - name: br_synthetic                      # results/measurements/br_synthetic/
@@ -82,8 +82,8 @@ models:
 
 hereditary:
   # Beyond the paper: full hereditary impact, Eqs. (1)-(6), against approximation (7); balls,
-  # speed range and BR constants come from src/viscoimpact/data/materials.yaml
-  # ball diameters (m), or fig4b: the six of Fig. 4b (src/viscoimpact/data/materials.yaml)
+  # speed range and BR constants come from data/materials.yaml
+  # ball diameters (m), or fig4b: the six of Fig. 4b (data/materials.yaml)
   diameters: fig4b
   n_speeds: 6
   # Prony series of the BR spectrum: relaxation times (s), modes per decade
@@ -119,6 +119,22 @@ br_full:
   rtol: 1.0e-6
   # relative difference within which a fitted T, q, C/G_e "agrees" with the paper's (table)
   tolerance: 0.1
+
+material:
+  # Beyond the paper (issue 22): steel balls on a material from a DMA master curve (pyvisco's
+  # CSV; docs/your-material.md).  Default: the SYNTHETIC master curve of the BR law of Eq. (10)
+  # shipped in the package (not a measurement); e.g. ../shared/data/dma/freq_user_master.csv
+  # for pyvisco's real example (tensile E, MPa)
+  file: viscoimpact:br_eq10_master_synthetic.csv
+  poisson_ratio: 0.5
+  diameters_mm: [2.0, 10.0, 50.0]
+  speed_min: 0.03
+  speed_max: 3.0
+  n_speeds: 8
+  # relative error in K and t_i allowed to the ladder: which rung serves
+  tolerance: 1.0e-2
+  # recompute the loss-tangent rung's calibration set for panel (f) (~5 s)
+  calibration: true
 
 bench:
   # Speed against accuracy (`make bench`, not part of `make results`).  Every method of

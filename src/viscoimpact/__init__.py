@@ -32,6 +32,11 @@ API = {
     "restitution": "ladder", "Restitution": "ladder",
     # the material laws, one home (hereditary.Prony, ladder.Eq10Law re-export them)
     "ConstantLaw": "laws", "Eq10Law": "laws", "Prony": "laws", "prony_from_spectrum": "laws",
+    # your own material (issue 22): DMA master curves, relaxation curves, Prony series, Abaqus
+    # cards, laws -> restitution through the ladder; the loss-tangent rule
+    "read_material": "material_files", "restitution_from_file": "material_files",
+    "MaterialData": "material_files", "dynamic_moduli": "loss_tangent",
+    "tan_delta": "loss_tangent",
     # your own impact data
     "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
     "invert_file": "runs",

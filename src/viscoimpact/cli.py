@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 import warnings
 from collections.abc import Callable, Sequence
@@ -42,32 +43,44 @@ MAX_SPEEDS = 100000
 
 
 def _number(text: str) -> float:
+    """A real, finite, ASCII decimal number (viscoimpact.checks.parse_number)."""
+    from .checks import parse_number
+
     try:
-        x = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(x):
-        raise argparse.ArgumentTypeError(f"must be finite; got {text!r}")
+        return parse_number(text, "the value")
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+def _in_range(what: str, text: str, x: float, kind: str | None) -> float:
+    if kind is not None:
+        from .checks import physical
+
+        try:
+            physical(what, x, kind)
+        except ValueError as err:
+            raise argparse.ArgumentTypeError(f"{err}; got {text!r}") from None
     return x
 
 
-def _positive(what: str) -> Callable[[str], float]:
+def _positive(what: str, kind: str | None = None) -> Callable[[str], float]:
+    """A number > 0; inside ``checks.PHYSICAL_RANGES[kind]`` if ``kind`` is given."""
     def parse(text: str) -> float:
         x = _number(text)
         if not x > 0:
             raise argparse.ArgumentTypeError(f"{what} must be > 0; got {text!r}")
-        return x
+        return _in_range(what, text, x, kind)
 
     parse.__name__ = what  # argparse's "invalid <name> value" if it ever reports it
     return parse
 
 
-def _non_negative(what: str) -> Callable[[str], float]:
+def _non_negative(what: str, kind: str | None = None) -> Callable[[str], float]:
     def parse(text: str) -> float:
         x = _number(text)
         if not x >= 0:
             raise argparse.ArgumentTypeError(f"{what} must be >= 0; got {text!r}")
-        return x
+        return _in_range(what, text, x, kind)
 
     parse.__name__ = what
     return parse
@@ -98,8 +111,10 @@ def _model_tolerance(text: str) -> float:
 
 def _integer(what: str, lo: int, hi: int) -> Callable[[str], int]:
     def parse(text: str) -> int:
+        from .checks import parse_integer
+
         try:
-            n = int(text)
+            n = parse_integer(text, what)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{what} must be an integer; got {text!r}") from None
         if not lo <= n <= hi:
@@ -108,6 +123,16 @@ def _integer(what: str, lo: int, hi: int) -> Callable[[str], int]:
 
     parse.__name__ = what
     return parse
+
+
+def _out_dir(text: str) -> Path:
+    """An output folder: not empty, not ``/``, not a system folder (files.check_output_dir)."""
+    from .files import check_output_dir
+
+    try:
+        return check_output_dir(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
 
 
 # --- the parser ------------------------------------------------------------------------------
@@ -128,24 +153,25 @@ def _add_impact(sub) -> None:
         epilog=("example: viscoimpact impact --diameter 0.01 --density 7800 --speed 1 "
                 "--modulus 1e6 --viscosity 50 --poisson 0.5"),
     )
-    imp.add_argument("--diameter", required=True, type=_positive("ball diameter"),
+    imp.add_argument("--diameter", required=True, type=_positive("ball diameter", "length"),
                      metavar="D", help="ball diameter, m (R = D/2 is the radius of curvature)")
     ball = imp.add_mutually_exclusive_group(required=True)
-    ball.add_argument("--density", type=_positive("ball density"), metavar="RHO",
+    ball.add_argument("--density", type=_positive("ball density", "density"), metavar="RHO",
                       help="density of the (homogeneous) ball, kg/m^3")
-    ball.add_argument("--mass", type=_positive("ball mass"), metavar="M",
+    ball.add_argument("--mass", type=_positive("ball mass", "mass"), metavar="M",
                       help="mass of the ball, kg (instead of --density)")
     speed = imp.add_mutually_exclusive_group(required=True)
-    speed.add_argument("--speed", nargs="+", type=_positive("impact speed"), metavar="U0",
+    speed.add_argument("--speed", nargs="+", type=_positive("impact speed", "speed"), metavar="U0",
                        help="impact speed(s), m/s")
-    speed.add_argument("--speed-range", nargs=2, type=_positive("impact speed"),
+    speed.add_argument("--speed-range", nargs=2, type=_positive("impact speed", "speed"),
                        metavar=("UMIN", "UMAX"),
                        help="impact speeds from UMIN to UMAX, m/s, log-spaced (see --n)")
     imp.add_argument("--n", type=_integer("number of speeds", 2, MAX_SPEEDS), metavar="N",
                      help="number of speeds of --speed-range (default 6)")
-    imp.add_argument("--modulus", required=True, type=_positive("shear modulus"), metavar="G",
+    imp.add_argument("--modulus", required=True, type=_positive("shear modulus", "modulus"),
+                     metavar="G",
                      help="effective shear modulus G_i of the polymer, Pa")
-    imp.add_argument("--viscosity", required=True, type=_non_negative("viscosity"),
+    imp.add_argument("--viscosity", required=True, type=_non_negative("viscosity", "viscosity"),
                      metavar="ETA",
                      help="effective viscosity eta_i of the polymer, Pa s (0: elastic, Hertz)")
     imp.add_argument("--poisson", required=True, type=_poisson, metavar="NU",
@@ -162,6 +188,7 @@ def _add_impact(sub) -> None:
     fmt.add_argument("--json", action="store_const", const="json", dest="format",
                      help="print JSON (inputs and one record per speed, SI units)")
     imp.set_defaults(format="table", run=_impact, subparser=imp)
+    _material_options(imp)
 
 
 def _add_invert(sub) -> None:
@@ -171,7 +198,7 @@ def _add_invert(sub) -> None:
         help="invert own ball-drop data for beta(t_i), G_i, eta_i, H (Eq. 10), no Snakemake",
         description=(
             "Invert a CSV of impacts (columns ball_diameter_m, ball_density_kg_m3, speed_m_s, "
-            "contact_time_s and K or e; README 'Bring your own impact data') as the workflow's "
+            "contact_time_s and K or e; docs/own-data.md) as the workflow's "
             "measurements rules do, and write into DIR the files of results/measurements/"
             "<name>/: spectrum.nc, bootstrap.nc (unless --bootstrap 0), spectrum.png, "
             "spectrum.pdf and spectrum_numbers.rst."),
@@ -183,7 +210,7 @@ def _add_invert(sub) -> None:
     inv.add_argument("--poisson", required=True, type=_poisson, metavar="NU",
                      help=("Poisson ratio of the impacted polymer, dimensionless, in [0, 0.5] "
                            "(0.5: rubber)"))
-    inv.add_argument("--out", required=True, type=Path, metavar="DIR",
+    inv.add_argument("--out", required=True, type=_out_dir, metavar="DIR",
                      help="directory for the results (created if missing)")
     inv.add_argument("--name", metavar="NAME",
                      help="name of the measurement in the files and plot (default: CSV stem)")
@@ -201,12 +228,13 @@ def _add_invert(sub) -> None:
                            "times): spectrum = Eq. (10), constant = constant G_i, eta_i; "
                            "prony = no family: a regularised Prony spectrum through the full "
                            "model (every row with a contact time, or --modulus as G_inf)"))
-    inv.add_argument("--modulus", type=_positive("modulus"), metavar="PA",
+    inv.add_argument("--modulus", type=_positive("modulus", "modulus"), metavar="PA",
                      help=("a known modulus, Pa: G_i (constant) or the relaxed C (spectrum); "
                            "selects the restitution-only fit"))
     inv.add_argument("--modulus-kind", choices=("shear", "young"), default="shear",
                      help="--modulus is a shear (default) or Young's modulus")
-    inv.add_argument("--gravity", type=_positive("gravity"), default=9.80665, metavar="G",
+    inv.add_argument("--gravity", type=_positive("gravity", "acceleration"), default=9.80665,
+                     metavar="G",
                      help="g for drop heights and bounce intervals, m/s^2 (default 9.80665)")
     inv.add_argument("--model", choices=("approx7", "full", "auto"), default="auto",
                      help=("fit through approximation (7), the full hereditary model, or auto "
@@ -250,30 +278,32 @@ def build_parser() -> argparse.ArgumentParser:
     mat.add_argument("--material", choices=EXPORT_MATERIALS,
                      help=("one of the paper's materials (data/materials.yaml): BR with "
                            "Eq. (10)'s moduli, NR, PMMA, PS"))
-    mat.add_argument("--modulus", type=_positive("shear modulus"), metavar="G",
+    mat.add_argument("--modulus", type=_positive("shear modulus", "modulus"), metavar="G",
                      help="effective shear modulus G_i of a user material, Pa (with --viscosity)")
     mat.add_argument("--fitted", type=Path, metavar="NC",
                      help=("a material fitted by 'viscoimpact invert' or the measurements rules:"
                            " its spectrum.nc (T, q, C of Eq. 10 in its attributes)"))
-    exp.add_argument("--viscosity", type=_non_negative("viscosity"), metavar="ETA",
+    exp.add_argument("--viscosity", type=_non_negative("viscosity", "viscosity"), metavar="ETA",
                      help="effective viscosity eta_i of the user material, Pa s")
     exp.add_argument("--poisson", type=_poisson, metavar="NU",
                      help=("Poisson ratio of the polymer, dimensionless, in [0, 0.5]; "
                            "required with --modulus or --fitted, "
                            "default 0.5 for the paper's materials"))
-    exp.add_argument("--diameter", required=True, type=_positive("ball diameter"), metavar="D",
+    exp.add_argument("--diameter", required=True, type=_positive("ball diameter", "length"),
+                     metavar="D",
                      help="ball diameter, m (R = D/2)")
-    exp.add_argument("--density", required=True, type=_positive("ball density"), metavar="RHO",
+    exp.add_argument("--density", required=True, type=_positive("ball density", "density"),
+                     metavar="RHO",
                      help="ball density, kg/m^3 (a steel ball on rubber: 7800)")
-    exp.add_argument("--speed-ref", required=True, type=_positive("reference speed"),
+    exp.add_argument("--speed-ref", required=True, type=_positive("reference speed", "speed"),
                      metavar="U", help="speed at which the laws are matched to the model, m/s")
-    exp.add_argument("--speed-range", nargs=2, type=_positive("impact speed"),
+    exp.add_argument("--speed-range", nargs=2, type=_positive("impact speed", "speed"),
                      metavar=("UMIN", "UMAX"),
                      help=("speeds of restitution_table.csv and of the Kelvin-Voigt fit, m/s, "
                            "15 log-spaced (default: U/5 to 5 U)"))
     exp.add_argument("--code", required=True, choices=(*EXPORT_CODES, "all"),
                      help="the code to write parameters for, or all")
-    exp.add_argument("--out", required=True, type=Path, metavar="DIR",
+    exp.add_argument("--out", required=True, type=_out_dir, metavar="DIR",
                      help="directory for the files (created if missing)")
     exp.set_defaults(run=_export, subparser=exp)
 
@@ -406,6 +436,11 @@ def _csv(rows: list[dict]) -> str:
 
 
 def _impact(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    if args.material is not None:
+        return _impact_material(parser, args)
+    for opt, v in (("--modulus", args.modulus), ("--viscosity", args.viscosity)):
+        if v is None:
+            parser.error(f"the following arguments are required: {opt} (or --material FILE)")
     speeds = _speeds(parser, args)
     from .model import S_MAX
     from .scales import similarity_parameter
@@ -432,7 +467,121 @@ def _impact(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     return 0
 
 
+# --- impact --material: a real material from a file (issue 22) --------------------------------
+
+#: formats of --material-format (viscoimpact.material_files.FORMATS; spelled out so that
+#: --help does not import the library)
+MATERIAL_FORMATS = ("master", "relaxation", "prony", "abaqus", "law")
+#: output columns of ``impact --material``: key (CSV/JSON), table header with units
+MATERIAL_COLUMNS = (
+    ("speed_m_s", "U0 [m/s]"),
+    ("e", "e [-]"),
+    ("K", "K [-]"),
+    ("t_i_s", "t_i [s]"),
+    ("energy_lost_J", "lost [J]"),
+    ("tan_delta", "tan d(w_i) [-]"),
+    ("omega_i_rad_s", "w_i [rad/s]"),
+    ("level", "rung"),
+    ("bound", "rel. bound"),
+    ("K_7", "K of (7)"),
+)
+
+
+def _material_options(imp: argparse.ArgumentParser) -> None:
+    """--material FILE and its options on ``impact``; --modulus and --viscosity become
+    required only without it."""
+    g = imp.add_argument_group("a material from a file (instead of --modulus, --viscosity)")
+    g.add_argument("--material", type=Path, metavar="FILE",
+                   help=("material file: a DMA master curve, a relaxation curve, a Prony "
+                         "series (pyvisco CSV), an Abaqus *VISCOELASTIC card or a law YAML "
+                         "(docs/your-material.md); K, t_i through the ladder (7) -> "
+                         "loss-tangent rule -> full hereditary model within --tolerance"))
+    g.add_argument("--material-format", choices=MATERIAL_FORMATS, metavar="FORMAT",
+                   help=f"format of --material, one of {', '.join(MATERIAL_FORMATS)} "
+                        "(default: from its suffix and names row)")
+    g.add_argument("--modulus-unit", choices=("Pa", "kPa", "MPa", "GPa"), default="Pa",
+                   help="unit of the moduli of an Abaqus card (default Pa)")
+    for action in imp._actions:
+        if action.dest in ("modulus", "viscosity"):
+            action.required = False
+
+
+def _impact_material(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    for opt, v in (("--modulus", args.modulus), ("--viscosity", args.viscosity)):
+        if v is not None:
+            parser.error(f"argument {opt}: not with --material (the file carries the moduli)")
+    speeds = _speeds(parser, args)
+    from .material_files import MaterialFileError, impacts_of, read_material
+
+    R = 0.5 * args.diameter
+    mass = args.mass if args.mass is not None else 4.0 / 3.0 * math.pi * args.density * R**3
+    tol = 1e-2 if args.tolerance is None else args.tolerance
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            mat = read_material(args.material, args.material_format, nu=args.poisson,
+                                modulus_unit=args.modulus_unit)
+        except MaterialFileError as err:
+            parser.error(f"argument --material: {err}")
+        rows = impacts_of(mat, mass, R, speeds, args.poisson, tol)
+    for w in caught:
+        print(f"{PROG} impact: warning: {w.message}", file=sys.stderr)
+    inputs = {
+        "diameter_m": args.diameter, "radius_m": R, "density_kg_m3": args.density,
+        "mass_kg": mass, "poisson_ratio": args.poisson, "tolerance": tol,
+        "material_file": str(args.material), "material_format": mat.format,
+        "modulus": mat.modulus, "time_range_s": mat.time_range, "fit": mat.fit,
+        "notes": list(mat.notes),
+        "solver": "viscoimpact.ladder.restitution (rungs: approx7, loss_tangent, full)",
+    }
+    if args.format == "json":
+        print(json.dumps({"version": __version__, "inputs": inputs, "impacts": rows}, indent=2))
+        return 0
+    if args.format == "csv":
+        import csv
+        import io
+
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: repr(v) if isinstance(v, float) else v for k, v in r.items()})
+        sys.stdout.write(buf.getvalue())
+        return 0
+    head = [f"# {PROG} {__version__}: ball of diameter {args.diameter:g} m, M = {mass:.6g} kg, "
+            f"nu = {args.poisson:g}, tolerance {tol:g}",
+            f"# material: {args.material} ({mat.format})"]
+    head += [f"#   {n}" for n in mat.notes]
+    if mat.time_range is not None:
+        head.append(f"#   data cover {mat.time_range[0]:.3g}-{mat.time_range[1]:.3g} s "
+                    f"({mat.decades:.3g} decades)")
+    cells = [[f"{r[k]:.6g}" if isinstance(r[k], float) else str(r[k])
+              for k, _ in MATERIAL_COLUMNS] for r in rows]
+    widths = [max(len(h), *(len(c[i]) for c in cells))
+              for i, (_, h) in enumerate(MATERIAL_COLUMNS)]
+    lines = ["  ".join(h.rjust(w) for (_, h), w in zip(MATERIAL_COLUMNS, widths, strict=True))]
+    lines += ["  ".join(c.rjust(w) for c, w in zip(row, widths, strict=True)) for row in cells]
+    sys.stdout.write("\n".join(head + lines) + "\n")
+    return 0
+
+
 # --- invert ----------------------------------------------------------------------------------
+
+
+#: the library's messages name a measurement's config keys (the workflow's terms); from the
+#: command line the options that set them
+_CLI_TERMS = (("modulus_Pa", "--modulus"), ("modulus_kind", "--modulus-kind"),
+              ("law: constant", "--law constant"), ("model: full", "--model full"),
+              ("model_tolerance", "--model-tolerance"), ("gravity_m_s2", "--gravity"),
+              ("bootstrap_resamples", "--bootstrap"), ("grid_points", "--grid-points"))
+
+
+def _cli_terms(message: object) -> str:
+    """``message`` with the config keys it names replaced by this command's options."""
+    text = str(message)
+    for key, option in _CLI_TERMS:
+        text = re.sub(rf"(?<![\w-]){re.escape(key)}(?!\w)", option, text)
+    return text
 
 
 def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
@@ -450,7 +599,10 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     if given.startswith("viscoimpact:"):  # a shipped file, as in the workflow's config
         from .materials import shipped_data
 
-        args.csv = shipped_data(str(args.csv).removeprefix("viscoimpact:"))
+        try:
+            args.csv = shipped_data(str(args.csv).removeprefix("viscoimpact:"))
+        except ValueError as err:  # a name out of the package's data folder
+            parser.error(f"argument CSV: {err}")
     entry = runs.entry(args.name if args.name is not None else args.csv.stem, given,
                        args.poisson, grid_points=args.grid_points,
                        bootstrap_resamples=args.bootstrap, seed=args.seed, law=args.law,
@@ -460,7 +612,7 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     try:
         imp = runs.read(args.csv, entry, print)
     except MeasurementsError as err:
-        parser.error(f"argument CSV: {err}")
+        parser.error(f"argument CSV: {_cli_terms(err)}")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as err:
@@ -475,7 +627,7 @@ def _invert(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     try:
         written = runs.invert_file(args.csv, entry, out, paper, say=print, imp=imp)
     except MeasurementsError as err:
-        parser.error(f"argument CSV: {err}")
+        parser.error(f"argument CSV: {_cli_terms(err)}")
     for path in written:
         print(f"wrote {path}")
     return 0
@@ -505,6 +657,9 @@ def _fitted_material(parser: argparse.ArgumentParser, path: Path):
         parser.error(f"argument --fitted: {str(path)!r} has no attribute(s) {missing} (not a "
                      "spectrum.nc of viscoimpact invert)")
     T, q, C = (float(a[k]) for k in ("T_s", "q", "C_Pa"))
+    if not (0.0 < q < 1.0 and math.isfinite(T) and T > 0 and math.isfinite(C) and C >= 0):
+        parser.error(f"argument --fitted: {str(path)!r}: T_s = {T!r}, q = {q!r}, C_Pa = {C!r} "
+                     "are not a law of Eq. (10) (T > 0, 0 < q < 1, C >= 0)")
     return ImpactMaterial(
         str(a.get("measurement", path.stem)), partial(relaxation_modulus, T=T, q=q, C=C),
         partial(effective_viscosity, T=T, q=q, C=C), None,

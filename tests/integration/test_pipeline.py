@@ -36,10 +36,12 @@ OUTPUTS = ["results/fig2/k_beta.nc", "results/fig2/asymptote_validity.csv",
            "results/models/br_full_params.csv", "results/models/br_full.png",
            "results/models/br_full.pdf", "results/models/br_full_numbers.rst",
            "results/models/br_prony.nc", "results/models/br_prony_rows.csv",
-           "results/models/br_prony.png", "results/models/br_prony.pdf"]
+           "results/models/br_prony.png", "results/models/br_prony.pdf",
+           "results/models/material.nc", "results/models/material.png",
+           "results/models/material.pdf", "results/models/material_numbers.rst"]
 VARIABLES = ["K", "s", "tau_i", "tau_m", "y_m", "K_small_beta", "K_large_beta"]
 CSV_COLUMNS = ["asymptote", "beta_min", "beta_max", "K_min", "K_max", "tolerance",
-               "paper_claim", "rel_err_at_paper_bound", "confirmed"]
+               "paper_claim", "rel_err_at_paper_bound", "rule", "verdict"]
 
 
 def _dry_run(pipeline, *args):
@@ -73,7 +75,7 @@ def test_csv(pipeline):
     assert list(df.columns) == CSV_COLUMNS
     assert len(df) >= 1
     assert np.all(df["tolerance"] == SMALL["fig2"]["validity_tolerance"])
-    assert df["confirmed"].dtype == bool
+    assert set(df["verdict"]) <= {"agrees", "differs"}
 
 
 def test_figures_and_logs(pipeline):
@@ -91,7 +93,8 @@ def test_figures_and_logs(pipeline):
 def _nc_checked(path, dims_of):
     ds = read_netcdf(path)
     for name, v in ds.variables.items():
-        for attr in ("long_name", "units"):
+        # text (a label, a route) is not a quantity: no units (viscoimpact.cf, CF-1.x)
+        for attr in ("long_name", "units") if v.dtype.kind not in "OSU" else ("long_name",):
             assert isinstance(v.attrs.get(attr), str), (path.name, name, attr)
     for attr in ("paper", "equations", "solver", "tolerance", "package_version", "config"):
         assert attr in ds.attrs, (path.name, attr)
@@ -230,3 +233,15 @@ def test_source_change_reruns(pipeline, module, expected, not_expected):
         assert f"rule {rule}:" in out, (module, rule)
     for rule in not_expected:
         assert f"rule {rule}:" not in out, (module, rule)
+
+
+def test_material_outputs(pipeline):
+    """The material stage on the shipped synthetic master curve: its fit reproduces the curve
+    (7-digit rounding), the full model at every ball and speed, the rung served."""
+    ds = read_netcdf(pipeline["work"] / "results/models/material.nc")
+    assert ds.sizes["speed"] == SMALL["material"]["n_speeds"] and ds.sizes["diameter"] == 3
+    assert ds.attrs["fit_residual"] < 1e-6 and "cal_err_lt" not in ds
+    assert np.all((ds["K_full"] > 0) & (ds["K_full"] < 1))
+    assert set(np.unique(ds["level"].values.astype(str))) <= {"full"} | {
+        f"{r}:{m}" for r in ("approx7", "loss_tangent")
+        for m in ("eq11", "eq12", "interpolant", "solver")}

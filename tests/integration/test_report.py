@@ -174,8 +174,10 @@ def test_fig2_caption_numbers_come_from_the_results(pipeline, report):
     # the paper's claims, as the paper prints them
     assert f"Eq. (11) for K >= {PAPER_K_SMALL:g}" in text
     assert f"Eq. (12) for K <= {PAPER_K_LARGE:g}" in text
-    verdicts = re.findall(r"\((confirmed|not confirmed)\)", text)
-    assert verdicts == ["confirmed" if c else "not confirmed" for c in validity["confirmed"]]
+    verdicts = re.findall(r"\(verdict: (agrees|differs), by the digits rule", text)
+    assert verdicts == list(validity["verdict"])
+    table = pd.read_csv(work / "results/replication.csv").set_index("id")["verdict"]
+    assert verdicts == [table["small_beta_validity_K"], table["large_beta_validity_K"]]
     # Eq. (11)'s slope (120 pi/11) tan(pi/10)
     assert _after(text, "beta = 1 -") == pytest.approx(120 * np.pi / 11 * np.tan(np.pi / 10),
                                                        rel=1e-5)
@@ -327,6 +329,17 @@ def test_br_full_caption_numbers_come_from_the_results(pipeline, report):
     r = (ds["K_paper_full"].sel(reading="kept") / ds["K_data"]).values
     np.testing.assert_allclose(_range(text, "miss the stand-in K by a factor"),
                                [r.min(), r.max()], rtol=5e-3)
+
+
+def test_material_caption_numbers_come_from_the_results(pipeline, report):
+    results, _, _ = report
+    text = _text(results["results/models/material.png"]["caption"])
+    assert "SYNTHETIC" in text and "not computed (material.calibration: false)" in text
+    ds = read_netcdf(pipeline["work"] / "results/models/material.nc")
+    err = np.maximum(np.abs(ds["K_lt"] / ds["K_full"] - 1).values,
+                     np.abs(ds["t_lt"] / ds["t_full"] - 1).values)
+    assert _after(text, "the rule") == pytest.approx(100 * err.max(), rel=5e-2)
+    assert _after(text, "G =") == pytest.approx(float(ds.attrs["G_kv"]), rel=5e-3)
 
 
 #: the paper's numbers that the captions used to type (issue #6): they come from the results

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   Beyond the paper: the full hereditary impact, Eqs. (1)-(6), against approximation (7), for
   steel balls on the paper's butyl rubber (ball diameters, speed range and material constants
-  from src/viscoimpact/data/materials.yaml) and for a one-mode solid.
+  from data/materials.yaml) and for a one-mode solid.
 type: object
 additionalProperties: false
 required: [diameters, n_speeds, lam_min, lam_max, per_decade, dashpot, rtol, tolerance,
@@ -11,12 +11,12 @@ properties:
   diameters:
     description: >
       Steel ball diameters (m), or "fig4b" for the six diameters of Fig. 4b
-      (src/viscoimpact/data/materials.yaml).
+      (data/materials.yaml).
     oneOf:
       - const: fig4b
       - type: array
         minItems: 1
-        items: {type: number, exclusiveMinimum: 0, maximum: 1.0}
+        items: {type: number, x-quantity: length, minimum: 1.0e-9, maximum: 1.0}
   n_speeds:
     description: Impact speeds, log-spaced over the experiments' range (0.03-1.7 m/s).
     type: integer
@@ -25,11 +25,13 @@ properties:
   lam_min:
     description: Shortest Prony relaxation time (s); the spectrum below is lumped into one mode.
     type: number
+    x-quantity: time
     minimum: 1.0e-14
     maximum: 1.0e-4
   lam_max:
     description: Longest Prony relaxation time (s); the spectrum above is added to G_inf.
     type: number
+    x-quantity: time
     minimum: 1.0e-1
     maximum: 1.0e+8
   per_decade:

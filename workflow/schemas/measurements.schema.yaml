@@ -1,6 +1,6 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
-  Bring your own impact data (README "Bring your own impact data"): each entry names a CSV of
+  Bring your own impact data (docs/own-data.md): each entry names a CSV of
   ball-drop or impact measurements (columns ball_diameter_m, ball_density_kg_m3, speed_m_s,
   contact_time_s and K or e) that the pipeline inverts for beta(t_i), G_i, eta_i and H (Eq. 10)
   into results/measurements/<name>/.  Empty by default.  The Snakefile also checks that names
@@ -68,7 +68,8 @@ items:
         (G_i as t_i -> infinity) for law spectrum.  Optional; makes the restitution-only fit
         separate the parameters that K alone cannot.
       type: number
-      exclusiveMinimum: 0
+      x-quantity: modulus
+      minimum: 1.0e-3
       maximum: 1.0e+12
     modulus_kind:
       description: shear (G) or young (E, G = E/(2(1+nu)) with this entry's poisson_ratio).
@@ -80,6 +81,7 @@ items:
         g (m/s^2) for drop/rebound heights (U0 = sqrt(2 g h0)) and bounce intervals
         (U = g dt/2); no air drag.
       type: number
+      x-quantity: acceleration
       minimum: 1.0
       maximum: 30.0
       default: 9.80665
