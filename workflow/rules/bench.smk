@@ -233,6 +233,8 @@ rule bench_invert_scale:
     threads: BENCH_TIMING_THREADS
     log:
         "logs/bench_invert_scale.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/bench_invert_scale.py"
 

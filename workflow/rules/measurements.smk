@@ -147,6 +147,8 @@ rule measurements_prony:
         entry=measurement,
     log:
         "logs/measurements_prony/{name}.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/measurements_restitution.py"
 
@@ -175,6 +177,8 @@ rule measurements_prony_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/measurements_prony_plot/{name}.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/measurements_prony_plot.py"
 

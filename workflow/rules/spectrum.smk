@@ -22,6 +22,8 @@ rule spectrum_compute:
         materials=config_keys("materials", SPECTRUM_MATERIALS_KEYS),
     log:
         "logs/spectrum_compute.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/spectrum_compute.py"
 
@@ -47,6 +49,8 @@ rule spectrum_plot:
         stem=lambda wildcards, output: output.png.removesuffix(".png"),
     log:
         "logs/spectrum_plot.log",
+    conda:
+        "../envs/viscoimpact.yaml"
     script:
         "../scripts/spectrum_plot.py"
 
