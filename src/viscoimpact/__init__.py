@@ -40,6 +40,9 @@ API = {
     # your own impact data
     "read_impacts": "measurements.read", "invert_impacts": "measurements.invert",
     "invert_file": "runs",
+    # the spectrum from impacts without a family (issue 23)
+    "invert_prony": "measurements.prony_fit", "read_prony": "measurements.prony_fit",
+    "hereditary_sensitivities": "hereditary_fast",
     # the independent high-precision reference of Eqs. (8)-(9)
     "reference_impact": "reference",
 }

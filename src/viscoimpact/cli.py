@@ -224,9 +224,11 @@ def _add_invert(sub) -> None:
                      help="number of pairs-bootstrap resamples of the fit (0: none; default 2000)")
     inv.add_argument("--seed", type=_integer("seed", *SEED), default=1, metavar="SEED",
                      help="seed of the bootstrap's random numbers, an integer (default 1)")
-    inv.add_argument("--law", choices=("spectrum", "constant"), default="spectrum",
+    inv.add_argument("--law", choices=("spectrum", "constant", "prony"), default="spectrum",
                      help=("material law of the restitution-only fit (rows without contact "
-                           "times): spectrum = Eq. (10), constant = constant G_i, eta_i"))
+                           "times): spectrum = Eq. (10), constant = constant G_i, eta_i; "
+                           "prony = no family: a regularised Prony spectrum through the full "
+                           "model (every row with a contact time, or --modulus as G_inf)"))
     inv.add_argument("--modulus", type=_positive("modulus", "modulus"), metavar="PA",
                      help=("a known modulus, Pa: G_i (constant) or the relaxed C (spectrum); "
                            "selects the restitution-only fit"))

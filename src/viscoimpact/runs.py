@@ -31,7 +31,8 @@ DEFAULTS = {"grid_points": 200, "bootstrap_resamples": 2000, "seed": 1, "law": "
             "model_tolerance": 0.01}
 #: the files each kind writes, by step (under the measurement's folder)
 FILES = {"spectrum": ("spectrum.nc", "bootstrap.nc", "spectrum"),
-         "restitution": ("restitution_fit.nc", None, "restitution_fit")}
+         "restitution": ("restitution_fit.nc", None, "restitution_fit"),
+         "prony": ("spectrum_prony.nc", None, "spectrum_prony")}
 #: values the summary lines quote, with their units
 _QUOTED = (("q", ""), ("T_s", " s"), ("C_Pa", " Pa"), ("T_C25", " s Pa^(2/5)"),
            ("G_i_Pa", " Pa"), ("eta_i_Pa_s", " Pa s"), ("P_eta_over_G35", ""))
@@ -66,6 +67,8 @@ def kind(imp: Impacts, e: Mapping) -> str:
     (:func:`viscoimpact.measurements.identify.uses_identify`), else ``spectrum``."""
     from .measurements.identify import uses_identify
 
+    if e.get("law") == "prony":  # the spectrum without a family (measurements.prony_fit)
+        return "prony"
     return "restitution" if uses_identify(imp, e) else "spectrum"
 
 
@@ -74,6 +77,18 @@ def read(csv: str | Path, e: Mapping, say: Say = _quiet) -> Impacts:
     and column) and, for a restitution-only fit, what the data identify
     (:func:`viscoimpact.measurements.identify.plan`: refused before any fit)."""
     imp = read_impacts(csv, float(e["gravity_m_s2"]))
+    if kind(imp, e) == "prony" and not imp.all_times and _modulus(e) is None:
+        raise MeasurementsError(
+            f"{imp.path}: law prony: {int((~imp.has_time).sum())} of {imp.n} rows have no "
+            "contact time; give every contact time, or the equilibrium modulus (modulus_Pa, "
+            "--modulus) as G_inf: K alone does not fix the time scale of a spectrum")
+    if kind(imp, e) == "prony" and imp.all_times:
+        from .measurements.prony_fit import SpectrumInversionError, check_data
+
+        try:
+            check_data(imp.contact_time_s, imp.n)
+        except SpectrumInversionError as err:
+            raise MeasurementsError(f"{imp.path}: {err}") from None
     if kind(imp, e) == "restitution":
         from .measurements.identify import plan
 
@@ -101,12 +116,30 @@ def compute(imp: Impacts, e: Mapping, paper: Mapping | None = None,
             ds = spectrum_dataset(imp, nu=float(e["poisson_ratio"]),
                                   n_grid=int(e["grid_points"]), paper=paper, name=e["name"],
                                   model=e["model"], tolerance=float(e["model_tolerance"]))
+        elif k == "prony":
+            from .measurements.prony_fit import SpectrumInversionError, impacts_prony_dataset
+
+            try:
+                ds = impacts_prony_dataset(imp, float(e["poisson_ratio"]),
+                                           G_inf=_modulus(e), name=e["name"])
+            except SpectrumInversionError as err:
+                raise MeasurementsError(str(err)) from None
         else:
             from .measurements.identify import restitution_dataset
 
             ds = restitution_dataset(imp, e, name=e["name"])
     if time.perf_counter() - start > PROGRESS_SECONDS:
         say(f"fit done in {time.perf_counter() - start:.1f} s")
+    if k == "spectrum" and "residual_sd_full" in ds.attrs:  # Eq. (10) through the full model
+        import warnings
+
+        from .measurements.prony_fit import law_misfit_message
+        from .measurements.read import MeasurementsWarning
+
+        msg = law_misfit_message(imp.ball_diameter_m, imp.speed_m_s, ds["res_lnK"].values,
+                                 ds["res_lnt"].values, float(ds.attrs["residual_sd_full"]))
+        if msg is not None:
+            warnings.warn(f"{imp.path}: {msg}", MeasurementsWarning, stacklevel=2)
     ds.attrs["source_sha256"] = imp.sha256
     summary(ds, say)
     return ds
@@ -115,6 +148,12 @@ def compute(imp: Impacts, e: Mapping, paper: Mapping | None = None,
 def summary(ds: xr.Dataset, say: Say) -> None:
     """The lines that report a fit (values with standard errors, the model that served)."""
     a = ds.attrs
+    if a.get("inversion") == "prony":
+        say(f"G_inf = {a['G_inf_Pa']:.4g} Pa, eta = {a['eta_Pa_s']:.4g} Pa s, "
+            f"{ds.sizes['lam']} weights, alpha (GCV) {a['alpha']:.3g}, rms ln residual "
+            f"{a['sigma_ln']:.3g}; the impacts sense relaxation times "
+            f"{a['window_lo_s']:.3g}-{a['window_hi_s']:.3g} s")
+        return
     say(", ".join(f"{k} = {a[k]:.6g} +- {a[k + '_stderr']:.2g}{u}" for k, u in _QUOTED
                   if k in a))
     if "not_identifiable" in a:
@@ -178,6 +217,10 @@ def draw(nc: str | Path, stem: str | Path, numbers: str | Path,
     )
 
     ds = read_netcdf(nc)
+    if ds.attrs.get("inversion") == "prony":  # no caption numbers: the chart only
+        from .plots.br_prony import plot_prony
+
+        return plot_prony(ds, stem)
     if ds.attrs.get("inversion") == "restitution":
         from .plots.restitution_fit import plot_restitution_fit
 

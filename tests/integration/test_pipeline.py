@@ -35,6 +35,8 @@ OUTPUTS = ["results/fig2/k_beta.nc", "results/fig2/asymptote_validity.csv",
            "results/models/approx7_adequacy.png", "results/models/br_full.nc",
            "results/models/br_full_params.csv", "results/models/br_full.png",
            "results/models/br_full.pdf", "results/models/br_full_numbers.rst",
+           "results/models/br_prony.nc", "results/models/br_prony_rows.csv",
+           "results/models/br_prony.png", "results/models/br_prony.pdf",
            "results/models/material.nc", "results/models/material.png",
            "results/models/material.pdf", "results/models/material_numbers.rst"]
 VARIABLES = ["K", "s", "tau_i", "tau_m", "y_m", "K_small_beta", "K_large_beta"]
