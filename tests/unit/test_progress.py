@@ -82,5 +82,9 @@ def test_compilation_is_left_out_of_the_estimate():
     elapsed, compiling, left = (float(x) for x in first.groups())
     assert compiling >= 0.1 and compiling <= elapsed + 0.05
     # the items themselves take microseconds: the estimate is the rest, not 5 x the compile
-    assert left <= 5 * (elapsed - compiling) + 0.05 < 5 * elapsed
+    # (each printed number is rounded to 0.1 s: 0.05 s on elapsed and compiling, times 5
+    # items, and 0.05 s on left)
+    assert left <= 5 * max(elapsed - compiling, 0.0) + 0.55
+    if compiling >= 0.2:
+        assert left < 5 * elapsed - 0.5
     assert all(LINE.match(x) for x in lines)
