@@ -98,6 +98,9 @@ PARTS = {
     "viscoimpact.simd": ("the impact solver's numba kernels (Eqs. 8-9)", 20.0),
     "viscoimpact.kelvin_voigt": ("the Kelvin-Voigt solver", 20.0),
     "viscoimpact.hereditary_fast": ("the full hereditary solver (Eqs. 1-6)", 50.0),
+    "viscoimpact.hereditary_kernels": ("the full hereditary solver (Eqs. 1-6)", 50.0),
+    "viscoimpact.hereditary_stages": ("the full hereditary solver (Eqs. 1-6)", 50.0),
+    "viscoimpact.hereditary_sens": ("the full hereditary solver (Eqs. 1-6)", 50.0),
 }
 
 _said: set[str] = set()
