@@ -78,20 +78,26 @@ _RECIP = np.concatenate([[0.0], 1.0 / np.arange(1, 64)])
 
 
 @njit(cache=True, error_model="numpy")
+def _series(x, s, out):
+    """out[m] = sum_n x^n / (n! (m + n + 1)), m < s (|x| < 1), to 1e-17 in the terms."""
+    for m in range(s):
+        out[m] = 0.0
+    term = 1.0
+    for n in range(40):
+        for m in range(s):
+            out[m] += term * _RECIP[m + n + 1]
+        term *= x * _RECIP[n + 1]
+        if abs(term) < 1e-17:
+            break
+
+
+@njit(cache=True, error_model="numpy")
 def _jvals(w, ew, s, out):
     """out[m] = int_0^1 exp(-w (1 - t)) t^m dt, m < s (w >= 0, ew = exp(-w)): the positive
     series e^{-w} sum_n w^n / (n! (m + n + 1)) for w < 1, else the upward recurrence
     J_m = (1 - m J_{m-1})/w (error growth at most (s-1)! there)."""
     if w < 1.0:
-        for m in range(s):
-            out[m] = 0.0
-        term = 1.0
-        for n in range(40):
-            for m in range(s):
-                out[m] += term * _RECIP[m + n + 1]
-            term *= w * _RECIP[n + 1]
-            if term < 1e-17:
-                break
+        _series(w, s, out)
         for m in range(s):
             out[m] *= ew
     else:
@@ -106,15 +112,7 @@ def _ivals(z, ez, s, out):
     """out[m] = int_0^1 exp(-z t) t^m dt, m < s (z >= 0, ez = exp(-z)): the alternating
     series sum_n (-z)^n / (n! (m + n + 1)) for z < 1, else I_m = (m I_{m-1} - e^{-z})/z."""
     if z < 1.0:
-        for m in range(s):
-            out[m] = 0.0
-        term = 1.0
-        for n in range(40):
-            for m in range(s):
-                out[m] += term * _RECIP[m + n + 1]
-            term *= -z * _RECIP[n + 1]
-            if abs(term) < 1e-17:
-                break
+        _series(-z, s, out)
     else:
         rz = 1.0 / z
         out[0] = (1.0 - ez) * rz

@@ -48,20 +48,33 @@ def _workspace(s, n):
 
 
 @njit(cache=True, error_model="numpy")
+def _rowdot(M, i, v):
+    """sum_j M[i, j] v[j], in the order of j."""
+    acc = 0.0
+    for j in range(v.size):
+        acc += M[i, j] * v[j]
+    return acc
+
+
+@njit(cache=True, error_model="numpy")
+def _collocate(h, ya, A, u, y):
+    """y at the nodes i >= 1 of a step from y(0) = ya and dy/dtau = u (Lobatto IIIA)."""
+    s = u.size
+    for i in range(1, s):
+        acc = _rowdot(A, i, u)
+        y[i] = ya + h * acc
+
+
+@njit(cache=True, error_model="numpy")
 def _eval1(h, ya, u, y, f, phi, sy, A, cX, Wt):
     """Stage 1 at the node values u: y by collocation, phi = (3/2) x u, f = x^3 + memory."""
     s = u.size
+    _collocate(h, ya, A, u, y)
     for i in range(1, s):
-        acc = 0.0
-        for j in range(s):
-            acc += A[i, j] * u[j]
-        y[i] = ya + h * acc
         sy[i] = math.sqrt(max(y[i], 1e-300))
         phi[i] = 1.5 * sy[i] * u[i]
     for i in range(1, s):
-        acc = 0.0
-        for j in range(s):
-            acc += Wt[i, j] * phi[j]
+        acc = _rowdot(Wt, i, phi)
         f[i] = sy[i] ** 3 + cX[i] + acc
 
 
@@ -117,11 +130,7 @@ def _newton(two, h, tau_a, ua, ya, fa, pa, za, y_m, u, y, f, phi, zeta, Gs, A, c
     cres = 0.0
     for it in range(NEWTON_MAXITER + 1):
         if two:
-            for i in range(1, s):
-                acc = 0.0
-                for j in range(s):
-                    acc += A[i, j] * u[j]
-                y[i] = ya + h * acc
+            _collocate(h, ya, A, u, y)
             cres = 0.0
             for i in range(1, s):
                 for k in range(n):
@@ -133,17 +142,13 @@ def _newton(two, h, tau_a, ua, ya, fa, pa, za, y_m, u, y, f, phi, zeta, Gs, A, c
                 f[i] = fi
                 Gs[i] = G
                 sy[i] = x
-                acc = 0.0
-                for j in range(s):
-                    acc += Wt[i, j] * u[j]
+                acc = _rowdot(Wt, i, u)
                 res[ns + i - 1] = zeta[i] + lam - y_m + y[i] + cX[i] + acc
                 cres = max(cres, abs(res[ns + i - 1]))
         else:
             _eval1(h, ya, u, y, f, phi, sy, A, cX, Wt)
         for i in range(1, s):
-            acc = 0.0
-            for j in range(s):
-                acc += A[i, j] * f[j]
+            acc = _rowdot(A, i, f)
             res[i - 1] = u[i] - ua + h * acc
         if it == NEWTON_MAXITER:
             break
