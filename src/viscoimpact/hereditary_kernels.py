@@ -77,7 +77,7 @@ _C, _A, _B, _E, _LC, _LB, _P = _tables(NODES)
 _RECIP = np.concatenate([[0.0], 1.0 / np.arange(1, 64)])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _series(x, s, out):
     """out[m] = sum_n x^n / (n! (m + n + 1)), m < s (|x| < 1), to 1e-17 in the terms."""
     for m in range(s):
@@ -245,13 +245,13 @@ def _solve(A, b):
 # ----------------------------------------------------------------------------- step control
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _grow(err, P):
     """Factor of the next step after an accepted one of scaled error ``err``."""
     return min(3.0, max(0.2, 0.9 * max(err, 1e-10) ** (-1.0 / P)))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _control(ok, h, final, tol, E, f, u, ev, target, sign, cross, short, LC, P):
     """The step-size controller of both stages, after the Newton iteration of a step of
     length ``h`` (``ok``: it converged).  The error is the embedded quadrature (weights E) of

@@ -36,7 +36,7 @@ from .hereditary_kernels import (
 _numba_cache.listen()  # a notice on stderr when these kernels compile
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _workspace(s, n):
     """Arrays of one stage: the step operator's (S, Wt, cX, ew, Jend, jtmp) and the node
     values u, y, f and the previous step's u."""
@@ -47,7 +47,7 @@ def _workspace(s, n):
 # ----------------------------------------------------------------------------- Newton
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _rowdot(M, i, v):
     """sum_j M[i, j] v[j], in the order of j."""
     acc = 0.0
@@ -56,7 +56,7 @@ def _rowdot(M, i, v):
     return acc
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _collocate(h, ya, A, u, y):
     """y at the nodes i >= 1 of a step from y(0) = ya and dy/dtau = u (Lobatto IIIA)."""
     s = u.size
@@ -65,7 +65,7 @@ def _collocate(h, ya, A, u, y):
         y[i] = ya + h * acc
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _eval1(h, ya, u, y, f, phi, sy, A, cX, Wt):
     """Stage 1 at the node values u: y by collocation, phi = (3/2) x u, f = x^3 + memory."""
     s = u.size
@@ -119,9 +119,10 @@ def _newton(two, h, tau_a, ua, ya, fa, pa, za, y_m, u, y, f, phi, zeta, Gs, A, c
     J = np.zeros((nz, nz))
     res = np.empty(nz)
     sy = np.empty(s)  # stage 1: x at the nodes; stage 2: x too, from zeta
-    Ei = np.empty(n)
-    bsum = np.empty(s)
-    gsum = np.empty(s)
+    m2 = s if two else 0  # stage 2's scratch only
+    Ei = np.empty(n if two else 0)
+    bsum = np.empty(m2)
+    gsum = np.empty(m2)
     u[0] = ua
     y[0] = ya
     f[0] = fa
