@@ -14,7 +14,7 @@ import matplotlib.ticker
 import numpy as np
 import xarray as xr
 
-from .common import STYLE, save_figure
+from .common import STYLE, draw_and_save
 
 #: the legend entry of the stand-in data, everywhere it is drawn
 STAND_IN_LABEL = "stand-in: the paper's curves, not measurements"
@@ -36,12 +36,7 @@ def plot_br_full(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
     fitted, and the full model at the paper's values), (e) t_i against (M^2/(R U0))^(1/5)
     (Fig. 4a's abscissa), (f) the residuals ln(model/data) of the fits.  Writes stem.png and
     stem.pdf (:func:`~viscoimpact.plots.common.save_figure`)."""
-    with matplotlib.rc_context(STYLE):
-        fig = draw_br_full(ds)
-        try:
-            return save_figure(fig, stem)
-        finally:
-            plt.close(fig)
+    return draw_and_save(draw_br_full, ds, stem)
 
 
 def draw_br_full(ds: xr.Dataset) -> matplotlib.figure.Figure:

@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from .br_full import STAND_IN_LABEL
-from .common import STYLE, save_figure
+from .common import STYLE, draw_and_save, save_figure
 
 _STYLE = {"paper": {"color": "k", "ls": "-", "label": "paper, Eq. (10) with (7)"},
           "eq10_full": {"color": "tab:red", "ls": "--",
@@ -27,12 +27,7 @@ def plot_br_prony(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
     Prony band and the sensed window (outside it grey: the prior); (d) the resolution
     diagonal; (e) the GCV curve with the chosen alpha; (f) residuals ln(model/data) of K and
     t_i.  Writes stem.png and stem.pdf."""
-    with matplotlib.rc_context(STYLE):
-        fig = draw_br_prony(ds)
-        try:
-            return save_figure(fig, stem)
-        finally:
-            plt.close(fig)
+    return draw_and_save(draw_br_prony, ds, stem)
 
 
 def _window(ax, ds):

@@ -8,7 +8,9 @@ and the SVG hash salt is fixed, so a rerun on the same machine gives identical b
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
+from typing import TypeVar
 
 import matplotlib
 
@@ -18,6 +20,8 @@ import matplotlib.figure  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
 from ..io import atomic_path  # noqa: E402
+
+T = TypeVar("T")
 
 #: Metadata written into every figure; ``None`` removes a key matplotlib would fill in.
 PNG_METADATA = {"Software": None}
@@ -49,6 +53,20 @@ def save_figure(fig: matplotlib.figure.Figure, stem: str | os.PathLike) -> list[
             fig.savefig(tmp, format=ext, metadata=dict(meta))
         paths.append(dest)
     return paths
+
+
+def draw_and_save(draw: Callable[[T], matplotlib.figure.Figure], data: T,
+                  stem: str | os.PathLike) -> list[Path]:
+    """``draw(data)`` in :data:`STYLE`, written by :func:`save_figure` and closed; return the
+    paths of ``stem.png`` and ``stem.pdf``."""
+    import matplotlib.pyplot as plt
+
+    with matplotlib.rc_context(STYLE):
+        fig = draw(data)
+        try:
+            return save_figure(fig, stem)
+        finally:
+            plt.close(fig)
 
 
 

@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from ..ladder import A7, A_LT, P7, P_LT, SAFETY, SAFETY_LT
-from .common import STYLE, save_figure
+from .common import draw_and_save
 
 _MODELS = (("full", "full model (1)-(6)", "-"), ("7", "approximation (7)", "--"),
            ("lt", "loss-tangent rule", ":"), ("kv", "Kelvin-Voigt, fitted G, $\\eta$", "-."))
@@ -26,12 +26,7 @@ def plot_material(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
     frequencies shaded; (c) e(U0), (d) t_i(U0) per ball and model; (e) the error of (7), the
     rule and Kelvin-Voigt against the full model; (f) the rung's calibration: errors of (7)
     and the rule against the indicator I with both bounds.  Writes stem.png and stem.pdf."""
-    with matplotlib.rc_context(STYLE):
-        fig = draw_material(ds)
-        try:
-            return save_figure(fig, stem)
-        finally:
-            plt.close(fig)
+    return draw_and_save(draw_material, ds, stem)
 
 
 def draw_material(ds: xr.Dataset) -> matplotlib.figure.Figure:
