@@ -9,7 +9,7 @@ import sys
 import warnings
 from pathlib import Path
 
-from .options import PROG, _non_negative, _out_dir, _poisson, _positive
+from .options import PROG, _non_negative, _out_dir, _poisson, _positive, add_diameter
 
 #: the materials and codes of ``export`` (viscoimpact.replication.contact_laws MATERIALS,
 #: CODES; spelled out so that ``--help`` does not import the library)
@@ -52,9 +52,7 @@ def add_options(exp: argparse.ArgumentParser) -> None:
                      help=("Poisson ratio of the polymer, dimensionless, in [0, 0.5]; "
                            "required with --modulus or --fitted, "
                            "default 0.5 for the paper's materials"))
-    exp.add_argument("--diameter", required=True, type=_positive("ball diameter", "length"),
-                     metavar="D",
-                     help="ball diameter, m (R = D/2)")
+    add_diameter(exp, "ball diameter, m (R = D/2)")
     exp.add_argument("--density", required=True, type=_positive("ball density", "density"),
                      metavar="RHO",
                      help="ball density, kg/m^3 (a steel ball on rubber: 7800)")

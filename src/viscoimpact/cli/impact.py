@@ -19,6 +19,7 @@ from .options import (
     _poisson,
     _positive,
     _tolerance,
+    add_diameter,
 )
 
 # --- impact ----------------------------------------------------------------------------------
@@ -57,8 +58,7 @@ COMMAND = {
 
 def add_options(imp: argparse.ArgumentParser) -> None:
     """The ``impact`` options."""
-    imp.add_argument("--diameter", required=True, type=_positive("ball diameter", "length"),
-                     metavar="D", help="ball diameter, m (R = D/2 is the radius of curvature)")
+    add_diameter(imp, "ball diameter, m (R = D/2 is the radius of curvature)")
     ball = imp.add_mutually_exclusive_group(required=True)
     ball.add_argument("--density", type=_positive("ball density", "density"), metavar="RHO",
                       help="density of the (homogeneous) ball, kg/m^3")

@@ -112,3 +112,8 @@ def _out_dir(text: str) -> Path:
     except ValueError as err:
         raise argparse.ArgumentTypeError(str(err)) from None
 
+
+def add_diameter(p: argparse.ArgumentParser, help: str) -> None:
+    """``--diameter D``, the ball's diameter in m (``impact``, ``export``)."""
+    p.add_argument("--diameter", required=True, type=_positive("ball diameter", "length"),
+                   metavar="D", help=help)
