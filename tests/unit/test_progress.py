@@ -53,25 +53,24 @@ def test_write_text_is_exact_and_leaves_no_temporary(tmp_path):
     assert [p.name for p in path.parent.iterdir()] == ["x.rst"]
 
 
-def test_compilation_is_left_out_of_the_estimate():
+def test_compilation_is_left_out_of_the_estimate(monkeypatch):
     """A solver compiling during the first item (issue 24: "1/6, about 2:42 left", then done
-    in 0.05 s): the seconds it compiles are shown and not extrapolated to the other items."""
-    from numba import njit
+    in 0.05 s): the seconds it compiles are shown and not extrapolated to the other items.
+    The compile is simulated (0.5 s counted by the compile clock that numba's events feed,
+    as _numba_cache.listen does): a real njit compile of a small function takes 0.05-0.5 s
+    depending on the machine's load, too close to the 0.1 s the line shows.  That a real
+    compile reaches the clock is test_first_call's."""
+    import time
 
     from viscoimpact import _numba_cache
 
-    _numba_cache.listen()
-
-    @njit  # not cached: compiles in this process, on its first call
-    def poly(x):
-        s = 0.0
-        for k in range(20):
-            s = s * x + k
-        return s
+    clock = {"compiled": 0.0}
+    monkeypatch.setattr(_numba_cache, "compile_seconds", lambda: clock["compiled"])
 
     def item(i):
         if i == 0:
-            poly(0.5)
+            time.sleep(0.5)
+            clock["compiled"] += 0.5
         return i
 
     lines = []
@@ -80,11 +79,9 @@ def test_compilation_is_left_out_of_the_estimate():
                      r"about ([\d.]+) s left$", lines[0])
     assert first, lines[0]
     elapsed, compiling, left = (float(x) for x in first.groups())
-    assert compiling >= 0.1 and compiling <= elapsed + 0.05
-    # the items themselves take microseconds: the estimate is the rest, not 5 x the compile
-    # (each printed number is rounded to 0.1 s: 0.05 s on elapsed and compiling, times 5
-    # items, and 0.05 s on left)
+    assert compiling == 0.5 and elapsed >= 0.5
+    # the items themselves take microseconds: the estimate is the rest (each printed number
+    # rounded to 0.1 s), not 5 x the compile (2.5 s)
     assert left <= 5 * max(elapsed - compiling, 0.0) + 0.55
-    if compiling >= 0.2:
-        assert left < 5 * elapsed - 0.5
+    assert left < 5 * elapsed - 1.0  # extrapolating the compile would give ~5 x elapsed
     assert all(LINE.match(x) for x in lines)
