@@ -79,7 +79,8 @@ def test_every_rule_runs_in_a_pinned_environment():
     for smk in _rule_files():
         text = smk.read_text()
         n_jobs = len(re.findall(r"^    (?:script|shell|run):", text, flags=re.M))
-        envs = re.findall(r'^    conda:\n        "\.\./envs/([\w-]+\.yaml)"', text, flags=re.M)
+        envs = [f"{m}.yaml" for m in re.findall(r'^    conda:\n        pinned_env\("([\w-]+)"\)',
+                                                 text, flags=re.M)]
         assert len(envs) == n_jobs, f"{smk.name}: {n_jobs} rules with jobs, {len(envs)} conda:"
         used |= set(envs)
     assert used == {p.name for p in ENVS.glob("*.yaml")}

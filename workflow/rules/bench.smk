@@ -31,7 +31,7 @@ rule bench_reference:
     log:
         "logs/bench_reference.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_reference.py"
 
@@ -51,7 +51,7 @@ rule bench_work_precision:
     log:
         "logs/bench_work_precision.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_work_precision.py"
 
@@ -71,7 +71,7 @@ rule bench_stability_method:
     log:
         "logs/bench_stability_method/{method}.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_stability.py"
 
@@ -90,7 +90,7 @@ rule bench_stability:
     log:
         "logs/bench_stability.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_gather.py"
 
@@ -111,7 +111,7 @@ rule bench_plot_work_precision:
     log:
         "logs/bench_plot_work_precision.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_plot.py"
 
@@ -132,7 +132,7 @@ rule bench_plot_stability:
     log:
         "logs/bench_plot_stability.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_plot.py"
 
@@ -152,7 +152,7 @@ rule bench_hereditary:
     log:
         "logs/bench_hereditary.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_hereditary.py"
 
@@ -173,7 +173,7 @@ rule bench_plot_hereditary:
     log:
         "logs/bench_plot_hereditary.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_plot.py"
 
@@ -193,7 +193,7 @@ rule bench_peers:
     log:
         "logs/bench_peers.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_peers.py"
 
@@ -213,7 +213,7 @@ rule bench_summary:
     log:
         "logs/bench_summary.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_summary.py"
 
@@ -234,7 +234,7 @@ rule bench_invert_scale:
     log:
         "logs/bench_invert_scale.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_invert_scale.py"
 

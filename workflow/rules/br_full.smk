@@ -21,7 +21,7 @@ rule br_full_compute:
     log:
         "logs/br_full_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/br_full_compute.py"
 
@@ -49,7 +49,7 @@ rule br_full_plot:
     log:
         "logs/br_full_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/br_full_plot.py"
 

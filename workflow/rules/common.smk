@@ -34,6 +34,17 @@ def _workflow_error(fn):
 rule_path = _workflow_error(_pl.rule_path)
 
 
+def pinned_env(name):
+    """The conda environment of workflow/envs/<name>.yaml, pinned to requirements.lock.
+    Snakemake formats a conda path with the job's wildcards after joining it to the rule
+    file's folder, so inside a project folder with braces (x{name}) the path is given whole,
+    its braces doubled (str.format's escape, which that formatting honours)."""
+    if "{" not in BASEDIR and "}" not in BASEDIR:
+        return f"../envs/{name}.yaml"
+    path = os.path.join(BASEDIR, "workflow", "envs", f"{name}.yaml")
+    return path.replace("{", "{{").replace("}", "}}")
+
+
 # a rule's `src` input: the modules (dotted names) its script imports, and theirs
 @_workflow_error
 def pkg_deps(*names):

@@ -12,7 +12,7 @@ rule fig1_compute:
     log:
         "logs/fig1_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/fig1_compute.py"
 
@@ -33,7 +33,7 @@ rule fig1_plot:
     log:
         "logs/fig1_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/fig1_plot.py"
 

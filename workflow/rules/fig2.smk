@@ -21,7 +21,7 @@ rule fig2_compute:
     log:
         "logs/fig2_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/fig2_compute.py"
 
@@ -52,7 +52,7 @@ rule fig2_plot:
     log:
         "logs/fig2_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/fig2_plot.py"
 

@@ -19,7 +19,7 @@ rule fig3_compute:
     log:
         "logs/fig3_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/fig3_compute.py"
 
@@ -43,7 +43,7 @@ rule fig3_plot:
     log:
         "logs/fig3_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/fig3_plot.py"
 

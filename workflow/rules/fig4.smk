@@ -21,7 +21,7 @@ rule fig4_compute:
     log:
         "logs/fig4_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/fig4_compute.py"
 
@@ -49,7 +49,7 @@ rule fig4_plot:
     log:
         "logs/fig4_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/fig4_plot.py"
 

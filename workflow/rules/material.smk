@@ -25,7 +25,7 @@ rule material_compute:
     log:
         "logs/material_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/material_compute.py"
 
@@ -52,7 +52,7 @@ rule material_plot:
     log:
         "logs/material_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/material_plot.py"
 
@@ -72,6 +72,6 @@ rule bench_material:
     log:
         "logs/bench_material.log",
     conda:
-        "../envs/bench.yaml"
+        pinned_env("bench")
     script:
         "../scripts/bench_material.py"

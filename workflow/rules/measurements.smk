@@ -26,7 +26,7 @@ rule measurements_compute:
     log:
         "logs/measurements_compute/{name}.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/measurements_compute.py"
 
@@ -45,7 +45,7 @@ rule measurements_bootstrap:
     log:
         "logs/measurements_bootstrap/{name}.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/measurements_bootstrap.py"
 
@@ -77,7 +77,7 @@ rule measurements_plot:
     log:
         "logs/measurements_plot/{name}.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/measurements_plot.py"
 
@@ -97,7 +97,7 @@ rule measurements_restitution:
     log:
         "logs/measurements_restitution/{name}.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/measurements_restitution.py"
 
@@ -128,7 +128,7 @@ rule measurements_restitution_plot:
     log:
         "logs/measurements_restitution_plot/{name}.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/measurements_restitution_plot.py"
 
@@ -148,7 +148,7 @@ rule measurements_prony:
     log:
         "logs/measurements_prony/{name}.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/measurements_restitution.py"
 
@@ -178,7 +178,7 @@ rule measurements_prony_plot:
     log:
         "logs/measurements_prony_plot/{name}.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/measurements_prony_plot.py"
 

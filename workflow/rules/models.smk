@@ -15,7 +15,7 @@ rule models_compute:
     log:
         "logs/models_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/models_compute.py"
 
@@ -41,7 +41,7 @@ rule models_plot:
     log:
         "logs/models_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/models_plot.py"
 
@@ -85,7 +85,7 @@ rule approx7_br_part:
     log:
         "logs/approx7_br_part/{newtonian}_{i}.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/approx7_br_part.py"
 
@@ -104,7 +104,7 @@ rule approx7_one_mode_part:
     log:
         "logs/approx7_one_mode_part/{j}.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/approx7_one_mode_part.py"
 
@@ -130,7 +130,7 @@ rule approx7_compute:
     log:
         "logs/approx7_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/approx7_compute.py"
 
@@ -160,7 +160,7 @@ rule approx7_plot:
     log:
         "logs/approx7_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/approx7_plot.py"
 
@@ -183,7 +183,7 @@ rule adequacy7_compute:
     log:
         "logs/adequacy7_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/adequacy7_compute.py"
 
@@ -203,7 +203,7 @@ rule adequacy7_plot:
     log:
         "logs/adequacy7_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/adequacy7_plot.py"
 
@@ -232,7 +232,7 @@ rule contact_laws_compute:
     log:
         "logs/contact_laws_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/contact_laws_compute.py"
 
@@ -261,7 +261,7 @@ rule contact_laws_plot:
     log:
         "logs/contact_laws_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/contact_laws_plot.py"
 

@@ -28,7 +28,7 @@ rule replication:
     log:
         "logs/replication.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/replication.py"
 

@@ -23,7 +23,7 @@ rule spectrum_compute:
     log:
         "logs/spectrum_compute.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/spectrum_compute.py"
 
@@ -50,7 +50,7 @@ rule spectrum_plot:
     log:
         "logs/spectrum_plot.log",
     conda:
-        "../envs/viscoimpact.yaml"
+        pinned_env("viscoimpact")
     script:
         "../scripts/spectrum_plot.py"
 
