@@ -1,6 +1,9 @@
 # Beyond the paper: the Kelvin-Voigt Hertz impact of DEM codes against the paper's two-stage
 # model (Eqs. 8-9), K against s and beta, and where they differ.
 
+# the keys of config["models"] that models_compute reads (the laws_* keys are the plot's)
+MODELS_COMPUTE_KEYS = ("s_min", "s_max", "n_s", "rtol", "thresholds")
+
 
 rule models_compute:
     """Solve the paper's model and both Kelvin-Voigt variants on the s grid; locate where they
@@ -11,7 +14,7 @@ rule models_compute:
         nc="results/models/kv_vs_paper.nc",
         csv="results/models/kv_vs_paper_differences.csv",
     params:
-        models=config_keys("models", ("s_min", "s_max", "n_s", "rtol", "thresholds")),
+        models=config_keys("models", MODELS_COMPUTE_KEYS),
     log:
         "logs/models_compute.log",
     conda:
