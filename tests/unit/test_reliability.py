@@ -1002,8 +1002,9 @@ def test_models_compute_reads_only_its_keys():
     read_keys = set(re.findall(r'cfg\["(\w+)"\]', script))
     rules = (REPO / "workflow" / "rules" / "models.smk").read_text()
     block = rules[rules.index("rule models_compute:"):rules.index("rule models_plot:")]
-    m = re.search(r'models=config_keys\("models", \(([^)]*)\)\)', block)
-    assert m is not None, block
+    assert 'models=config_keys("models", MODELS_COMPUTE_KEYS)' in block, block
+    m = re.search(r'^MODELS_COMPUTE_KEYS = \(([^)]*)\)', rules, flags=re.M)
+    assert m is not None, rules
     given = set(re.findall(r'"(\w+)"', m.group(1)))
     assert given == read_keys and not any(k.startswith("laws_") for k in given)
 
