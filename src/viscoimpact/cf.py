@@ -15,6 +15,8 @@ What a file gets on its way to disk (the Dataset in memory is not changed):
   empty ``units`` (text is not a quantity).
 
 tests/unit/test_conventions.py checks every written unit with UDUNITS-2 itself (cf-units).
+:func:`cf_var`, :func:`cf_vars` and :func:`flag_attrs` build the variables of the result
+Datasets.
 """
 
 from __future__ import annotations
@@ -36,6 +38,25 @@ _NOTE = ("UDUNITS-2 has integer exponents only: the values are this quantity div
          "unit {units!r} (units_si), a pure number")
 _NOTE_LIST = ("the elements have different units: each is in the SI unit listed in units_si "
               "({units!r}), as a pure number")
+
+
+def cf_var(dims, data, long_name: str, units: str, **extra) -> tuple:
+    """A Dataset variable ``(dims, data, attrs)`` with its CF ``long_name`` and ``units``
+    (and the attributes ``extra``)."""
+    return (dims, np.asarray(data), {"long_name": long_name, "units": units, **extra})
+
+
+def flag_attrs(meanings) -> dict[str, Any]:
+    """The CF ``flag_values`` (int8 0, 1, ...) and ``flag_meanings`` of a coded variable."""
+    return {"flag_values": np.arange(len(meanings), dtype=np.int8),
+            "flag_meanings": " ".join(meanings)}
+
+
+def cf_vars(table: dict[str, tuple], dims=None) -> dict[str, tuple]:
+    """``{name: cf_var(*row)}`` of ``{name: (dims, data, long_name, units)}``; with ``dims``
+    given, the rows are ``(data, long_name, units)`` on those dimensions."""
+    return {k: cf_var(*((dims,) + row if dims is not None else row))
+            for k, row in table.items()}
 
 
 def needs_si_number(units: str) -> bool:

@@ -160,12 +160,70 @@ def _check_scales(args: dict, shape: tuple, sc: Scales, g1, g2, s) -> None:
             bad |= a == 0
         if np.any(bad):
             j = int(np.flatnonzero(bad.ravel())[0])
-            vals = ", ".join(f"{k} = {float(np.broadcast_to(x, shape).ravel()[j])!r}"
-                             for k, x in args.items())
             raise ValueError(
                 f"these values are out of the floating-point range of the solver (its scale "
-                f"{label} = {float(a.ravel()[j])!r}): {vals}; the physical range of each "
-                "quantity is in viscoimpact.checks.PHYSICAL_RANGES")
+                f"{label} = {float(a.ravel()[j])!r}): {_values_at(args, shape, j)}; the "
+                "physical range of each quantity is in viscoimpact.checks.PHYSICAL_RANGES")
+
+
+def _values_at(args: dict, shape: tuple, j: int, keys=None) -> str:
+    """``name = value`` of the arguments (``keys`` of them) at flat index ``j`` of ``shape``."""
+    return ", ".join(f"{k} = {float(np.broadcast_to(args[k], shape).ravel()[j])!r}"
+                     for k in (args if keys is None else keys))
+
+
+def _impact_arguments(G_i, eta_i, R, U0, nu, rho, M, G0) -> tuple[dict, tuple]:
+    """The arguments of :func:`impact` checked (:func:`_argument`) and their broadcast shape."""
+    if (rho is None) == (M is None):
+        raise ValueError("give exactly one of rho (homogeneous sphere) or M (particle mass)")
+    args = {
+        "G_i": _argument("G_i", G_i, low=0.0, strict=True),
+        "eta_i": _argument("eta_i", eta_i, low=0.0, strict=False),
+        "R": _argument("R", R, low=0.0, strict=True),
+        "U0": _argument("U0", U0, low=0.0, strict=True),
+        "nu": _argument("nu", nu, low=0.0, strict=False, high=0.5),
+    }
+    if rho is not None:
+        args["rho"] = _argument("rho", rho, low=0.0, strict=True)
+    else:
+        args["M"] = _argument("M", M, low=0.0, strict=True)
+    if G0 is not None:
+        args["G0"] = _argument("G0", G0, low=0.0, strict=True)
+    try:
+        return args, np.broadcast_shapes(*(a.shape for a in args.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k} {a.shape}" for k, a in args.items())
+        raise ValueError(f"the arguments do not broadcast together: shapes {shapes}") from None
+
+
+def _check_similarity(args: dict, shape: tuple, s) -> None:
+    """ValueError where s is beyond the solver's range ``S_MAX`` (a non-finite s is an
+    overflow, for :func:`_check_scales`)."""
+    ok = ~np.isfinite(s) | (s <= S_MAX)
+    if not np.all(ok):
+        j = int(np.flatnonzero(~ok.ravel())[0])
+        raise ValueError(
+            f"eta_i too large for G_i, R, U0 and the ball: the similarity parameter s = eta_i "
+            f"U0^(1/5) [2/(pi kappa (1-nu) rho)]^(2/5)/(R G_i^(3/5)) = {s.ravel()[j]:.3g} "
+            f"exceeds {S_MAX:g} (K < 1e-100; Eq. 12 is exact there), at "
+            f"{_values_at(args, shape, j)}"
+        )
+
+
+def _warn_dynamic_head(args: dict, shape: tuple, head) -> np.ndarray:
+    """``head <= SMALL_STRAIN_BOUND``, with a UserWarning (at the caller of :func:`impact`)
+    where it is not."""
+    small = head <= SMALL_STRAIN_BOUND
+    if not np.all(small):
+        j = int(np.argmax(np.broadcast_to(head, shape).ravel()))
+        warnings.warn(
+            f"dynamic head rho U0^2/(2 G_i) = {np.max(head):.3g} (at "
+            f"{_values_at(args, shape, j, ('G_i', 'U0'))}) exceeds "
+            f"SMALL_STRAIN_BOUND = {SMALL_STRAIN_BOUND:g}: the paper's model assumes "
+            f"rho U0^2 <= G(t_i) and was confirmed only up to 0.02-0.03; t_i and K are "
+            f"outside its small-strain range", UserWarning, stacklevel=3,
+        )
+    return small
 
 
 def _shaped(x, shape: tuple[int, ...], scalar: bool):
@@ -278,26 +336,7 @@ def impact(G_i, eta_i, R, U0, nu, *, rho=None, M=None, G0=None) -> DimensionalIm
         When the dynamic head exceeds ``SMALL_STRAIN_BOUND`` (0.03): the paper's model needs
         rho U0^2 <= G(t_i) and was confirmed only up to rho U0^2/2G = 0.02-0.03.
     """
-    if (rho is None) == (M is None):
-        raise ValueError("give exactly one of rho (homogeneous sphere) or M (particle mass)")
-    args = {
-        "G_i": _argument("G_i", G_i, low=0.0, strict=True),
-        "eta_i": _argument("eta_i", eta_i, low=0.0, strict=False),
-        "R": _argument("R", R, low=0.0, strict=True),
-        "U0": _argument("U0", U0, low=0.0, strict=True),
-        "nu": _argument("nu", nu, low=0.0, strict=False, high=0.5),
-    }
-    if rho is not None:
-        args["rho"] = _argument("rho", rho, low=0.0, strict=True)
-    else:
-        args["M"] = _argument("M", M, low=0.0, strict=True)
-    if G0 is not None:
-        args["G0"] = _argument("G0", G0, low=0.0, strict=True)
-    try:
-        shape = np.broadcast_shapes(*(a.shape for a in args.values()))
-    except ValueError:
-        shapes = ", ".join(f"{k} {a.shape}" for k, a in args.items())
-        raise ValueError(f"the arguments do not broadcast together: shapes {shapes}") from None
+    args, shape = _impact_arguments(G_i, eta_i, R, U0, nu, rho, M, G0)
     scalar = shape == ()
     G_i, eta_i, R, U0, nu = (args[k] for k in ("G_i", "eta_i", "R", "U0", "nu"))
     rho, M, G0 = args.get("rho"), args.get("M"), args.get("G0")
@@ -307,30 +346,11 @@ def impact(G_i, eta_i, R, U0, nu, *, rho=None, M=None, G0=None) -> DimensionalIm
             G0 = paper_modulus_scale(G_i, eta_i, R, U0, nu, rho=rho, M=M)
         sc = scales(G0, R, U0, nu, rho=rho, M=M)
         g1, g2 = dimensionless_moduli(G_i, eta_i, sc)
-    ok = ~np.isfinite(s) | (s <= S_MAX)  # a non-finite s is an overflow: _check_scales
-    if not np.all(ok):
-        j = int(np.flatnonzero(~ok.ravel())[0])
-        vals = ", ".join(f"{k} = {float(np.broadcast_to(a, shape).ravel()[j])!r}"
-                         for k, a in args.items())
-        raise ValueError(
-            f"eta_i too large for G_i, R, U0 and the ball: the similarity parameter s = eta_i "
-            f"U0^(1/5) [2/(pi kappa (1-nu) rho)]^(2/5)/(R G_i^(3/5)) = {s.ravel()[j]:.3g} "
-            f"exceeds {S_MAX:g} (K < 1e-100; Eq. 12 is exact there), at {vals}"
-        )
+    _check_similarity(args, shape, s)
     _check_scales(args, shape, sc, g1, g2, s)
     rho_eff = rho if M is None else 3.0 * M / (4.0 * np.pi * R**3)
     head = dynamic_head(rho_eff, U0, G_i)
-    small = head <= SMALL_STRAIN_BOUND
-    if not np.all(small):
-        j = int(np.argmax(np.broadcast_to(head, shape).ravel()))
-        vals = ", ".join(f"{k} = {float(np.broadcast_to(args[k], shape).ravel()[j])!r}"
-                         for k in ("G_i", "U0"))
-        warnings.warn(
-            f"dynamic head rho U0^2/(2 G_i) = {np.max(head):.3g} (at {vals}) exceeds "
-            f"SMALL_STRAIN_BOUND = {SMALL_STRAIN_BOUND:g}: the paper's model assumes "
-            f"rho U0^2 <= G(t_i) and was confirmed only up to 0.02-0.03; t_i and K are "
-            f"outside its small-strain range", UserWarning, stacklevel=2,
-        )
+    small = _warn_dynamic_head(args, shape, head)
     r = solve_impact(g1, g2)
     beta = np.asarray(eta_i, float) / (np.asarray(G_i, float) * sc.t0 * r.tau_i)
     if scalar:

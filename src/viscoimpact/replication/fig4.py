@@ -25,6 +25,8 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from .. import materials as mt
+from ..cf import cf_var as _v
+from ..cf import cf_vars, flag_attrs
 from ..model import SOLVER
 from ..paper import PAPER
 from ..scales import dynamic_head, hertz_duration, mass_speed_variable, sphere_mass
@@ -54,10 +56,6 @@ from ..universal import (
 )
 
 
-def _v(dims, data, long_name: str, units: str, **extra) -> tuple:
-    return (dims, np.asarray(data), {"long_name": long_name, "units": units, **extra})
-
-
 def shear_modulus(E, nu) -> np.ndarray:
     """G = E/(2(1+nu)) of an isotropic solid (E/3 for nu = 1/2)."""
     return np.asarray(E, float) / (2.0 * (1.0 + np.asarray(nu, float)))
@@ -79,6 +77,50 @@ def nr_dense_modulus(data: dict, nu: float) -> float:
                                nu))
 
 
+def _br_vars_on(dim: str, d: dict, x: np.ndarray, p: dict) -> dict:
+    """The BR characteristics ``d`` (:func:`_br_both`) on the durations ``x`` of ``dim``."""
+    T, q, Ge, sfx = p["T"], p["q"], p["G_e"], "" if dim == "t" else "_at"
+    rows = {
+        "beta": (beta_power_law(x, T, q), "beta = (T/t_i)^q, BR fit of Fig. 4b", "1"),
+        "G_closed": (d["G_closed"], "G_i, Eq. (10) closed form with exponent (1-q)/q", "Pa"),
+        "G_numeric": (d["G_numeric"], "G_i by quadrature of d ln G_i/d ln t_i = -(1 + d ln "
+                      "beta/d ln t_i) beta/(1+beta), G_i(inf) = C", "Pa"),
+        "G_ratio": (d["G_closed"] / Ge, "G_i/G_e (closed form)", "1"),
+        "G_ratio_numeric": (d["G_numeric"] / Ge, "G_i/G_e (quadrature)", "1"),
+        "G_ratio_printed": (d["G_printed"] / Ge, "G_i/G_e with the exponent 1-q as printed in "
+                            "Eq. (10)", "1"),
+        "eta_closed": (d["eta_closed"], "eta_i, Eq. (10) closed form", "Pa s"),
+        "eta_numeric": (d["eta_numeric"], "eta_i = beta G_i t_i with G_i by quadrature", "Pa s"),
+        "eta_printed": (d["eta_printed"], "eta_i with the printed exponent 1-q", "Pa s"),
+        "H_closed": (d["H_closed"], "H(t_i), Eq. (10)", "Pa"),
+        "H_numeric": (d["H_numeric"], "H = -t_i dG_i/dt_i from the quadrature G_i and the "
+                      "differential relation", "Pa"),
+        "exponent_numeric": (d["exponent_numeric"], "ln(G_i/C)/ln(1 + beta) of the quadrature "
+                             "G_i (closed form: (1-q)/q)", "1"),
+        "H_local_slope": (-spectrum_local_log_slope(x, T, q),
+                          "negative local slope -d ln H/d ln t_i", "1"),
+    }
+    return cf_vars({k + sfx: row for k, row in rows.items()}, dim)
+
+
+def _br_both(x: np.ndarray, p: dict) -> dict:
+    """G_i, eta_i, H of BR at the durations ``x``: closed form, quadrature, printed exponent."""
+    T, q, C = p["T"], p["q"], p["C"]
+
+    def beta(y):
+        return beta_power_law(y, T, q)
+
+    G_n = modulus_by_quadrature(x, beta, C)  # d ln beta/d ln t by finite differences
+    return {
+        "G_closed": relaxation_modulus(x, T, q, C), "G_numeric": G_n,
+        "eta_closed": effective_viscosity(x, T, q, C), "eta_numeric": beta(x) * G_n * x,
+        "H_closed": spectrum(x, T, q, C), "H_numeric": spectrum_from_modulus(x, G_n, beta),
+        "G_printed": relaxation_modulus_printed(x, T, q, C),
+        "eta_printed": effective_viscosity_printed(x, T, q, C),
+        "exponent_numeric": np.log(G_n / C) / np.log1p(beta(x)),
+    }
+
+
 def br_spectrum_dataset(data: dict, nu: float, t: np.ndarray, t_H_nr: float) -> xr.Dataset:
     """BR relaxation characteristics of Eq. (10) on the durations ``t`` and at the paper's
     evaluation times, closed form beside numerical integration; NR estimates at ``t_H_nr``."""
@@ -86,66 +128,17 @@ def br_spectrum_dataset(data: dict, nu: float, t: np.ndarray, t_H_nr: float) -> 
     T, q, C, Ge = p["T"], p["q"], p["C"], p["G_e"]
     t = np.asarray(t, float)
     t_chk = np.asarray(data["materials"]["BR"]["G_over_Ge_reported"]["at"], float)
-
-    def beta(x):
-        return beta_power_law(x, T, q)
-
-    def both(x):
-        G_c = relaxation_modulus(x, T, q, C)
-        G_n = modulus_by_quadrature(x, beta, C)  # d ln beta/d ln t by finite differences
-        return {
-            "G_closed": G_c, "G_numeric": G_n,
-            "eta_closed": effective_viscosity(x, T, q, C), "eta_numeric": beta(x) * G_n * x,
-            "H_closed": spectrum(x, T, q, C), "H_numeric": spectrum_from_modulus(x, G_n, beta),
-            "G_printed": relaxation_modulus_printed(x, T, q, C),
-            "eta_printed": effective_viscosity_printed(x, T, q, C),
-            "exponent_numeric": np.log(G_n / C) / np.log1p(beta(x)),
-        }
-
-    grid, chk = both(t), both(t_chk)
+    grid, chk = _br_both(t, p), _br_both(t_chk, p)
     chord = float(-spectrum_chord_log_slope(t_chk[0], t_chk[-1], T, q))
     chord_num = float(-np.log(chk["H_numeric"][-1] / chk["H_numeric"][0])
                       / np.log(t_chk[-1] / t_chk[0]))
     lam = mt.quantity(data, "materials.NR.eta_over_G")
     G_nr = nr_dense_modulus(data, nu)
     eta_nr, H_nr = linear_law_estimates(lam, G_nr, t_H_nr)
-
-    def vars_on(dim, d, x):
-        return {
-            f"beta{sfx(dim)}": _v(dim, beta(x), "beta = (T/t_i)^q, BR fit of Fig. 4b", "1"),
-            f"G_closed{sfx(dim)}": _v(dim, d["G_closed"], "G_i, Eq. (10) closed form with "
-                                      "exponent (1-q)/q", "Pa"),
-            f"G_numeric{sfx(dim)}": _v(dim, d["G_numeric"], "G_i by quadrature of d ln G_i/d "
-                                       "ln t_i = -(1 + d ln beta/d ln t_i) beta/(1+beta), "
-                                       "G_i(inf) = C", "Pa"),
-            f"G_ratio{sfx(dim)}": _v(dim, d["G_closed"] / Ge, "G_i/G_e (closed form)", "1"),
-            f"G_ratio_numeric{sfx(dim)}": _v(dim, d["G_numeric"] / Ge, "G_i/G_e (quadrature)",
-                                             "1"),
-            f"G_ratio_printed{sfx(dim)}": _v(dim, d["G_printed"] / Ge, "G_i/G_e with the "
-                                             "exponent 1-q as printed in Eq. (10)", "1"),
-            f"eta_closed{sfx(dim)}": _v(dim, d["eta_closed"], "eta_i, Eq. (10) closed form",
-                                        "Pa s"),
-            f"eta_numeric{sfx(dim)}": _v(dim, d["eta_numeric"], "eta_i = beta G_i t_i with G_i "
-                                         "by quadrature", "Pa s"),
-            f"eta_printed{sfx(dim)}": _v(dim, d["eta_printed"], "eta_i with the printed "
-                                         "exponent 1-q", "Pa s"),
-            f"H_closed{sfx(dim)}": _v(dim, d["H_closed"], "H(t_i), Eq. (10)", "Pa"),
-            f"H_numeric{sfx(dim)}": _v(dim, d["H_numeric"], "H = -t_i dG_i/dt_i from the "
-                                       "quadrature G_i and the differential relation", "Pa"),
-            f"exponent_numeric{sfx(dim)}": _v(dim, d["exponent_numeric"], "ln(G_i/C)/ln(1 + "
-                                              "beta) of the quadrature G_i (closed form: "
-                                              "(1-q)/q)", "1"),
-            f"H_local_slope{sfx(dim)}": _v(dim, -spectrum_local_log_slope(x, T, q),
-                                           "negative local slope -d ln H/d ln t_i", "1"),
-        }
-
-    def sfx(dim):
-        return "" if dim == "t" else "_at"
-
-    ds = xr.Dataset(
+    return xr.Dataset(
         {
-            **vars_on("t", grid, t),
-            **vars_on("t_check", chk, t_chk),
+            **_br_vars_on("t", grid, t, p),
+            **_br_vars_on("t_check", chk, t_chk, p),
             "G_ratio_reported_at": _v("t_check", mt.quantity(data, "materials.BR."
                                                              "G_over_Ge_reported"),
                                       "G/G_e printed in the paper", "1"),
@@ -191,7 +184,6 @@ def br_spectrum_dataset(data: dict, nu: float, t: np.ndarray, t_H_nr: float) -> 
             "poisson_ratio": float(nu),
         },
     )
-    return ds
 
 
 def _t_on_curve(X: float, T: float, q: float, C: float, nu: float) -> float:
@@ -203,6 +195,119 @@ def _t_on_curve(X: float, T: float, q: float, C: float, nu: float) -> float:
     return float(np.exp(brentq(f, lo, hi, xtol=1e-12, rtol=1e-14)))
 
 
+def _balls(data: dict, rho_steel: float, n_x: int) -> dict:
+    """The steel balls and speeds of Southern & Thomas: masses, the X range, the X grid."""
+    st = "experiments.southern_thomas_1972"
+    d_ball = mt.quantity(data, f"{st}.ball_diameters_fig4b")
+    u_lo, u_hi = mt.quantity(data, f"{st}.speed_range")
+    R_ball = d_ball / 2.0
+    M_ball = sphere_mass(R_ball, rho_steel)
+    X_lo = mass_speed_variable(M_ball, R_ball, u_hi)  # fastest impact, shortest
+    X_hi = mass_speed_variable(M_ball, R_ball, u_lo)
+    return dict(d=d_ball, d_4a=mt.quantity(data, f"{st}.ball_diameters_fig4a"), M=M_ball,
+                u_lo=u_lo, u_hi=u_hi, X_lo=X_lo, X_hi=X_hi,
+                X_grid=np.geomspace(X_lo.min() / 1.5, X_hi.max() * 1.5, n_x),
+                t_exp=mt.quantity(data, f"{st}.duration_range"))
+
+
+def _fig4a_vars(data: dict, p: dict, b: dict, t: np.ndarray, nu: float) -> dict:
+    """Fig. 4a: t_i against X, the BR curve of Eq. (14) and the Hertz lines; the balls."""
+    T, q, C, Ge = p["T"], p["q"], p["C"], p["G_e"]
+    s = s_of_beta(beta_power_law(t, T, q))
+    X_visco = fig4a_viscoelastic(t, T, q, C, nu)
+    legend_G = float(mt.quantity(data, "materials.BR.fig4a_elastic_modulus_legend"))
+    t_ends = np.array([_t_on_curve(float(b["X_lo"].min()), T, q, C, nu),
+                       _t_on_curve(float(b["X_hi"].max()), T, q, C, nu)])
+    X_units = "kg^(2/5) s^(1/5) m^(-2/5)"
+    return {
+        "G_i": _v("t", relaxation_modulus(t, T, q, C), "BR G_i(t_i), Eq. (10)", "Pa"),
+        "s": _v("t", s, "similarity parameter s(beta(t_i))", "1"),
+        "tau_i_1s": _v("t", tau_i_of_s(s), "tau_i(1, s)", "1"),
+        "X_viscoelastic": _v("t", X_visco, "(M^2/(R U0))^(1/5) giving t_i on the BR curve, "
+                             "Eq. (14) with G_i(t_i)", X_units),
+        "hertz_ratio": _v("t", hertz_duration(Ge, X_visco, nu) / t,
+                          "Hertz t_i (G_e) over the viscoelastic t_i at the same X", "1"),
+        "t_hertz": _v("X", hertz_duration(Ge, b["X_grid"], nu),
+                      "Hertz (elastic) t_i for the BR shear minute modulus G_e", "s"),
+        "t_hertz_legend_as_shear": _v("X", hertz_duration(legend_G, b["X_grid"], nu),
+                                      f"Hertz t_i if the legend's G = {legend_G:g} Pa "
+                                      "were the shear modulus", "s"),
+        "G_legend": _v((), legend_G, "modulus G printed in the legend of the paper's "
+                       "Fig. 4a", "Pa"),
+        "ball_diameter": _v("ball", b["d"], "steel ball diameter (Fig. 4b legend)", "m"),
+        "ball_in_fig4a": _v("ball", np.isin(np.round(b["d"], 6), np.round(b["d_4a"], 6))
+                            .astype(np.int8), "1 if the ball is in Fig. 4a", "1"),
+        "ball_mass": _v("ball", b["M"], "ball mass", "kg"),
+        "X_min": _v("ball", b["X_lo"], "X at the fastest speed of the experiments", X_units),
+        "X_max": _v("ball", b["X_hi"], "X at the slowest speed of the experiments", X_units),
+        "t_curve_at_X_range": _v("end", t_ends, "t_i on the BR curve at the smallest and "
+                                 "largest X of the experiments", "s"),
+    }
+
+
+def _fig4b_vars(data: dict, p: dict, b: dict, t: np.ndarray, tol: float,
+                validity_tolerance: float) -> dict:
+    """Fig. 4b: K against t_i, BR from the universal curve, the NR lines, Eq. (11) where it
+    is valid; the experiments' ranges."""
+    beta = beta_power_law(t, p["T"], p["q"])
+    kt = k_to_tolerance(beta, tol)
+    lam = mt.quantity(data, "materials.NR.eta_over_G")
+    beta_nr = lam[:, None] / t[None, :]
+    kt_nr = k_to_tolerance(beta_nr, tol)
+    b11 = float(validity_edges(validity_tolerance)[0])
+    K_nr11 = np.where(beta_nr <= b11, linear_law_restitution(t[None, :], lam[:, None]), np.nan)
+    K_ends = k_to_tolerance(beta_power_law(b["t_exp"], p["T"], p["q"]), tol)["K"]
+    NT = ("nr_case", "t")
+    return {
+        "beta": _v("t", beta, "beta = (T/t_i)^q", "1"),
+        "K_BR": _v("t", kt["K"], "BR K(beta(t_i)) from the universal curve", "1"),
+        "model_BR": _v("t", kt["model"], "model that served K_BR (universal.k_to_tolerance)",
+                       "1", **flag_attrs(MODELS)),
+        "bound_BR": _v("t", kt["bound"], "relative error bound of K_BR", "1"),
+        "beta_NR": _v(NT, beta_nr, "NR beta = (eta_i/G_i)/t_i", "1"),
+        "K_NR": _v(NT, kt_nr["K"], "NR line: K(beta) from the universal curve at beta = "
+                   "(eta_i/G_i)/t_i", "1"),
+        "model_NR": _v(NT, kt_nr["model"], "model that served K_NR (universal.k_to_tolerance)",
+                       "1", **flag_attrs(MODELS)),
+        "bound_NR": _v(NT, kt_nr["bound"], "relative error bound of K_NR", "1"),
+        "K_NR_eq11": _v(NT, K_nr11, "NR, Eq. (11): K = 1 - 11.136 (eta_i/G_i)/t_i, only where "
+                        "within eq11_tolerance of the solver (beta <= eq11_beta_max), NaN "
+                        "elsewhere", "1"),
+        "eq11_beta_max": _v((), b11, "largest beta at which Eq. (11) is within "
+                            "eq11_tolerance (universal.validity_edges)", "1"),
+        "eq11_K_min": _v((), float(k_of_beta(b11)), "K of the universal curve at "
+                         "eq11_beta_max: Eq. (11) is valid where K is above it", "1"),
+        "eq11_tolerance": _v((), float(validity_tolerance), "validity tolerance of Eq. (11)"
+                             " (config fig2.validity_tolerance)", "1"),
+        "t_eq11_min": _v("nr_case", lam / b11, "shortest t_i at which Eq. (11) is valid for"
+                         " the NR line", "s"),
+        "nr_eta_over_G": _v("nr_case", lam, "NR eta_i/G_i (printed range)", "s"),
+        "t_experiments": _v("end", b["t_exp"], "durations of the experiments (printed)", "s"),
+        "speed_experiments": _v("end", np.array([b["u_lo"], b["u_hi"]]),
+                                "impact speeds of the experiments (printed)", "m s-1"),
+        "K_BR_at_t_experiments": _v("end", K_ends, "BR K at the ends of t_experiments", "1"),
+    }
+
+
+def _rubber_vars(data: dict, p: dict, b: dict, rho_steel: float, nu: float) -> dict:
+    """The quasi-static condition: the dynamic head of the fastest ball on each rubber."""
+    E_rub = np.concatenate([mt.quantity(data, "materials.NR.tensile_modulus_minute"),
+                            [p["E"]]])
+    G_rub = shear_modulus(E_rub, nu)
+    return {
+        "rubber_E": _v("rubber", E_rub, "tensile minute modulus", "Pa"),
+        "rubber_G": _v("rubber", G_rub, "shear minute modulus E/(2(1+nu))", "Pa"),
+        "rubber_dynamic_head": _v("rubber", dynamic_head(rho_steel, b["u_hi"], G_rub),
+                                  "rho_steel U0max^2/(2 G) at the fastest speed", "1"),
+        "rubber_dynamic_head_tensile": _v("rubber", dynamic_head(rho_steel, b["u_hi"], E_rub),
+                                          "as rubber_dynamic_head with the tensile modulus",
+                                          "1"),
+        "G_e": _v((), p["G_e"], "BR shear minute modulus", "Pa"),
+        "C": _v((), p["C"], f"C = {p['C'] / p['G_e']:g} G_e", "Pa"),
+        "density_steel": _v((), rho_steel, "steel density (config)", "kg m-3"),
+    }
+
+
 def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
                  tol: float, n_x: int = 61, validity_tolerance: float = 0.1) -> xr.Dataset:
     """Fig. 4: (a) t_i against X = (M^2/(R U0))^{1/5}, (b) K against t_i (module docstring).
@@ -212,120 +317,21 @@ def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
     ``validity_tolerance`` of the solver (beta <= the edge of
     :func:`viscoimpact.universal.validity_edges`, config fig2.validity_tolerance)."""
     p = br_parameters(data, nu)
-    T, q, C, Ge = p["T"], p["q"], p["C"], p["G_e"]
     t = np.asarray(t, float)
-    st = "experiments.southern_thomas_1972"
-    d_ball = mt.quantity(data, f"{st}.ball_diameters_fig4b")
-    d_4a = mt.quantity(data, f"{st}.ball_diameters_fig4a")
-    u_lo, u_hi = mt.quantity(data, f"{st}.speed_range")
-    R_ball = d_ball / 2.0
-    M_ball = sphere_mass(R_ball, rho_steel)
-    X_lo = mass_speed_variable(M_ball, R_ball, u_hi)  # fastest impact, shortest
-    X_hi = mass_speed_variable(M_ball, R_ball, u_lo)
-    X_grid = np.geomspace(X_lo.min() / 1.5, X_hi.max() * 1.5, n_x)
-    legend_G = float(mt.quantity(data, "materials.BR.fig4a_elastic_modulus_legend"))
-
-    beta = beta_power_law(t, T, q)
-    s = s_of_beta(beta)
-    X_visco = fig4a_viscoelastic(t, T, q, C, nu)
-    kt = k_to_tolerance(beta, tol)
-    lam = mt.quantity(data, "materials.NR.eta_over_G")
-    beta_nr = lam[:, None] / t[None, :]
-    kt_nr = k_to_tolerance(beta_nr, tol)
-    b11 = float(validity_edges(validity_tolerance)[0])
-    K_nr11 = np.where(beta_nr <= b11, linear_law_restitution(t[None, :], lam[:, None]), np.nan)
-    t_exp = mt.quantity(data, f"{st}.duration_range")
-    t_ends = np.array([_t_on_curve(float(X_lo.min()), T, q, C, nu),
-                       _t_on_curve(float(X_hi.max()), T, q, C, nu)])
-    K_ends = k_to_tolerance(beta_power_law(t_exp, T, q), tol)["K"]
-
-    rubbers = ["NR (1 % dicumyl)", "NR (6 % dicumyl)", "BR"]
-    E_rub = np.concatenate([mt.quantity(data, "materials.NR.tensile_modulus_minute"),
-                            [p["E"]]])
-    G_rub = shear_modulus(E_rub, nu)
-
-    ds = xr.Dataset(
-        {
-            # (a)
-            "G_i": _v("t", relaxation_modulus(t, T, q, C), "BR G_i(t_i), Eq. (10)", "Pa"),
-            "s": _v("t", s, "similarity parameter s(beta(t_i))", "1"),
-            "tau_i_1s": _v("t", tau_i_of_s(s), "tau_i(1, s)", "1"),
-            "X_viscoelastic": _v("t", X_visco, "(M^2/(R U0))^(1/5) giving t_i on the BR curve, "
-                                 "Eq. (14) with G_i(t_i)", "kg^(2/5) s^(1/5) m^(-2/5)"),
-            "hertz_ratio": _v("t", hertz_duration(Ge, X_visco, nu) / t,
-                              "Hertz t_i (G_e) over the viscoelastic t_i at the same X", "1"),
-            "t_hertz": _v("X", hertz_duration(Ge, X_grid, nu),
-                          "Hertz (elastic) t_i for the BR shear minute modulus G_e", "s"),
-            "t_hertz_legend_as_shear": _v("X", hertz_duration(legend_G, X_grid, nu),
-                                          f"Hertz t_i if the legend's G = {legend_G:g} Pa "
-                                          "were the shear modulus", "s"),
-            "G_legend": _v((), legend_G, "modulus G printed in the legend of the paper's "
-                           "Fig. 4a", "Pa"),
-            "ball_diameter": _v("ball", d_ball, "steel ball diameter (Fig. 4b legend)", "m"),
-            "ball_in_fig4a": _v("ball", np.isin(np.round(d_ball, 6), np.round(d_4a, 6))
-                                .astype(np.int8), "1 if the ball is in Fig. 4a", "1"),
-            "ball_mass": _v("ball", M_ball, "ball mass", "kg"),
-            "X_min": _v("ball", X_lo, "X at the fastest speed of the experiments",
-                        "kg^(2/5) s^(1/5) m^(-2/5)"),
-            "X_max": _v("ball", X_hi, "X at the slowest speed of the experiments",
-                        "kg^(2/5) s^(1/5) m^(-2/5)"),
-            "t_curve_at_X_range": _v("end", t_ends, "t_i on the BR curve at the smallest and "
-                                     "largest X of the experiments", "s"),
-            # (b)
-            "beta": _v("t", beta, "beta = (T/t_i)^q", "1"),
-            "K_BR": _v("t", kt["K"], "BR K(beta(t_i)) from the universal curve", "1"),
-            "model_BR": ("t", kt["model"], {"long_name": "model that served K_BR "
-                                            "(universal.k_to_tolerance)", "units": "1",
-                                            "flag_values": np.arange(len(MODELS),
-                                                                     dtype=np.int8),
-                                            "flag_meanings": " ".join(MODELS)}),
-            "bound_BR": _v("t", kt["bound"], "relative error bound of K_BR", "1"),
-            "beta_NR": _v(("nr_case", "t"), beta_nr, "NR beta = (eta_i/G_i)/t_i", "1"),
-            "K_NR": _v(("nr_case", "t"), kt_nr["K"], "NR line: K(beta) from the universal "
-                       "curve at beta = (eta_i/G_i)/t_i", "1"),
-            "model_NR": (("nr_case", "t"), kt_nr["model"],
-                         {"long_name": "model that served K_NR (universal.k_to_tolerance)",
-                          "units": "1", "flag_values": np.arange(len(MODELS), dtype=np.int8),
-                          "flag_meanings": " ".join(MODELS)}),
-            "bound_NR": _v(("nr_case", "t"), kt_nr["bound"], "relative error bound of K_NR",
-                           "1"),
-            "K_NR_eq11": _v(("nr_case", "t"), K_nr11, "NR, Eq. (11): K = 1 - 11.136 "
-                            "(eta_i/G_i)/t_i, only where within eq11_tolerance of the solver "
-                            "(beta <= eq11_beta_max), NaN elsewhere", "1"),
-            "eq11_beta_max": _v((), b11, "largest beta at which Eq. (11) is within "
-                                "eq11_tolerance (universal.validity_edges)", "1"),
-            "eq11_K_min": _v((), float(k_of_beta(b11)), "K of the universal curve at "
-                             "eq11_beta_max: Eq. (11) is valid where K is above it", "1"),
-            "eq11_tolerance": _v((), float(validity_tolerance), "validity tolerance of Eq. (11)"
-                                 " (config fig2.validity_tolerance)", "1"),
-            "t_eq11_min": _v("nr_case", lam / b11, "shortest t_i at which Eq. (11) is valid for"
-                             " the NR line", "s"),
-            "nr_eta_over_G": _v("nr_case", lam, "NR eta_i/G_i (printed range)", "s"),
-            "t_experiments": _v("end", t_exp, "durations of the experiments (printed)", "s"),
-            "speed_experiments": _v("end", np.array([u_lo, u_hi]),
-                                    "impact speeds of the experiments (printed)", "m s-1"),
-            "K_BR_at_t_experiments": _v("end", K_ends, "BR K at the ends of t_experiments",
-                                        "1"),
-            # quasi-static condition
-            "rubber_E": _v("rubber", E_rub, "tensile minute modulus", "Pa"),
-            "rubber_G": _v("rubber", G_rub, "shear minute modulus E/(2(1+nu))", "Pa"),
-            "rubber_dynamic_head": _v("rubber", dynamic_head(rho_steel, u_hi, G_rub),
-                                      "rho_steel U0max^2/(2 G) at the fastest speed", "1"),
-            "rubber_dynamic_head_tensile": _v("rubber", dynamic_head(rho_steel, u_hi, E_rub),
-                                              "as rubber_dynamic_head with the tensile "
-                                              "modulus", "1"),
-            "G_e": _v((), Ge, "BR shear minute modulus", "Pa"),
-            "C": _v((), C, f"C = {C / Ge:g} G_e", "Pa"),
-            "density_steel": _v((), rho_steel, "steel density (config)", "kg m-3"),
-        },
+    b = _balls(data, rho_steel, n_x)
+    n_nr = mt.quantity(data, "materials.NR.eta_over_G").size
+    return xr.Dataset(
+        {**_fig4a_vars(data, p, b, t, nu), **_fig4b_vars(data, p, b, t, tol, validity_tolerance),
+         **_rubber_vars(data, p, b, rho_steel, nu)},
         coords={
             "t": ("t", t, {"long_name": "impact duration t_i", "units": "s"}),
-            "X": ("X", X_grid, {"long_name": "(M^2/(R U0))^(1/5)",
-                                "units": "kg^(2/5) s^(1/5) m^(-2/5)"}),
-            "ball": ("ball", np.arange(d_ball.size, dtype=np.int32),
+            "X": ("X", b["X_grid"], {"long_name": "(M^2/(R U0))^(1/5)",
+                                     "units": "kg^(2/5) s^(1/5) m^(-2/5)"}),
+            "ball": ("ball", np.arange(b["d"].size, dtype=np.int32),
                      {"long_name": "ball", "units": "1"}),
-            "rubber": ("rubber", np.array(rubbers), {"long_name": "rubber", "units": ""}),
-            "nr_case": ("nr_case", np.arange(lam.size, dtype=np.int32),
+            "rubber": ("rubber", np.array(["NR (1 % dicumyl)", "NR (6 % dicumyl)", "BR"]),
+                       {"long_name": "rubber", "units": ""}),
+            "nr_case": ("nr_case", np.arange(n_nr, dtype=np.int32),
                         {"long_name": "end of the printed eta_i/G_i range", "units": "1"}),
             "end": ("end", np.arange(2, dtype=np.int32), {"long_name": "lower, upper end",
                                                           "units": "1"}),
@@ -344,4 +350,3 @@ def fig4_dataset(data: dict, nu: float, rho_steel: float, t: np.ndarray,
                           "available; only the ranges of balls, speeds and durations are"),
         },
     )
-    return ds

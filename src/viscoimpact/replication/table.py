@@ -6,26 +6,8 @@ material quantities are taken from ``data/materials.yaml``).  The recomputed num
 from the pipeline's results files
 (Fig. 2 validity CSV, Fig. 3 and Fig. 4 NetCDF files) by :func:`reproduce`; nothing is typed in.
 
-Verdict rules (``verdict``), each a definition stated in results/replication.md:
-
-* ``digits``: a number printed with k significant digits (trailing zeros of an integer are not
-  significant: "50" has one) agrees if the recomputed value rounds to it at k digits, i.e. lies
-  in [p - u/2, p + u/2) with u the unit of the last printed digit.  A value recomputed as a
-  range (from a printed range of inputs, or over several spheres) agrees if some value of the
-  range does.
-* ``order``: a bare power of ten ("10^3", "~10^8") is an order-of-magnitude claim: it agrees if
-  |log10(recomputed/printed)| <= 1/2 (for a range: somewhere in it).
-* ``upper_bound``: "<= b" agrees if the recomputed largest value, rounded to the digits of b,
-  does not exceed b.
-* ``formula``: a closed form printed without a number agrees if the recomputed value is within
-  FORMULA_RTOL of it.
-* ``misprint``: the recomputed value is compared with the printed and the corrected expression
-  (to FORMULA_RTOL): ``agrees`` with the printed one, ``corrected`` if it matches only the
-  corrected one, otherwise ``differs``.
-* ``tolerance``: rows appended by :func:`with_extra_rows` from beyond-the-paper stages
-  (approx7, br_full) agree if |rel_diff| is within the stage's configured tolerance.
-
-Everything else is ``differs``.  ``rel_diff`` is recomputed/printed - 1 (central value).
+The verdict rules (:func:`verdict`), each a definition, are :data:`RULES_TEXT`, the text
+results/replication.md states them in.
 """
 
 from __future__ import annotations
@@ -274,10 +256,6 @@ def verdict(num: PaperNumber, rep: Reproduced) -> str:
     return "agrees" if ok else "differs"
 
 
-def _g(x: float, d: int = 4) -> str:
-    return f"{x:.{d}g}"
-
-
 #: the replication row that judges each asymptote's claimed range of validity (text after
 #: Eq. 12), and the column of results/fig2/asymptote_validity.csv holding the measured edge
 VALIDITY_IDS = {"small_beta": "small_beta_validity_K", "large_beta": "large_beta_validity_K"}
@@ -340,6 +318,12 @@ def reproduce(validity: pd.DataFrame, fig3: xr.Dataset, br: xr.Dataset,
     ``br``: results/fig4/br_spectrum.nc; ``fig4``: results/fig4/fig4_impact.nc; ``paper``: the
     printed numbers (for notes that relate the two).
     """
+    return {**_solver_rows(fig3), **validity_rows(validity, fig4["K_BR_at_t_experiments"].values),
+            **_okuda_rows(fig3, fig4, paper), **_br_rows(br, paper), **_southern_rows(fig4)}
+
+
+def _solver_rows(fig3: xr.Dataset) -> dict[str, Reproduced]:
+    """The solver's coefficients beside their closed forms (Eqs. 11, 13), tau_i(1, 0)."""
     r: dict[str, Reproduced] = {}
     f = {k: float(fig3[k]) for k in ("c1", "coeff_eq13", "slope_eq11", "tau_i_elastic",
                                      "t_i_U0_exponent")}
@@ -359,9 +343,15 @@ def reproduce(validity: pd.DataFrame, fig3: xr.Dataset, br: xr.Dataset,
     r["coeff_1444"] = Reproduced(f["coeff_eq13"], note=(
         f"(c1/2)(2/pi)^(2/5) with the solver's c1: {f['coeff_eq13']:.12g} (closed form "
         f"{float(fig3['coeff_eq13'].attrs['closed_form']):.12g})"))
+    r["t_i_U0_exponent"] = Reproduced(f["t_i_U0_exponent"], note=(
+        f"dimensional solve at 35 and 200 m/s: {f['t_i_U0_exponent']:.12g}"))
+    return r
 
-    r.update(validity_rows(validity, fig4["K_BR_at_t_experiments"].values))
 
+def _okuda_rows(fig3: xr.Dataset, fig4: xr.Dataset,
+                paper: dict[str, PaperNumber]) -> dict[str, Reproduced]:
+    """The dynamic heads, and Fig. 3's durations, viscosities and law III of PMMA and PS."""
+    r: dict[str, Reproduced] = {}
     smat = fig3["sample_material"].values
     ps = fig3["point_sample"].values
     pmat = smat[ps]
@@ -433,7 +423,12 @@ def reproduce(validity: pd.DataFrame, fig3: xr.Dataset, br: xr.Dataset,
                                hi=float(H.max()), note=(
         "eta_i/t_i over the E_d points: " + ", ".join(
             f"{m} {H[pmat == m].min():.2g}-{H[pmat == m].max():.2g} Pa" for m in mats)))
+    return r
 
+
+def _br_rows(br: xr.Dataset, paper: dict[str, PaperNumber]) -> dict[str, Reproduced]:
+    """BR's G_i, eta_i and H of Eq. (10), and NR's estimates (Eq. 11)."""
+    r: dict[str, Reproduced] = {}
     Ge, E = float(br["G_e"]), float(br["E_minute"])
     for j, (gid, eid) in enumerate((("BR_G_ratio_2ms", "BR_eta_2ms"),
                                     ("BR_G_ratio_20ms", "BR_eta_20ms"))):
@@ -474,8 +469,12 @@ def reproduce(validity: pd.DataFrame, fig3: xr.Dataset, br: xr.Dataset,
         f"ln(G_i/C)/ln(1 + beta) of the quadrature: {np.mean(ex):.10g}, constant to "
         f"{np.ptp(ex) / abs(np.mean(ex)):.1e} over t_i = {float(br['t'].min()):g}-"
         f"{float(br['t'].max()):g} s"))
-    r["t_i_U0_exponent"] = Reproduced(f["t_i_U0_exponent"], note=(
-        f"dimensional solve at 35 and 200 m/s: {f['t_i_U0_exponent']:.12g}"))
+    return r
+
+
+def _southern_rows(fig4: xr.Dataset) -> dict[str, Reproduced]:
+    """The durations of Southern & Thomas' impacts on the BR curve of Fig. 4a."""
+    r: dict[str, Reproduced] = {}
     tc = fig4["t_curve_at_X_range"].values
     xr_ = (float(fig4["X_min"].min()), float(fig4["X_max"].max()))
     for j, nid in enumerate(("southern_t_i_min", "southern_t_i_max")):
