@@ -46,6 +46,7 @@ import numpy as np
 import xarray as xr
 from scipy.optimize import nnls
 
+from ..cf import cf_vars
 from ..hereditary import Prony
 from ..hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_batch
 from ..scales import sphere_mass
@@ -116,11 +117,17 @@ class PronyFit:
         """The spectrum as a Prony series (the Newtonian part as its fast mode)."""
         return to_prony(self.lam, self.G, self.G_inf, self.eta, self.lam_fast)
 
+    def G_sd(self) -> np.ndarray:
+        """The 1-sd band of the weights G_k (Pa)."""
+        return np.sqrt(np.clip(np.diag(self.cov)[:self.lam.size], 0, None))
+
+    def _sd(self, a: np.ndarray) -> np.ndarray:
+        """The 1-sd band of ``a @ [G..., G_inf, eta]``, row by row."""
+        return np.sqrt(np.clip(np.einsum("ij,jk,ik->i", a, self.cov, a), 0, None))
+
     def H(self) -> tuple[np.ndarray, np.ndarray]:
         """H(lambda_k) = G_k / dln lambda (Pa) and its 1-sd band."""
-        n = self.lam.size
-        sd = np.sqrt(np.clip(np.diag(self.cov)[:n], 0, None))
-        return self.G / self.dln, sd / self.dln
+        return self.G / self.dln, self.G_sd() / self.dln
 
     def relaxation(self, t) -> tuple[np.ndarray, np.ndarray]:
         """The relaxation modulus G(t) = G_inf + sum G_k exp(-t/lam_k) (Pa) and its 1-sd
@@ -128,8 +135,7 @@ class PronyFit:
         t = np.atleast_1d(np.asarray(t, float))
         a = np.concatenate([np.exp(-t[:, None] / self.lam[None, :]), np.ones((t.size, 1)),
                             np.zeros((t.size, 1))], axis=1)
-        x = np.concatenate([self.G, [self.G_inf, self.eta]])
-        return a @ x, np.sqrt(np.clip(np.einsum("ij,jk,ik->i", a, self.cov, a), 0, None))
+        return a @ np.concatenate([self.G, [self.G_inf, self.eta]]), self._sd(a)
 
     def moduli(self, t) -> dict[str, np.ndarray]:
         """G_i(t) = G_inf + sum_{lam_k >= t} G_k (Pa) and eta_i(t) = eta + sum_{lam_k < t}
@@ -140,9 +146,7 @@ class PronyFit:
         aE = np.concatenate([np.where(slow, 0.0, self.lam[None, :]), np.zeros((t.size, 1)),
                              np.ones((t.size, 1))], axis=1)
         x = np.concatenate([self.G, [self.G_inf, self.eta]])
-        band = [np.sqrt(np.clip(np.einsum("ij,jk,ik->i", a, self.cov, a), 0, None))
-                for a in (aG, aE)]
-        return {"G_i": aG @ x, "G_i_sd": band[0], "eta_i": aE @ x, "eta_i_sd": band[1]}
+        return {"G_i": aG @ x, "G_i_sd": self._sd(aG), "eta_i": aE @ x, "eta_i_sd": self._sd(aE)}
 
 
 def to_prony(lam, G, G_inf: float, eta: float, lam_fast: float) -> Prony:
@@ -196,18 +200,9 @@ def grid_for(t_i, per_decade: float = PER_DECADE, pad: float = PAD,
     return np.geomspace(lo, hi, n)
 
 
-def _second_difference(n: int, extra: int) -> np.ndarray:
-    L = np.zeros((n - 2, n + extra))
-    for i in range(n - 2):
-        L[i, i:i + 3] = (1.0, -2.0, 1.0)
-    return L
-
-
 def _hertz_modulus(M, R, U0, nu, t_i) -> np.ndarray:
     """The elastic shear modulus whose Hertz impact lasts t_i (t_i ~ G^(-2/5))."""
-    b = solve_hereditary_fast_batch(Prony(1.0, np.zeros(0), np.zeros(0)), M, R, U0, nu,
-                                    rtol=1e-8)
-    return (b.t_i / np.asarray(t_i, float)) ** 2.5
+    return (_hertz_duration(M, R, U0, nu, 1.0) / np.asarray(t_i, float)) ** 2.5
 
 
 def check_data(t_i, n_impacts: int, per_decade: float = PER_DECADE) -> None:
@@ -226,6 +221,228 @@ def check_data(t_i, n_impacts: int, per_decade: float = PER_DECADE) -> None:
             f"too few impacts for a spectrum: {n_impacts} given; their t_i span {dec:.2f} "
             f"decades ({t.min():.3g}-{t.max():.3g} s), which needs at least {need} impacts "
             f"({MIN_PER_DECADE} per decade, at least {MIN_IMPACTS})")
+
+
+def _prony_inputs(diameter, density, speed, K, t_i, nu, G_inf, per_decade) -> dict:
+    """The impacts of :func:`invert_prony` checked (SpectrumInversionError naming the
+    argument), the balls' R and M, and the durations the grid spans (the data's, or Hertz's
+    at G_inf without them)."""
+    d = np.atleast_1d(np.asarray(diameter, float))
+    n_imp = d.size
+    rho = np.broadcast_to(np.asarray(density, float), (n_imp,))
+    u = np.broadcast_to(np.asarray(speed, float), (n_imp,))
+    k = np.atleast_1d(np.asarray(K, float))
+    given = {"diameter": d, "density": rho, "speed": u, "K": k}
+    if t_i is not None:
+        given["t_i"] = np.atleast_1d(np.asarray(t_i, float))
+    for name, a in given.items():
+        if a.shape != (n_imp,) or not np.all(np.isfinite(a) & (a > 0)):
+            raise SpectrumInversionError(f"{name} must be {n_imp} finite values > 0")
+    if np.any(k >= 1):
+        i = int(np.argmax(k >= 1))
+        raise SpectrumInversionError(f"K[{i}] must lie in (0, 1); got {k[i]!r}")
+    R = d / 2
+    M = sphere_mass(R, rho)
+    if t_i is None and G_inf is None:
+        raise SpectrumInversionError(
+            "K alone does not fix the time scale of the spectrum: give the impact "
+            "durations t_i or the equilibrium modulus G_inf")
+    t_est = _hertz_duration(M, R, u, nu, G_inf) if t_i is None else given["t_i"]
+    check_data(t_est, n_imp, per_decade)
+    return dict(d=d, rho=rho, u=u, k=k, R=R, M=M, t_est=t_est, n_imp=n_imp)
+
+
+def _dma_curve(dma: dict, t_est: np.ndarray, pad: float, lam_range):
+    """The master curve of a joint inversion (omega, G', G'', checked) and the grid's range
+    widened to cover 1/omega (``lam_range`` if given)."""
+    om, Gs, Gl = (np.atleast_1d(np.asarray(dma[key], float))
+                  for key in ("omega", "G_stor", "G_loss"))
+    if not (om.shape == Gs.shape == Gl.shape and om.size >= 3
+            and np.all(np.isfinite(np.concatenate([om, Gs, Gl])))
+            and np.all(om > 0) and np.all(Gs > 0) and np.all(Gl > 0)):
+        raise SpectrumInversionError(
+            "dma: omega, G_stor, G_loss must be equal-length arrays of >= 3 finite values "
+            f"> 0; got sizes {om.size}, {Gs.size}, {Gl.size}")
+    if lam_range is None:
+        t_lo, t_hi = float(t_est.min()) / pad, float(t_est.max()) * pad
+        lam_range = (min(t_lo, 1.0 / float(om.max())), max(t_hi, 1.0 / float(om.min())))
+    return (om, Gs, Gl), lam_range
+
+
+class _Problem:
+    """The linearised, penalised and bounded least squares of one inversion, in the scaled
+    parameters x = [w_1..w_n, w_inf, w_N]: G_k = w_k G_ref, G_inf = w_inf G_ref, the
+    Newtonian mode's weight w_N G_ref at lam_fast (eta = w_N G_ref lam_fast).  ``sigma``:
+    the standard deviations of ln K, ln t_i and the master curve's ln G', ln G''."""
+
+    def __init__(self, data: dict, t_i, nu, lam, G_inf, newtonian, sigma, rtol, curve):
+        self.__dict__.update(data)  # the checked impacts (_prony_inputs): d, rho, u, k, ...
+        n = self.n = lam.size
+        self.lam, self.nu, self.rtol, self.timed, self.curve = lam, nu, rtol, t_i is not None, curve
+        self.lam_fast = lf = float(lam[0] / FAST_BELOW)
+        self.G_ref = float(np.median(_hertz_modulus(self.M, self.R, self.u, nu, self.t_est))) \
+            if G_inf is None else float(G_inf)
+        self.wK, self.wt, self.wd = (1.0 / (s or 1.0) for s in sigma)
+        self.lb = np.concatenate([np.zeros(n), [GINF_FLOOR, 0.0]])
+        self.free = np.array([True] * n + [G_inf is None, bool(newtonian)])
+        self.L = np.diff(np.eye(n, n + 2), 2, axis=0)  # second differences of the grid
+        self.n_jacobians, self.n_imp_rows = 0, self.n_imp * (2 if self.timed else 1)
+        self.par = prony_parametrisation(lam, lf)
+        self.imp = scenes(self.d, self.rho, self.u, self.k, t_i)
+        self.t_range = (float(self.t_est.min()), float(self.t_est.max()))
+        if curve is not None:  # the rows of ln G' and ln G'', G' and G'' linear in x
+            wl = curve[0][:, None] * np.concatenate([lam, [0.0, lf]])[None, :]
+            inf = np.arange(n + 2) == n
+            self.A = self.G_ref * np.vstack([np.where(inf, 1.0, wl**2 / (1 + wl**2)),
+                                             np.where(inf, 0.0, wl / (1 + wl**2))])
+            self.lnG = np.log(np.concatenate(curve[1:]))
+
+    def prony_of(self, x) -> Prony:
+        # the Newtonian mode always present (weight 0 allowed): the Jacobian's column order
+        n = self.n
+        return Prony(float(x[n]) * self.G_ref, np.concatenate([[x[n + 1]], x[:n]]) * self.G_ref,
+                     np.concatenate([[self.lam_fast], self.lam]))
+
+    def theta_of(self, x) -> dict:
+        n, G_ref = self.n, self.G_ref
+        th = {f"G_{j}": float(x[j] * G_ref) for j in range(n)}
+        th.update(G_inf=float(x[n] * G_ref), eta=float(x[n + 1] * G_ref * self.lam_fast))
+        return th
+
+    def residual(self, Km, tm, x):
+        r = [self.wK * (np.log(Km) - np.log(self.k))]
+        if self.timed:
+            r.append(self.wt * (np.log(tm) - np.log(self.t_est)))
+        if self.curve is not None:
+            r.append(self.wd * (np.log(self.A @ x) - self.lnG))
+        return np.concatenate(r)
+
+    def evaluate(self, x):
+        """The model at x through the fitting path's full forward model."""
+        v = FORWARD_MODELS["full"].evaluate(self.par, self.theta_of(x), self.imp, self.nu,
+                               t_range=self.t_range, rtol=self.rtol)
+        return self.residual(v["K"], v["t_i"], x), v
+
+    def jacobian(self, x):
+        self.n_jacobians += 1
+        M, R, u, nu, rtol, prony_of = self.M, self.R, self.u, self.nu, self.rtol, self.prony_of
+        s = hereditary_sensitivities(prony_of(x), M, R, u, nu, rtol=rtol)
+        # columns in x order: grid, G_inf, Newtonian mode
+        dK = np.concatenate([s.dK_dG[:, 1:], s.dK_dginf[:, None], s.dK_dG[:, :1]], axis=1)
+        dt = np.concatenate([s.dt_dG[:, 1:], s.dt_dginf[:, None], s.dt_dG[:, :1]], axis=1)
+        rows = [self.wK * dK / s.K[:, None]]
+        if self.timed:
+            rows.append(self.wt * dt / s.t_i[:, None])
+        J = np.concatenate(rows) * self.G_ref
+        if self.curve is not None:
+            J = np.vstack([J, self.wd * self.A / (self.A @ x)[:, None]])
+        J[:, ~self.free] = 0.0
+        return self.residual(s.K, s.t_i, x), J
+
+    def solve_linear(self, J, r, x0, a):
+        """argmin |r + J (x - x0)|^2 + a |L x|^2 over x >= lb (free ones; others fixed)."""
+        free, lb, L = self.free, self.lb, self.L
+        A = np.vstack([J[:, free], math.sqrt(a) * L[:, free]])
+        xf = x0.copy()
+        xf[free] = lb[free]
+        b = np.concatenate([J @ x0 - r, np.zeros(L.shape[0])]) - \
+            np.vstack([J, math.sqrt(a) * L]) @ xf
+        z, _ = nnls(A, b, maxiter=50 * A.shape[1])
+        out = xf.copy()
+        out[free] = lb[free] + z
+        return out
+
+    def objective(self, r, x, a):
+        return float(r @ r + a * np.sum((self.L @ x) ** 2))
+
+    def gauss_newton(self, x, a, r, J, iters=GN_ITER):
+        """Chord iterations with the Jacobian J of the start (each costs one evaluation of
+        the model, the Jacobian ~n + 2), then the Jacobian at the end."""
+        for _ in range(iters):
+            xn = self.solve_linear(J, r, x, a)
+            phi = self.objective(r, x, a)
+            step = 1.0
+            while step > 1e-3:
+                xt = x + step * (xn - x)
+                rt, _ = self.evaluate(xt)
+                if self.objective(rt, xt, a) <= phi:
+                    break
+                step *= 0.5
+            else:
+                break
+            moved = np.max(np.abs(xt - x)) / max(np.max(np.abs(x)), 1e-12)
+            x, r = xt, rt
+            if moved < 1e-5:
+                break
+        r, J = self.jacobian(x)
+        return x, r, J
+
+    def influence_trace(self, J, act, a) -> float:
+        """tr A of the influence matrix of the parameters ``act`` at penalty ``a``."""
+        Jf, Lf = J[:, act], self.L[:, act]
+        return float(np.trace(Jf @ np.linalg.pinv(Jf.T @ Jf + a * Lf.T @ Lf) @ Jf.T))
+
+    def gcv_curve(self, J, r, x0, scale):
+        m, n, free, lb = r.size, self.n, self.free, self.lb
+        out = np.empty(ALPHA_GRID.size)
+        for i, ar in enumerate(ALPHA_GRID):
+            a = ar * scale
+            xa = self.solve_linear(J, r, x0, a)
+            rl = r + J @ (xa - x0)
+            act = free & ((xa > lb + 1e-12 * max(1.0, np.max(xa))) | (np.arange(n + 2) >= n))
+            out[i] = m * float(rl @ rl) / max(m - self.influence_trace(J, act, a), 1e-3) ** 2
+        return out
+
+
+def _choose_alpha(pb: _Problem, x, alpha, say):
+    """The fit at the penalty given (``alpha``) or chosen by GCV (re-fitted until it
+    settles): x, r, J at the solution, the penalty a, the GCV curve and alpha_ref."""
+    r0, J0 = pb.jacobian(x)
+    scale = float(np.trace(J0.T @ J0) / np.trace(pb.L.T @ pb.L))
+    if alpha is not None:
+        a = float(alpha) * scale
+        x, r, J = pb.gauss_newton(x, a, r0, J0)
+        x, r, J = pb.gauss_newton(x, a, r, J)
+        return x, r, J, a, pb.gcv_curve(J, r, x, scale), scale
+    a = 1e-2 * scale
+    x, r, J = pb.gauss_newton(x, a, r0, J0)
+    gcv = pb.gcv_curve(J, r, x, scale)
+    for rnd in range(GCV_ROUNDS):
+        i = int(np.argmin(gcv))
+        if i in (0, ALPHA_GRID.size - 1):
+            raise SpectrumInversionError(
+                f"GCV has no interior minimum on alpha/alpha_ref in [{ALPHA_GRID[0]:.0e}, "
+                f"{ALPHA_GRID[-1]:.0e}] (minimum at the {'lower' if i == 0 else 'upper'} "
+                f"end, V = {gcv[i]:.3g}; {r.size} data, {pb.n} weights): the data do not "
+                "fix the penalty; no spectrum written")
+        a_new = ALPHA_GRID[i] * scale
+        say("GCV round %d: alpha/alpha_ref = %.3g", rnd, ALPHA_GRID[i])
+        if rnd > 0 and abs(math.log(a_new / a)) < math.log(3.0):
+            return x, r, J, a_new, gcv, scale
+        a = a_new
+        x, r, J = pb.gauss_newton(x, a, r, J)
+        gcv = pb.gcv_curve(J, r, x, scale)
+    return x, r, J, a, gcv, scale
+
+
+def _band(pb: _Problem, x, r, J, a):
+    """A parametric bootstrap of the linearised, constrained problem at the chosen alpha
+    (data redrawn with the residual scale, each draw solved by nnls: no new solves of the
+    model), so the band carries the non-negativity; s^2 = |r|^2 / (m - tr A).  Returns the
+    covariance (SI: G..., G_inf, eta), tr A, s^2 and the resolution diagonal over the grid."""
+    m, n, free = r.size, pb.n, pb.free
+    act = free & ((x > pb.lb + 1e-12) | (np.arange(n + 2) >= n))
+    tr = pb.influence_trace(J, act, a)
+    s2 = float(r @ r) / max(m - tr, 1.0)
+    rng = np.random.default_rng(BOOT_SEED)
+    draws = np.array([pb.solve_linear(J, r - math.sqrt(s2) * rng.standard_normal(m), x, a)
+                      for _ in range(BOOT_DRAWS)])
+    cov_x = np.cov(draws.T)
+    Jf, Lf = J[:pb.n_imp_rows][:, free], pb.L[:, free]  # the impacts' rows: the window sensed
+    Rm = np.zeros((n + 2, n + 2))
+    Rm[np.ix_(free, free)] = np.linalg.pinv(Jf.T @ Jf + a * Lf.T @ Lf) @ (Jf.T @ Jf)
+    D = np.concatenate([np.full(n, pb.G_ref), [pb.G_ref, pb.G_ref * pb.lam_fast]])
+    return cov_x * np.outer(D, D), tr, s2, np.diag(Rm)[:n].copy()
 
 
 def invert_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: float | None = None,
@@ -272,235 +489,38 @@ def invert_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: 
     """
     t_start = time.perf_counter()
     say = log.info if log is not None else (lambda *_a: None)
-    d = np.atleast_1d(np.asarray(diameter, float))
-    n_imp = d.size
-    rho = np.broadcast_to(np.asarray(density, float), (n_imp,))
-    u = np.broadcast_to(np.asarray(speed, float), (n_imp,))
-    k = np.atleast_1d(np.asarray(K, float))
-    for name, a in (("diameter", d), ("density", rho), ("speed", u), ("K", k)):
-        if a.shape != (n_imp,) or not np.all(np.isfinite(a) & (a > 0)):
-            raise SpectrumInversionError(f"{name} must be {n_imp} finite values > 0")
-    if np.any(k >= 1):
-        i = int(np.argmax(k >= 1))
-        raise SpectrumInversionError(f"K[{i}] must lie in (0, 1); got {k[i]!r}")
-    R = d / 2
-    M = sphere_mass(R, rho)
-    if t_i is None:
-        if G_inf is None:
-            raise SpectrumInversionError(
-                "K alone does not fix the time scale of the spectrum: give the impact "
-                "durations t_i or the equilibrium modulus G_inf")
-        t_est = _hertz_duration(M, R, u, nu, G_inf)
-    else:
-        t_est = np.atleast_1d(np.asarray(t_i, float))
-        if t_est.shape != (n_imp,) or not np.all(np.isfinite(t_est) & (t_est > 0)):
-            raise SpectrumInversionError(f"t_i must be {n_imp} finite values > 0")
-    check_data(t_est, n_imp, per_decade)
+    data = _prony_inputs(diameter, density, speed, K, t_i, nu, G_inf, per_decade)
+    curve = None
     if dma is not None:
-        om, Gs, Gl = (np.atleast_1d(np.asarray(dma[key], float))
-                      for key in ("omega", "G_stor", "G_loss"))
-        if not (om.shape == Gs.shape == Gl.shape and om.size >= 3
-                and np.all(np.isfinite(np.concatenate([om, Gs, Gl])))
-                and np.all(om > 0) and np.all(Gs > 0) and np.all(Gl > 0)):
-            raise SpectrumInversionError(
-                "dma: omega, G_stor, G_loss must be equal-length arrays of >= 3 finite values "
-                f"> 0; got sizes {om.size}, {Gs.size}, {Gl.size}")
-        if lam_range is None:
-            t_lo, t_hi = float(t_est.min()) / pad, float(t_est.max()) * pad
-            lam_range = (min(t_lo, 1.0 / float(om.max())), max(t_hi, 1.0 / float(om.min())))
-    lam = grid_for(t_est, per_decade, pad, lam_range)
-    n = lam.size
-    lam_fast = float(lam[0] / FAST_BELOW)
-    G_ref = float(np.median(_hertz_modulus(M, R, u, nu, t_est))) if G_inf is None \
-        else float(G_inf)
-    wK = 1.0 / (sigma_lnK or 1.0)
-    wt = 1.0 / (sigma_lnt or 1.0)
-    fixed_inf = G_inf is not None
-    # parameters x = [w_1..w_n, w_inf, w_N]: G_k = w_k G_ref, G_inf = w_inf G_ref, the
-    # Newtonian mode's weight w_N G_ref at lam_fast (eta = w_N G_ref lam_fast)
-    lb = np.zeros(n + 2)
-    lb[n] = GINF_FLOOR
-    free = np.ones(n + 2, bool)
-    if fixed_inf:
-        free[n] = False
-    if not newtonian:
-        free[n + 1] = False
-    L = _second_difference(n, 2)
-    counter = {"jac": 0}
-
-    par = prony_parametrisation(lam, lam_fast)
-    imp = scenes(d, rho, u, k, t_i)
-    full = FORWARD_MODELS["full"]
-    t_range = (float(t_est.min()), float(t_est.max()))
-
-    def prony_of(x):
-        # the Newtonian mode always present (weight 0 allowed): the Jacobian's column order
-        return Prony(float(x[n]) * G_ref, np.concatenate([[x[n + 1]], x[:n]]) * G_ref,
-                     np.concatenate([[lam_fast], lam]))
-
-    def theta_of(x):
-        th = {f"G_{j}": float(x[j] * G_ref) for j in range(n)}
-        th.update(G_inf=float(x[n] * G_ref), eta=float(x[n + 1] * G_ref * lam_fast))
-        return th
-
-    if dma is not None:
-        wd = 1.0 / (sigma_dma or sigma_lnK or 1.0)
-        wl = om[:, None] * np.concatenate([lam, [0.0, lam_fast]])[None, :]
-        A_s = G_ref * np.where(np.arange(n + 2) == n, 1.0, wl**2 / (1 + wl**2))
-        A_l = G_ref * np.where(np.arange(n + 2) == n, 0.0, wl / (1 + wl**2))
-    n_imp_rows = n_imp * (1 if t_i is None else 2)
-
-    def residual(Km, tm, x):
-        r = [wK * (np.log(Km) - np.log(k))]
-        if t_i is not None:
-            r.append(wt * (np.log(tm) - np.log(t_est)))
-        if dma is not None:
-            r += [wd * (np.log(A_s @ x) - np.log(Gs)), wd * (np.log(A_l @ x) - np.log(Gl))]
-        return np.concatenate(r)
-
-    def evaluate(x):
-        """The model at x through the fitting path's full forward model."""
-        v = full.evaluate(par, theta_of(x), imp, nu, t_range=t_range, rtol=rtol)
-        return residual(v["K"], v["t_i"], x), v
-
-    def jacobian(x):
-        counter["jac"] += 1
-        s = hereditary_sensitivities(prony_of(x), M, R, u, nu, rtol=rtol)
-        # columns in x order: grid, G_inf, Newtonian mode
-        dK = np.concatenate([s.dK_dG[:, 1:], s.dK_dginf[:, None], s.dK_dG[:, :1]], axis=1)
-        dt = np.concatenate([s.dt_dG[:, 1:], s.dt_dginf[:, None], s.dt_dG[:, :1]], axis=1)
-        rows = [wK * dK / s.K[:, None]]
-        if t_i is not None:
-            rows.append(wt * dt / s.t_i[:, None])
-        J = np.concatenate(rows) * G_ref
-        if dma is not None:
-            J = np.vstack([J, wd * A_s / (A_s @ x)[:, None], wd * A_l / (A_l @ x)[:, None]])
-        J[:, ~free] = 0.0
-        return residual(s.K, s.t_i, x), J
-
-    def solve_linear(J, r, x0, a):
-        """argmin |r + J (x - x0)|^2 + a |L x|^2 over x >= lb (free ones; others fixed)."""
-        A = np.vstack([J[:, free], math.sqrt(a) * L[:, free]])
-        xf = x0.copy()
-        xf[free] = lb[free]
-        b = np.concatenate([J @ x0 - r, np.zeros(L.shape[0])]) - \
-            np.vstack([J, math.sqrt(a) * L]) @ xf
-        z, _ = nnls(A, b, maxiter=50 * A.shape[1])
-        out = xf.copy()
-        out[free] = lb[free] + z
-        return out
-
-    def objective(r, x, a):
-        return float(r @ r + a * np.sum((L @ x) ** 2))
-
-    def gauss_newton(x, a, r, J, iters):
-        """Chord iterations with the Jacobian J of the start (each costs one evaluation of
-        the model, the Jacobian ~n + 2), then the Jacobian at the end."""
-        for _ in range(iters):
-            xn = solve_linear(J, r, x, a)
-            phi = objective(r, x, a)
-            step = 1.0
-            while step > 1e-3:
-                xt = x + step * (xn - x)
-                rt, _ = evaluate(xt)
-                if objective(rt, xt, a) <= phi:
-                    break
-                step *= 0.5
-            else:
-                break
-            moved = np.max(np.abs(xt - x)) / max(np.max(np.abs(x)), 1e-12)
-            x, r = xt, rt
-            if moved < 1e-5:
-                break
-        r, J = jacobian(x)
-        return x, r, J
-
-    def gcv_curve(J, r, x0, scale):
-        m = r.size
-        out = np.empty(ALPHA_GRID.size)
-        for i, ar in enumerate(ALPHA_GRID):
-            a = ar * scale
-            xa = solve_linear(J, r, x0, a)
-            rl = r + J @ (xa - x0)
-            act = free & ((xa > lb + 1e-12 * max(1.0, np.max(xa))) | (np.arange(n + 2) >= n))
-            act &= free
-            Jf, Lf = J[:, act], L[:, act]
-            Hm = Jf @ np.linalg.pinv(Jf.T @ Jf + a * Lf.T @ Lf) @ Jf.T
-            out[i] = m * float(rl @ rl) / max(m - np.trace(Hm), 1e-3) ** 2
-        return out
-
+        curve, lam_range = _dma_curve(dma, data["t_est"], pad, lam_range)
+    lam = grid_for(data["t_est"], per_decade, pad, lam_range)
+    pb = _Problem(data, t_i, nu, lam, G_inf, newtonian,
+                  (sigma_lnK, sigma_lnt, sigma_dma or sigma_lnK), rtol, curve)
+    n = pb.n
     # start: half the modulus in G_inf, the rest spread evenly, a little viscosity
-    x = np.zeros(n + 2)
-    x[:n] = 0.5 / n
-    x[n] = 1.0 if fixed_inf else 0.5
-    x[n + 1] = 1e-3 if newtonian else 0.0
-    r0, J0 = jacobian(x)
-    scale = float(np.trace(J0.T @ J0) / np.trace(L.T @ L))
-    if alpha is None:
-        a = 1e-2 * scale
-        x, r, J = gauss_newton(x, a, r0, J0, GN_ITER)
-        gcv = gcv_curve(J, r, x, scale)
-        for rnd in range(GCV_ROUNDS):
-            i = int(np.argmin(gcv))
-            if i in (0, ALPHA_GRID.size - 1):
-                raise SpectrumInversionError(
-                    f"GCV has no interior minimum on alpha/alpha_ref in [{ALPHA_GRID[0]:.0e}, "
-                    f"{ALPHA_GRID[-1]:.0e}] (minimum at the {'lower' if i == 0 else 'upper'} "
-                    f"end, V = {gcv[i]:.3g}; {r.size} data, {n} weights): the data do not "
-                    "fix the penalty; no spectrum written")
-            a_new = ALPHA_GRID[i] * scale
-            say("GCV round %d: alpha/alpha_ref = %.3g", rnd, ALPHA_GRID[i])
-            if rnd > 0 and abs(math.log(a_new / a)) < math.log(3.0):
-                a = a_new
-                break
-            a = a_new
-            x, r, J = gauss_newton(x, a, r, J, GN_ITER)
-            gcv = gcv_curve(J, r, x, scale)
-    else:
-        a = float(alpha) * scale
-        x, r, J = gauss_newton(x, a, r0, J0, GN_ITER)
-        x, r, J = gauss_newton(x, a, r, J, GN_ITER)
-        gcv = gcv_curve(J, r, x, scale)
-    # band: a parametric bootstrap of the linearised, constrained problem at the chosen
-    # alpha (data redrawn with the residual scale, each draw solved by nnls: no new solves
-    # of the model), so the band carries the non-negativity; s^2 = |r|^2 / (m - tr A)
-    m = r.size
-    act = free & ((x > lb + 1e-12) | (np.arange(n + 2) >= n))
-    Ja, La = J[:, act], L[:, act]
-    tr = float(np.trace(Ja @ np.linalg.pinv(Ja.T @ Ja + a * La.T @ La) @ Ja.T))
-    s2 = float(r @ r) / max(m - tr, 1.0)
-    rng = np.random.default_rng(BOOT_SEED)
-    draws = np.array([solve_linear(J, r - math.sqrt(s2) * rng.standard_normal(m), x, a)
-                      for _ in range(BOOT_DRAWS)])
-    cov_x = np.cov(draws.T)
-    Jf, Lf = J[:n_imp_rows][:, free], L[:, free]  # the impacts' rows: the window they sense
-    Rm = np.zeros((n + 2, n + 2))
-    Rm[np.ix_(free, free)] = np.linalg.pinv(Jf.T @ Jf + a * Lf.T @ Lf) @ (Jf.T @ Jf)
-    res = np.diag(Rm)[:n].copy()
-    window = _window(lam, res)
-    # SI: G..., G_inf, eta
-    D = np.concatenate([np.full(n, G_ref), [G_ref, G_ref * lam_fast]])
-    cov = cov_x * np.outer(D, D)
-    _, at = evaluate(x)
-    wsd = np.sqrt(s2)
+    x = np.concatenate([np.full(n, 0.5 / n), [1.0 if G_inf is not None else 0.5,
+                                              1e-3 if newtonian else 0.0]])
+    x, r, J, a, gcv, scale = _choose_alpha(pb, x, alpha, say)
+    cov, tr, s2, res = _band(pb, x, r, J, a)
+    _, at = pb.evaluate(x)
+    k_rows = pb.n_imp_rows
+    weights = np.concatenate([np.full(pb.n_imp, pb.wK)]
+                             + ([np.full(pb.n_imp, pb.wt)] if pb.timed else []))
     return PronyFit(
-        lam=lam, G=x[:n] * G_ref, G_inf=float(x[n] * G_ref), eta=float(x[n + 1] * G_ref *
-                                                                     lam_fast),
-        lam_fast=lam_fast, cov=cov, alpha=float(a / scale), alphas=ALPHA_GRID.copy(), gcv=gcv,
-        resolution=res, window=window, K_fit=at["K"], t_fit=at["t_i"],
-        residuals=r[:n_imp_rows] / np.concatenate(
-            [np.full(n_imp, wK)] + ([np.full(n_imp, wt)] if t_i is not None else [])),
-        sigma=float(wsd), dof=tr, n_jacobians=counter["jac"],
-        seconds=time.perf_counter() - t_start, info={"G_ref": G_ref, "rtol": rtol,
-                                                     "alpha_ref": scale,
-                                                     "dma_residuals": r[n_imp_rows:] / wd
-                                                     if dma is not None else None})
+        lam=lam, G=x[:n] * pb.G_ref, G_inf=float(x[n] * pb.G_ref),
+        eta=float(x[n + 1] * pb.G_ref * pb.lam_fast), lam_fast=pb.lam_fast, cov=cov,
+        alpha=float(a / scale), alphas=ALPHA_GRID.copy(), gcv=gcv, resolution=res,
+        window=_window(lam, res), K_fit=at["K"], t_fit=at["t_i"],
+        residuals=r[:k_rows] / weights, sigma=float(np.sqrt(s2)), dof=tr,
+        n_jacobians=pb.n_jacobians, seconds=time.perf_counter() - t_start,
+        info={"G_ref": pb.G_ref, "rtol": rtol, "alpha_ref": scale,
+              "dma_residuals": r[k_rows:] / pb.wd if dma is not None else None})
 
 
 def _hertz_duration(M, R, u, nu, G) -> np.ndarray:
-    b = solve_hereditary_fast_batch(Prony(float(G), np.zeros(0), np.zeros(0)), M, R, u, nu,
-                                    rtol=1e-8)
-    return b.t_i
+    """The durations (s) of the elastic impacts on the shear modulus G (Pa)."""
+    return solve_hereditary_fast_batch(Prony(float(G), np.zeros(0), np.zeros(0)), M, R, u, nu,
+                                       rtol=1e-8).t_i
 
 
 def _window(lam, res) -> tuple[float, float]:
@@ -522,12 +542,11 @@ def prony_dataset(fit: PronyFit) -> xr.Dataset:
     """The spectrum of a fit as a small Dataset that :func:`read_prony` reads back: the grid
     ``lam`` (s), weights ``G`` (Pa) with their band ``G_sd``, the resolution, and the
     attributes ``G_inf_Pa``, ``eta_Pa_s``, ``lam_fast_s``, ``window_lo_s``, ``window_hi_s``."""
-    sd = np.sqrt(np.clip(np.diag(fit.cov)[:fit.lam.size], 0, None))
     return xr.Dataset(
-        {"G": (("lam",), fit.G, {"long_name": "Prony weight G_k", "units": "Pa"}),
-         "G_sd": (("lam",), sd, {"long_name": "1-sd band of G_k (bootstrap)", "units": "Pa"}),
-         "resolution": (("lam",), fit.resolution, {"long_name": "diagonal of the "
-                        "model-resolution matrix", "units": "1"})},
+        cf_vars({"G": (fit.G, "Prony weight G_k", "Pa"),
+                 "G_sd": (fit.G_sd(), "1-sd band of G_k (bootstrap)", "Pa"),
+                 "resolution": (fit.resolution, "diagonal of the model-resolution matrix",
+                                "1")}, ("lam",)),
         coords={"lam": ("lam", fit.lam, {"long_name": "relaxation time", "units": "s"})},
         attrs={"title": "relaxation spectrum from impacts (Prony inversion through the full "
                "hereditary model)", "G_inf_Pa": fit.G_inf, "eta_Pa_s": fit.eta,
@@ -550,7 +569,7 @@ def impacts_prony_dataset(imp, nu: float, G_inf: float | None = None, name: str 
     mo = fit.moduli(t)
     H, Hs = fit.H()
     imp_d = ("impact",)
-    extra = {
+    for k, v in cf_vars({
         "K_data": (imp_d, imp.K, "measured K", "1"),
         "K_fit": (imp_d, fit.K_fit, "K of the full model with the spectrum", "1"),
         "t_data": (imp_d, imp.contact_time_s, "measured t_i (NaN: none)", "s"),
@@ -563,9 +582,8 @@ def impacts_prony_dataset(imp, nu: float, G_inf: float | None = None, name: str 
                   "lambda_k", "Pa s"),
         "eta_i_sd": (("t",), mo["eta_i_sd"], "1-sd band of eta_i", "Pa s"),
         "gcv": (("alpha",), fit.gcv, "generalised cross-validation V(alpha)", "1"),
-    }
-    for k, (dims, val, ln, un) in extra.items():
-        ds[k] = (dims, np.asarray(val, float), {"long_name": ln, "units": un})
+    }).items():
+        ds[k] = v
     ds = ds.assign_coords(
         impact=("impact", np.arange(imp.n), {"long_name": "impact", "units": "1"}),
         t=("t", t, {"long_name": "impact duration t_i", "units": "s"}),
