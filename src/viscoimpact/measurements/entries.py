@@ -59,48 +59,9 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements",
             )
         names[name] = i
         entry_model(e, f"{where} ({name}): ")  # model, model_tolerance: before any file
-        file = str(e["file"])
-        if "{" in file or "}" in file:
-            raise MeasurementsError(
-                f"{where}.file: braces are not allowed in a file path (Snakemake reads "
-                f"{{...}} as a wildcard); rename the file; got {excerpt(file, 80)}"
-            )
-        path = resolve(file)
-        if not path.exists() and not path.is_symlink():
-            base = ("" if path.is_absolute() else
-                    f"; relative paths are relative to the working directory {Path.cwd()}")
-            raise MeasurementsError(
-                f"{where}.file: no such file: {file} (looked for "
-                f"{path.resolve()}{base})"
-            )
+        path = _entry_path(e, where, resolve)
         try:
-            g = e.get("gravity_m_s2", STANDARD_GRAVITY)
-            data = read_bytes(path)
-            # what the check depends on beyond the bytes: the entry's settings of the fit
-            settings = {k: e.get(k) for k in ("gravity_m_s2", "law", "modulus_Pa",
-                                              "modulus_kind", "poisson_ratio")}
-            digest = hashlib.sha256(data).hexdigest() + "|" + json.dumps(settings,
-                                                                         sort_keys=True)
-            if known_good is not None and digest in known_good:
-                cached = known_good[digest]
-                restitution = _RESTITUTION_MARK in cached
-                for msg in cached:
-                    if msg != _RESTITUTION_MARK:
-                        warnings.warn(msg, MeasurementsWarning, stacklevel=2)
-            else:
-                with warnings.catch_warnings(record=True) as caught:
-                    warnings.simplefilter("always", MeasurementsWarning)
-                    imp = read.parse_impacts(path, data, g)
-                restitution = uses_identify(imp, e) and e.get("law") != "prony"
-                if e.get("law") == "prony":
-                    _check_prony(imp, e)
-                elif restitution:
-                    plan(imp, e.get("law", "spectrum"), entry_modulus(e))
-                msgs = [str(w.message) for w in caught if w.category is MeasurementsWarning]
-                for w in caught:
-                    warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-                if known_good is not None:
-                    known_good[digest] = msgs + ([_RESTITUTION_MARK] if restitution else [])
+            restitution = _check_file(path, e, known_good)
         except MeasurementsError as err:
             raise MeasurementsError(f"{where} ({name}): {err}") from None
         # the restitution-only fit has no bootstrap (its covariance gives the errors), nor
@@ -110,6 +71,58 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements",
                     "restitution" if restitution else "times",
                     **({"bootstrap_resamples": 0} if restitution or prony else {})})
     return out
+
+
+def _entry_path(e: Mapping, where: str, resolve: Callable[[str], Path]) -> Path:
+    """The file of an entry: no braces in its setting, present (MeasurementsError naming
+    ``where``)."""
+    file = str(e["file"])
+    if "{" in file or "}" in file:
+        raise MeasurementsError(
+            f"{where}.file: braces are not allowed in a file path (Snakemake reads "
+            f"{{...}} as a wildcard); rename the file; got {excerpt(file, 80)}"
+        )
+    path = resolve(file)
+    if not path.exists() and not path.is_symlink():
+        base = ("" if path.is_absolute() else
+                f"; relative paths are relative to the working directory {Path.cwd()}")
+        raise MeasurementsError(
+            f"{where}.file: no such file: {file} (looked for "
+            f"{path.resolve()}{base})"
+        )
+    return path
+
+
+def _check_file(path: Path, e: Mapping, known_good: MutableMapping[str, list[str]] | None
+                ) -> bool:
+    """Read and check the file of entry ``e`` (or find it in ``known_good``, repeating its
+    warnings); whether it goes through the restitution-only fit."""
+    g = e.get("gravity_m_s2", STANDARD_GRAVITY)
+    data = read_bytes(path)
+    # what the check depends on beyond the bytes: the entry's settings of the fit
+    settings = {k: e.get(k) for k in ("gravity_m_s2", "law", "modulus_Pa",
+                                      "modulus_kind", "poisson_ratio")}
+    digest = hashlib.sha256(data).hexdigest() + "|" + json.dumps(settings, sort_keys=True)
+    if known_good is not None and digest in known_good:
+        cached = known_good[digest]
+        for msg in cached:
+            if msg != _RESTITUTION_MARK:
+                warnings.warn(msg, MeasurementsWarning, stacklevel=3)
+        return _RESTITUTION_MARK in cached
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", MeasurementsWarning)
+        imp = read.parse_impacts(path, data, g)
+    restitution = uses_identify(imp, e) and e.get("law") != "prony"
+    if e.get("law") == "prony":
+        _check_prony(imp, e)
+    elif restitution:
+        plan(imp, e.get("law", "spectrum"), entry_modulus(e))
+    msgs = [str(w.message) for w in caught if w.category is MeasurementsWarning]
+    for w in caught:
+        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    if known_good is not None:
+        known_good[digest] = msgs + ([_RESTITUTION_MARK] if restitution else [])
+    return restitution
 
 
 def _check_prony(imp, e: Mapping) -> None:

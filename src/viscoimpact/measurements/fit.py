@@ -314,6 +314,12 @@ FORWARD_MODELS["full"] = ForwardModel(
 # --- the driver ----------------------------------------------------------------------------
 
 
+def _per_impact(attr: str, timed: bool, doc: str) -> property:
+    """A FitResult property: the rows of ``attr`` (``jac``, ``fun``) of ln K (ln t_i if
+    ``timed``) spread over the impacts (0 where none)."""
+    return property(lambda self: self._rows(getattr(self, attr), timed), doc=doc)
+
+
 @dataclass(frozen=True)
 class FitResult:
     """A least-squares fit of :func:`fit`.
@@ -373,25 +379,13 @@ class FitResult:
         out[mask] = a[n_use:] if timed else a[:n_use]
         return out
 
-    @property
-    def jac_lnK(self) -> np.ndarray:
-        """Jacobian of ln K per impact (impact x parameter; 0: impact not fitted)."""
-        return self._rows(self.jac, False)
-
-    @property
-    def jac_lnt(self) -> np.ndarray:
-        """Jacobian of ln t_i per impact (0: no contact time fitted)."""
-        return self._rows(self.jac, True)
-
-    @property
-    def res_lnK(self) -> np.ndarray:
-        """Residual ln K_model - ln K per impact (0: not fitted)."""
-        return self._rows(self.fun, False)
-
-    @property
-    def res_lnt(self) -> np.ndarray:
-        """Residual ln t_model - ln t_i per impact (0: not fitted)."""
-        return self._rows(self.fun, True)
+    jac_lnK = _per_impact("jac", False, "Jacobian of ln K per impact (impact x parameter; 0: "
+                          "impact not fitted).")
+    jac_lnt = _per_impact("jac", True, "Jacobian of ln t_i per impact (0: no contact time "
+                          "fitted).")
+    res_lnK = _per_impact("fun", False, "Residual ln K_model - ln K per impact (0: not fitted).")
+    res_lnt = _per_impact("fun", True, "Residual ln t_model - ln t_i per impact (0: not "
+                          "fitted).")
 
     @property
     def stderr(self) -> dict[str, float]:
@@ -421,25 +415,33 @@ def _reporting(resid: Callable[[np.ndarray], np.ndarray], what: str,
     return wrapped
 
 
-def _check_bounds(params: Sequence[str], x: np.ndarray, lb: np.ndarray, ub: np.ndarray,
-                  margin: float, message: Callable[[str, float, float, float], str]) -> None:
-    """MeasurementsError (``message(name, value, lo, hi)``) for a bounded parameter within
-    ``margin`` of its bound."""
-    for i, name in enumerate(params):
-        if (np.isfinite(lb[i]) and x[i] <= lb[i] + margin) or \
-                (np.isfinite(ub[i]) and x[i] >= ub[i] - margin):
-            raise MeasurementsError(message(name, float(x[i]), float(lb[i]), float(ub[i])))
-
-
-def _statistics(J: np.ndarray, fun: np.ndarray, params: Sequence[str], known_sigma: bool,
-                not_identifiable: Callable[[float], str],
-                where: str) -> tuple[np.ndarray, float, float]:
-    """:func:`covariance` of a fit, after checking that a degree of freedom is left."""
-    m, p = J.shape
+def _judged(res, par: Parametrisation, model: str, params: tuple[str, ...], bounds, known_sigma,
+            where: str, not_identifiable: str, bound_hint: str, bound_margin: float, last: str,
+            error: type[Exception]) -> tuple[np.ndarray, float, float]:
+    """:func:`covariance` of a fit that converged (else ``error``), with a degree of freedom
+    left and identifiable parameters, none within ``bound_margin`` of its bound;
+    MeasurementsError naming the model, the parametrisation and the last iterate otherwise."""
+    if not res.success:
+        raise error(f"{where}: the {model} fit of {par.name} did not converge in {res.nfev} "
+                    f"evaluations ({res.message}); last iterate {last}; no result written")
+    m, p = res.jac.shape
     if m - p <= 0:
         raise MeasurementsError(f"{where}: {m} data for {p} parameters {tuple(params)}: no "
                                 "degree of freedom left for the errors")
-    return covariance(J, fun, m - p, not_identifiable, s2=1.0 if known_sigma else None)
+    out = covariance(res.jac, res.fun, m - p, lambda c: (
+        f"{where}: the parameters {params} are not identifiable through the {model} model "
+        f"from these impacts (condition number {c:.3g} of the fit's Jacobian)"
+        + (f": {not_identifiable}" if not_identifiable else "")),
+        s2=1.0 if known_sigma else None)
+    for i, name in enumerate(params):
+        lo, hi, x = (float(v[i]) for v in (*bounds, res.x))
+        if (np.isfinite(lo) and x <= lo + bound_margin) or \
+                (np.isfinite(hi) and x >= hi - bound_margin):
+            raise MeasurementsError(
+                f"{where}: the {model} fit runs to {name} = {x:.3g} at the bound ({lo:g}, "
+                f"{hi:g}): these impacts do not follow the {par.name} law"
+                + (f"; {bound_hint}" if bound_hint else "") + f"; last iterate {last}")
+    return out
 
 
 def _resolve(model: str, parametrisation: str | Parametrisation,
@@ -505,8 +507,7 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
     """
     par, fm, params = _resolve(model, parametrisation, params)
     where = str(imp.path) if where is None else where
-    fixed = dict(fixed or {})
-    settings = dict(settings or {})
+    fixed, settings = dict(fixed or {}), dict(settings or {})
     use = np.ones(imp.n, bool) if use is None else np.asarray(use, bool)
     timed = imp.has_time & use if times else np.zeros(imp.n, bool)
     lnK, lnt = np.log(imp.K), np.log(np.where(timed, imp.contact_time_s, 1.0))
@@ -530,18 +531,9 @@ def fit(imp: Impacts, nu: float, model: str, parametrisation: str | Parametrisat
     except ValueError as err:  # the forward model refused an iterate (e.g. a modulus overflow)
         raise MeasurementsError(f"{where}: the {model} fit failed: {err}") from None
     seconds = time.perf_counter() - start
-    last = par.describe(theta(res.x))
-    if not res.success:
-        raise error(f"{where}: the {model} fit of {par.name} did not converge in {res.nfev} "
-                    f"evaluations ({res.message}); last iterate {last}; no result written")
-    cov, s2, cond = _statistics(res.jac, res.fun, params, known_sigma, lambda c: (
-        f"{where}: the parameters {params} are not identifiable through the {model} model "
-        f"from these impacts (condition number {c:.3g} of the fit's Jacobian)"
-        + (f": {not_identifiable}" if not_identifiable else "")), where)
-    _check_bounds(params, res.x, lb, ub, bound_margin, lambda name, value, lo, hi: (
-        f"{where}: the {model} fit runs to {name} = {value:.3g} at the bound ({lo:g}, {hi:g}): "
-        f"these impacts do not follow the {par.name} law"
-        + (f"; {bound_hint}" if bound_hint else "") + f"; last iterate {last}"))
+    cov, s2, cond = _judged(res, par, model, params, (lb, ub), known_sigma, where,
+                            not_identifiable, bound_hint, bound_margin,
+                            par.describe(theta(res.x)), error)
     values = fm.evaluate(par, theta(res.x), imp, nu, **settings)
     m, p = res.jac.shape
     return FitResult(fm.name, par.name, params, res.x.copy(), theta(res.x), cov, values, use,

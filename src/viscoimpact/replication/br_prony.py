@@ -18,6 +18,7 @@ import pandas as pd
 import xarray as xr
 
 from .. import __version__
+from ..cf import cf_vars
 from ..fit_full import eq10_full_model
 from ..ladder import Eq10Law
 from ..measurements.prony_fit import PER_DECADE, invert_prony
@@ -44,7 +45,6 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
         log.info("Prony inversion: %d weights, alpha %.3g, window %.3g-%.3g s, rms %.3g, "
                  "%d Jacobians, %.1f s", fit.lam.size, fit.alpha, *fit.window,
                  float(np.sqrt(np.mean(fit.residuals ** 2))), fit.n_jacobians, fit.seconds)
-    Ge = float(mat["G_e"])
     T, q, C = (float(v) for v in br_full["params"].sel(model="kept").values)
     laws = {"paper": sd["law"], "eq10_full": Eq10Law(T, q, C, True)}
     t = np.geomspace(fit.lam[0], fit.lam[-1], n_t)
@@ -86,7 +86,7 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
         "gcv": (("alpha",), fit.gcv, "generalised cross-validation function V(alpha)", "1"),
     }
     ds = xr.Dataset(
-        {k: (dims, val, {"long_name": ln, "units": un}) for k, (dims, val, ln, un) in v.items()},
+        cf_vars(v),
         coords={
             "impact": ("impact", np.arange(n_imp), {"long_name": "impact", "units": "1"}),
             "diameter": ("impact", sd["diameter"], {"long_name": "steel ball diameter",
@@ -103,29 +103,36 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
             "alpha": ("alpha", fit.alphas, {"long_name": "penalty strength / trace(J^T J) "
                       "/ trace(L^T L)", "units": "1"}),
         },
-        attrs={
-            "title": "BR relaxation spectrum from the impacts without Eq. (10): regularised "
-                     "Prony inversion through the full hereditary model",
-            "paper": PAPER,
-            "data_note": "STAND-IN DATA: the Southern-Thomas measurements are not available; "
-                         "the paper's fitted curves (Fig. 4a, 4b) at its balls and speeds "
-                         "stand in for them",
-            "equations": "Eqs. (1)-(6) with a Prony spectrum (fit); Eq. (10) (paper, full-model "
-                         "fit); Eq. (7) split for G_i, eta_i",
-            "solver": "viscoimpact.measurements.prony_fit.invert_prony (Gauss-Newton with nnls, "
-                      "GCV, bootstrap band; solve_hereditary_fast_batch, "
-                      f"rtol {fit.info['rtol']:g})",
-            "tolerance": f"fast hereditary solver rtol {fit.info['rtol']:g}",
-            "alpha": fit.alpha, "window_lo_s": fit.window[0], "window_hi_s": fit.window[1],
-            "G_inf_Pa": fit.G_inf, "eta_Pa_s": fit.eta, "lam_fast_s": fit.lam_fast,
-            "sigma_ln": fit.sigma, "dof": fit.dof, "n_jacobians": fit.n_jacobians,
-            "G_e": Ge, "eq10_full_T_q_C": [T, q, C],
-            "paper_T_q_C": [float(sd["law"].T), float(sd["law"].q), float(sd["law"].C)],
-            "poisson_ratio": float(mat["nu"]), "rho_steel": float(mat["rho_steel"]),
-            "package_version": __version__,
-        },
+        attrs=_attrs(fit, sd, (T, q, C)),
     )
     return ds
+
+
+def _attrs(fit, sd: dict, eq10_full: tuple[float, float, float]) -> dict:
+    """The attributes of :func:`br_prony_dataset`: the inversion's settings and results."""
+    T, q, C = eq10_full
+    mat = sd["material"]
+    return {
+        "title": "BR relaxation spectrum from the impacts without Eq. (10): regularised "
+                 "Prony inversion through the full hereditary model",
+        "paper": PAPER,
+        "data_note": "STAND-IN DATA: the Southern-Thomas measurements are not available; "
+                     "the paper's fitted curves (Fig. 4a, 4b) at its balls and speeds "
+                     "stand in for them",
+        "equations": "Eqs. (1)-(6) with a Prony spectrum (fit); Eq. (10) (paper, full-model "
+                     "fit); Eq. (7) split for G_i, eta_i",
+        "solver": "viscoimpact.measurements.prony_fit.invert_prony (Gauss-Newton with nnls, "
+                  "GCV, bootstrap band; solve_hereditary_fast_batch, "
+                  f"rtol {fit.info['rtol']:g})",
+        "tolerance": f"fast hereditary solver rtol {fit.info['rtol']:g}",
+        "alpha": fit.alpha, "window_lo_s": fit.window[0], "window_hi_s": fit.window[1],
+        "G_inf_Pa": fit.G_inf, "eta_Pa_s": fit.eta, "lam_fast_s": fit.lam_fast,
+        "sigma_ln": fit.sigma, "dof": fit.dof, "n_jacobians": fit.n_jacobians,
+        "G_e": float(mat["G_e"]), "eq10_full_T_q_C": [T, q, C],
+        "paper_T_q_C": [float(sd["law"].T), float(sd["law"].q), float(sd["law"].C)],
+        "poisson_ratio": float(mat["nu"]), "rho_steel": float(mat["rho_steel"]),
+        "package_version": __version__,
+    }
 
 
 def _rms(ds: xr.Dataset, model: str) -> float:

@@ -17,6 +17,7 @@ import numpy as np
 import xarray as xr
 
 from .. import __version__
+from ..cf import cf_var, cf_vars
 from ..hereditary_fast import solve_hereditary_fast
 from ..ladder import (
     FULL_RTOL,
@@ -52,14 +53,10 @@ def fit_kelvin_voigt(R, M, U0, K, t_i, nu: float, G0: float, eta0: float) -> tup
     return float(np.exp(r.x[0])), float(np.exp(r.x[1]))
 
 
-def material_dataset(mat: MaterialData, diameters_m, speeds, rho: float, nu: float,
-                     tol: float = 1e-2, n_curve: int = 200, calibration: bool = True,
-                     log=None) -> xr.Dataset:
-    """The impacts of steel balls (``diameters_m`` m, density ``rho`` kg/m^3) at ``speeds``
-    (m/s) on ``mat`` by every model, the master curve and its fit, and the loss-tangent
-    calibration set (``calibration``).  See the module docstring."""
-    D = np.asarray(diameters_m, float)
-    U = np.asarray(speeds, float)
+def _impacts(mat: MaterialData, D: np.ndarray, U: np.ndarray, rho: float, nu: float,
+             tol: float, log) -> tuple[dict, np.ndarray, tuple, tuple[float, float]]:
+    """Every ball on every speed by the full model, (7), the loss-tangent rule and the rung
+    served: the values by name, the rungs, R and M of each impact, the moduli of (7)."""
     shape = (D.size, U.size)
     out = {k: np.full(shape, np.nan) for k in
            ("K_full", "t_full", "K_7", "t_7", "K_lt", "t_lt", "K_served", "bound", "tan_delta")}
@@ -89,13 +86,11 @@ def material_dataset(mat: MaterialData, diameters_m, speeds, rho: float, nu: flo
             eta7.append(a7["eta_i"])
         if log is not None:
             log.info("ball %.3g mm: %d speeds", 1e3 * d, U.size)
-    Ukv = np.broadcast_to(U, shape)
-    G_kv, eta_kv = fit_kelvin_voigt(R_all.ravel(), M_all.ravel(), Ukv.ravel(),
-                                    out["K_full"].ravel(), out["t_full"].ravel(), nu,
-                                    float(np.median(G7)), float(np.median(eta7)))
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        kv = impact(G_kv, eta_kv, R_all, Ukv, nu, M=M_all)
+    return out, level, (R_all, M_all), (float(np.median(G7)), float(np.median(eta7)))
+
+
+def _curve_vars(mat: MaterialData, t_i: float, n_curve: int) -> tuple[dict, np.ndarray]:
+    """The master curve (NaN without one) and its Prony fit at ``n_curve`` frequencies."""
     curve = mat.curve
     if "omega" in curve:
         w_data = curve["omega"]
@@ -105,33 +100,46 @@ def material_dataset(mat: MaterialData, diameters_m, speeds, rho: float, nu: flo
         w_data = np.full(1, np.nan)
         w = np.geomspace(1e-2, 1e8, n_curve)
         g_data = (np.full(1, np.nan), np.full(1, np.nan))
-    p_curve = prony_of(mat.law, float(np.median(out["t_full"])))
-    gp_fit, gpp_fit = dynamic_moduli(p_curve, w)
+    gp_fit, gpp_fit = dynamic_moduli(prony_of(mat.law, t_i), w)
+    return {**cf_vars({
+        "omega_data": (w_data, "angular frequency of the master curve", "rad/s"),
+        "G_stor_data": (g_data[0], "storage modulus G' (shear), data", "Pa"),
+        "G_loss_data": (g_data[1], "loss modulus G'' (shear), data", "Pa")}, ("datum",)),
+        **cf_vars({
+            "G_stor_fit": (gp_fit, "storage modulus G' of the Prony fit", "Pa"),
+            "G_loss_fit": (gpp_fit, "loss modulus G'' of the Prony fit", "Pa")}, ("omega",))}, w
 
-    def var(a, ln, un, dims=("diameter", "speed")):
-        return (dims, np.asarray(a), {"long_name": ln, "units": un})
 
-    data = {
-        "K_full": var(out["K_full"], "K, full hereditary model Eqs. (1)-(6)", "1"),
-        "t_full": var(out["t_full"], "t_i, full hereditary model", "s"),
-        "K_7": var(out["K_7"], "K, approximation (7) at its self-consistent t_i", "1"),
-        "t_7": var(out["t_7"], "t_i, approximation (7)", "s"),
-        "K_lt": var(out["K_lt"], "K, loss-tangent rule", "1"),
-        "t_lt": var(out["t_lt"], "t_i, loss-tangent rule", "s"),
-        "K_kv": var(kv.K, "K, Kelvin-Voigt G + eta delta(t) with fitted constants", "1"),
-        "t_kv": var(kv.t_i, "t_i, Kelvin-Voigt with fitted constants", "s"),
-        "K_served": var(out["K_served"], "K served by viscoimpact.restitution", "1"),
-        "bound": var(out["bound"], "relative error bound of the served K and t_i", "1"),
-        "level": var(level.astype(str), "rung that served", ""),
-        "tan_delta": var(out["tan_delta"], "tan delta at omega_i = C_OMEGA/t_i (full t_i)",
-                         "1"),
-        "omega_data": var(w_data, "angular frequency of the master curve", "rad/s",
-                          ("datum",)),
-        "G_stor_data": var(g_data[0], "storage modulus G' (shear), data", "Pa", ("datum",)),
-        "G_loss_data": var(g_data[1], "loss modulus G'' (shear), data", "Pa", ("datum",)),
-        "G_stor_fit": var(gp_fit, "storage modulus G' of the Prony fit", "Pa", ("omega",)),
-        "G_loss_fit": var(gpp_fit, "loss modulus G'' of the Prony fit", "Pa", ("omega",)),
-    }
+def material_dataset(mat: MaterialData, diameters_m, speeds, rho: float, nu: float,
+                     tol: float = 1e-2, n_curve: int = 200, calibration: bool = True,
+                     log=None) -> xr.Dataset:
+    """The impacts of steel balls (``diameters_m`` m, density ``rho`` kg/m^3) at ``speeds``
+    (m/s) on ``mat`` by every model, the master curve and its fit, and the loss-tangent
+    calibration set (``calibration``).  See the module docstring."""
+    D = np.asarray(diameters_m, float)
+    U = np.asarray(speeds, float)
+    out, level, (R_all, M_all), start = _impacts(mat, D, U, rho, nu, tol, log)
+    Ukv = np.broadcast_to(U, level.shape)
+    G_kv, eta_kv = fit_kelvin_voigt(R_all.ravel(), M_all.ravel(), Ukv.ravel(),
+                                    out["K_full"].ravel(), out["t_full"].ravel(), nu, *start)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        kv = impact(G_kv, eta_kv, R_all, Ukv, nu, M=M_all)
+    curve, w = _curve_vars(mat, float(np.median(out["t_full"])), n_curve)
+    data = cf_vars({
+        "K_full": (out["K_full"], "K, full hereditary model Eqs. (1)-(6)", "1"),
+        "t_full": (out["t_full"], "t_i, full hereditary model", "s"),
+        "K_7": (out["K_7"], "K, approximation (7) at its self-consistent t_i", "1"),
+        "t_7": (out["t_7"], "t_i, approximation (7)", "s"),
+        "K_lt": (out["K_lt"], "K, loss-tangent rule", "1"),
+        "t_lt": (out["t_lt"], "t_i, loss-tangent rule", "s"),
+        "K_kv": (kv.K, "K, Kelvin-Voigt G + eta delta(t) with fitted constants", "1"),
+        "t_kv": (kv.t_i, "t_i, Kelvin-Voigt with fitted constants", "s"),
+        "K_served": (out["K_served"], "K served by viscoimpact.restitution", "1"),
+        "bound": (out["bound"], "relative error bound of the served K and t_i", "1"),
+        "level": (level.astype(str), "rung that served", ""),
+        "tan_delta": (out["tan_delta"], "tan delta at omega_i = C_OMEGA/t_i (full t_i)", "1"),
+    }, ("diameter", "speed")) | curve
     coords = {
         "diameter": ("diameter", D, {"long_name": "steel ball diameter", "units": "m"}),
         "speed": ("speed", U, {"long_name": "impact speed U0", "units": "m/s"}),
@@ -143,7 +151,7 @@ def material_dataset(mat: MaterialData, diameters_m, speeds, rho: float, nu: flo
                       ("indicator", "indicator I of (7) (viscoimpact.ladder)"),
                       ("err_lt", "error of the loss-tangent rule against the full model"),
                       ("err7", "error of (7) against the full model")):
-            data[f"cal_{k}"] = var(cal[k], ln, "1", ("scene",))
+            data[f"cal_{k}"] = cf_var(("scene",), cal[k], ln, "1")
     fit = mat.fit or {}
     attrs = {
         "title": "Steel balls on a material from a DMA master curve: full model, (7), the "
