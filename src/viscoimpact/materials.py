@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import csv
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -251,18 +252,26 @@ def okuda_choi_reconstruction(data: dict | None = None, n: int = 8) -> list[dict
     return rows
 
 
-def write_ed_csv(rows: list[dict], path: str | Path, header_comment: str = "") -> None:
-    """Write E_d rows in the schema read by :func:`read_ed_csv`."""
-    with open(path, "w", encoding="utf-8", newline="") as fh:
-        for ln in header_comment.splitlines():
-            fh.write(f"# {ln}\n")
+def write_commented_csv(path: str | Path, comment: str, header: Sequence[str],
+                        rows: Iterable[Sequence]) -> Path:
+    """A CSV file (its folder made) of ``comment``'s lines as ``#`` lines, the ``header`` and
+    the ``rows``."""
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    with open(p, "w", encoding="utf-8", newline="") as fh:
+        for ln in comment.splitlines():
+            fh.write(f"# {ln}\n".replace("# \n", "#\n"))
         w = csv.writer(fh, lineterminator="\n")
-        w.writerow(ED_COLUMNS)
-        for r in rows:
-            w.writerow([
-                r["material"], f"{r['diameter_mm']:g}", f"{r['speed_m_s']:.6g}",
-                f"{r['Ed_J_kg']:.6g}", "true" if r["reconstructed"] else "false",
-            ])
+        w.writerow(header)
+        w.writerows(rows)
+    return p
+
+
+def write_ed_csv(rows: list[dict], path: str | Path, header_comment: str = "") -> Path:
+    """Write E_d rows in the schema read by :func:`read_ed_csv`."""
+    return write_commented_csv(path, header_comment, ED_COLUMNS, ([
+        r["material"], f"{r['diameter_mm']:g}", f"{r['speed_m_s']:.6g}",
+        f"{r['Ed_J_kg']:.6g}", "true" if r["reconstructed"] else "false"] for r in rows))
 
 
 OKUDA_CHOI_COMMENT = (
@@ -276,6 +285,4 @@ OKUDA_CHOI_COMMENT = (
 
 def regenerate_okuda_choi_csv(path: str | Path | None = None) -> Path:
     """Rewrite data/okuda_choi_1979_Ed.csv from materials.yaml (the fits of [10])."""
-    p = Path(path) if path is not None else OKUDA_CHOI_CSV
-    write_ed_csv(okuda_choi_reconstruction(), p, OKUDA_CHOI_COMMENT)
-    return p
+    return write_ed_csv(okuda_choi_reconstruction(), path or OKUDA_CHOI_CSV, OKUDA_CHOI_COMMENT)

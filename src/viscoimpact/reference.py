@@ -58,6 +58,11 @@ def _sqrt_next(y: list, r: list, k: int) -> mpf:
     return (y[k] - s) / (2 * r[0])
 
 
+def _series(n: int, *heads) -> list[list]:
+    """One series of order n per constant term in ``heads`` (its other coefficients 0)."""
+    return [[h] + [mpf(0)] * n for h in heads]
+
+
 def _horner(c: list, h: mpf) -> mpf:
     s = mpf(0)
     for ck in reversed(c):
@@ -92,11 +97,8 @@ def _step_size(comps: list[list], eps: mpf) -> mpf:
 
 def _puiseux(g1: mpf, g2: mpf, m: int) -> tuple[list, list, list]:
     """Series in t = sqrt(tau) of u, w = y/t^2 and I = int_0^tau y^{3/2} dtau (stage 1 start)."""
-    u = [mpf(1)] + [mpf(0)] * m
-    w = [mpf(1)] + [mpf(0)] * m
-    s = [mpf(0)] * (m + 1)  # sqrt(w)
-    ws = [mpf(0)] * (m + 1)  # w^{3/2}
-    su = [mpf(0)] * (m + 1)  # w^{1/2} u
+    # s = sqrt(w), ws = w^{3/2}, su = w^{1/2} u
+    u, w, s, ws, su = _series(m, mpf(1), mpf(1), mpf(0), mpf(0), mpf(0))
     for k in range(m):
         s[k] = _sqrt_next(w, s, k)
         ws[k] = _conv(w, s, k)
@@ -107,7 +109,7 @@ def _puiseux(g1: mpf, g2: mpf, m: int) -> tuple[list, list, list]:
         u[k + 1] = (a + b) / (k + 1)
         w[k + 1] = 2 * u[k + 1] / (k + 3)
     # I(t) = 2 int_0^t t'^4 w^{3/2} dt' = sum_j 2 ws_j t^{j+5} / (j+5)
-    i_ser = [mpf(0)] * (m + 1)
+    (i_ser,) = _series(m, mpf(0))
     for j in range(m - 4):
         i_ser[j + 5] = 2 * ws[j] / (j + 5)
     return u, w, i_ser
@@ -115,10 +117,7 @@ def _puiseux(g1: mpf, g2: mpf, m: int) -> tuple[list, list, list]:
 
 def _coeffs_stage1_tau(y0, u0, i0, g1, g2, n):
     """Eq. (8) in tau on (y, u), plus I' = y^{3/2}."""
-    y = [y0] + [mpf(0)] * n
-    u = [u0] + [mpf(0)] * n
-    ii = [i0] + [mpf(0)] * n
-    r = [mpf(0)] * (n + 1)
+    y, u, ii, r = _series(n, y0, u0, i0, mpf(0))
     for k in range(n):
         r[k] = _sqrt_next(y, r, k)
         w = _conv(y, r, k)  # y^{3/2}
@@ -131,15 +130,10 @@ def _coeffs_stage1_tau(y0, u0, i0, g1, g2, n):
 
 def _coeffs_stage1_u(u0, tau0, y0, i0, g1, g2, n):
     """Stage 1 with u independent: tau' = 1/f, y' = u/f, I' = y^{3/2}/f."""
-    tau = [tau0] + [mpf(0)] * n
-    y = [y0] + [mpf(0)] * n
-    ii = [i0] + [mpf(0)] * n
+    tau, y, ii = _series(n, tau0, y0, i0)
     useries = [u0, mpf(1)] + [mpf(0)] * (n - 1)
-    r = [mpf(0)] * (n + 1)
-    a = [mpf(0)] * (n + 1)  # g1 y + (3/2) g2 u
-    f = [mpf(0)] * (n + 1)  # -r a
-    q = [mpf(0)] * (n + 1)  # 1/f
-    yr = [mpf(0)] * (n + 1)  # y^{3/2}
+    # a = g1 y + (3/2) g2 u, f = -r a, q = 1/f, yr = y^{3/2}
+    r, a, f, q, yr = _series(n, *[mpf(0)] * 5)
     for k in range(n):
         r[k] = _sqrt_next(y, r, k)
         a[k] = g1 * y[k] + mpf(3) / 2 * g2 * useries[k]
@@ -157,11 +151,7 @@ def _coeffs_stage1_u(u0, tau0, y0, i0, g1, g2, n):
 
 def _coeffs_stage2_tau(ye0, u0, j0, g1, g2, n):
     """Eq. (9) in tau on (y_e, u), plus J' = y_e^3."""
-    ye = [ye0] + [mpf(0)] * n
-    u = [u0] + [mpf(0)] * n
-    jj = [j0] + [mpf(0)] * n
-    r = [mpf(0)] * (n + 1)
-    w = [mpf(0)] * (n + 1)  # y_e^{3/2}
+    ye, u, jj, r, w = _series(n, ye0, u0, j0, mpf(0), mpf(0))  # w = y_e^{3/2}
     for k in range(n):
         r[k] = _sqrt_next(ye, r, k)
         w[k] = _conv(ye, r, k)
@@ -179,14 +169,11 @@ def _binom_powers(p0: mpf, e: int) -> list:
 def _coeffs_stage2_p(p0, tau0, u0, j0, g1, g2, n):
     """Stage 2, p = sqrt(y_e) independent: tau' = -2p/D, u' = -2 g1 p^4/D, D = u + g2 p^3,
     plus J' = y_e^3 dtau/dp = -2 p^7/D."""
-    tau = [tau0] + [mpf(0)] * n
-    u = [u0] + [mpf(0)] * n
-    jj = [j0] + [mpf(0)] * n
+    tau, u, jj = _series(n, tau0, u0, j0)
     p3 = _binom_powers(p0, 3) + [mpf(0)] * n
     p4 = _binom_powers(p0, 4)
     p7 = _binom_powers(p0, 7)
-    d = [mpf(0)] * (n + 1)
-    q = [mpf(0)] * (n + 1)  # 1/D
+    d, q = _series(n, mpf(0), mpf(0))  # q = 1/D
     for k in range(n):
         d[k] = u[k] + g2 * p3[k]
         if k == 0:
@@ -243,26 +230,39 @@ def _stage1(g1: mpf, g2: mpf, eps: mpf, n: int,
         theta = min(mpf(1) / 2, 2 * g1 * y / (3 * g2)) if g2 > 0 else mpf(1) / 2
         if u <= theta:
             break
-        steps += 1
-        if steps > max_steps:
-            raise RuntimeError("stage 1 (tau) did not finish")
-        ys, uss, iis = _coeffs_stage1_tau(y, u, i1, g1, g2, n)
-        h = _step_size([ys, uss, iis], eps)
-        if _horner(uss, h) < theta / 2:
-            h = _band_step(uss, h, theta / 2, theta)
+        steps = _counted(steps, "stage 1 (tau)", max_steps)
+        h, (y, u, i1) = _tau_step(_coeffs_stage1_tau(y, u, i1, g1, g2, n), 1, theta / 2, theta,
+                                  eps)
         tau += h
-        y, u, i1 = _horner(ys, h), _horner(uss, h), _horner(iis, h)
     while u > 0:  # u independent, down to u = 0 exactly
-        steps += 1
-        if steps > max_steps:
-            raise RuntimeError("stage 1 (u) did not finish")
-        ts, ys, iis = _coeffs_stage1_u(u, tau, y, i1, g1, g2, n)
-        h = min(_step_size([ts, ys, iis], eps), u)
-        if h >= u * (1 - mpf(10) ** -(mp.dps - 5)):
-            h = u
-        tau, y, i1 = _horner(ts, -h), _horner(ys, -h), _horner(iis, -h)
-        u = u - h if h != u else mpf(0)
+        steps = _counted(steps, "stage 1 (u)", max_steps)
+        u, (tau, y, i1) = _end_step(_coeffs_stage1_u(u, tau, y, i1, g1, g2, n), u, eps)
     return tau, y, i1, steps
+
+
+def _counted(steps: int, stage: str, max_steps: int = MAX_STEPS) -> int:
+    """``steps + 1``; RuntimeError if that is beyond ``max_steps``."""
+    if steps + 1 > max_steps:
+        raise RuntimeError(f"{stage} did not finish")
+    return steps + 1
+
+
+def _tau_step(coeffs: list[list], watch: int, lo: mpf, hi: mpf, eps: mpf) -> tuple:
+    """A Taylor step in tau: its size h, shortened where the falling component ``watch``
+    would drop below ``lo`` so that it lands in [lo, hi], and the components after it."""
+    h = _step_size(coeffs, eps)
+    if _horner(coeffs[watch], h) < lo:
+        h = _band_step(coeffs[watch], h, lo, hi)
+    return h, [_horner(c, h) for c in coeffs]
+
+
+def _end_step(coeffs: list[list], x: mpf, eps: mpf) -> tuple:
+    """A Taylor step down the independent variable ``x`` towards 0, ending on 0 exactly:
+    the new x and the components there."""
+    h = min(_step_size(coeffs, eps), x)
+    if h >= x * (1 - mpf(10) ** -(mp.dps - 5)):
+        h = x
+    return x - h if h != x else mpf(0), [_horner(c, -h) for c in coeffs]
 
 
 def reference_impact(g1: float, g2: float, dps: int = 30, diagnostics: bool = False) -> dict:
@@ -288,28 +288,16 @@ def reference_impact(g1: float, g2: float, dps: int = 30, diagnostics: bool = Fa
         # 4. stage 2 in tau until y_e <= y_m / 4
         ye, u, j2 = y_m, mpf(0), mpf(0)
         while ye > y_m / 4:
-            steps += 1
-            if steps > MAX_STEPS:
-                raise RuntimeError("stage 2 (tau) did not finish")
-            yes, uss, jjs = _coeffs_stage2_tau(ye, u, j2, g1, g2, n)
-            h = _step_size([yes, uss, jjs], eps)
-            if _horner(yes, h) < y_m / 16:
-                h = _band_step(yes, h, y_m / 16, y_m / 4)
+            steps = _counted(steps, "stage 2 (tau)")
+            h, (ye, u, j2) = _tau_step(_coeffs_stage2_tau(ye, u, j2, g1, g2, n), 0, y_m / 16,
+                                       y_m / 4, eps)
             tau += h
-            ye, u, j2 = _horner(yes, h), _horner(uss, h), _horner(jjs, h)
 
         # 5. stage 2 with p = sqrt(y_e) independent, down to p = 0 exactly
         p = mp.sqrt(ye)
         while p > 0:
-            steps += 1
-            if steps > MAX_STEPS:
-                raise RuntimeError("stage 2 (p) did not finish")
-            ts, uss, jjs = _coeffs_stage2_p(p, tau, u, j2, g1, g2, n)
-            h = min(_step_size([ts, uss, jjs], eps), p)
-            if h >= p * (1 - mpf(10) ** -(dps + 10)):
-                h = p
-            tau, u, j2 = _horner(ts, -h), _horner(uss, -h), _horner(jjs, -h)
-            p = p - h if h != p else mpf(0)
+            steps = _counted(steps, "stage 2 (p)")
+            p, (tau, u, j2) = _end_step(_coeffs_stage2_p(p, tau, u, j2, g1, g2, n), p, eps)
         tau_i, k_rest = tau, u * u
 
     with mp.workdps(dps):

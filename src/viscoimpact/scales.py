@@ -139,14 +139,6 @@ _ARGUMENTS = {
 }
 
 
-def _argument(name: str, value, *, low: float, strict: bool, high: float | None = None,
-              ) -> np.ndarray:
-    """``value`` as a float array after checking it is real, finite and in range; ValueError
-    naming ``name`` and the offending value otherwise (before any work is done)."""
-    return bounded(name, value, low, math.inf if high is None else high, low_open=strict,
-                   what=_ARGUMENTS[name])
-
-
 def _check_scales(args: dict, shape: tuple, sc: Scales, g1, g2, s) -> None:
     """The scales of Eqs. (8)-(9) and g1, g2 normal floats: ValueError naming the arguments
     in the user's terms where the non-dimensionalisation overflows or underflows (a speed of
@@ -173,22 +165,15 @@ def _values_at(args: dict, shape: tuple, j: int, keys=None) -> str:
 
 
 def _impact_arguments(G_i, eta_i, R, U0, nu, rho, M, G0) -> tuple[dict, tuple]:
-    """The arguments of :func:`impact` checked (:func:`_argument`) and their broadcast shape."""
+    """The arguments of :func:`impact` given, each real, finite and in range (ValueError
+    naming it and the offending value, before any work), and their broadcast shape."""
     if (rho is None) == (M is None):
         raise ValueError("give exactly one of rho (homogeneous sphere) or M (particle mass)")
-    args = {
-        "G_i": _argument("G_i", G_i, low=0.0, strict=True),
-        "eta_i": _argument("eta_i", eta_i, low=0.0, strict=False),
-        "R": _argument("R", R, low=0.0, strict=True),
-        "U0": _argument("U0", U0, low=0.0, strict=True),
-        "nu": _argument("nu", nu, low=0.0, strict=False, high=0.5),
-    }
-    if rho is not None:
-        args["rho"] = _argument("rho", rho, low=0.0, strict=True)
-    else:
-        args["M"] = _argument("M", M, low=0.0, strict=True)
-    if G0 is not None:
-        args["G0"] = _argument("G0", G0, low=0.0, strict=True)
+    given = {"G_i": G_i, "eta_i": eta_i, "R": R, "U0": U0, "nu": nu}
+    given.update((k, v) for k, v in (("rho", rho), ("M", M), ("G0", G0)) if v is not None)
+    args = {k: bounded(k, v, 0.0, 0.5 if k == "nu" else math.inf,
+                       low_open=k not in ("eta_i", "nu"), what=_ARGUMENTS[k])
+            for k, v in given.items()}
     try:
         return args, np.broadcast_shapes(*(a.shape for a in args.values()))
     except ValueError:
@@ -197,8 +182,7 @@ def _impact_arguments(G_i, eta_i, R, U0, nu, rho, M, G0) -> tuple[dict, tuple]:
 
 
 def _check_similarity(args: dict, shape: tuple, s) -> None:
-    """ValueError where s is beyond the solver's range ``S_MAX`` (a non-finite s is an
-    overflow, for :func:`_check_scales`)."""
+    """ValueError where s is beyond ``S_MAX`` (a non-finite s: :func:`_check_scales`)."""
     ok = ~np.isfinite(s) | (s <= S_MAX)
     if not np.all(ok):
         j = int(np.flatnonzero(~ok.ravel())[0])
@@ -211,8 +195,7 @@ def _check_similarity(args: dict, shape: tuple, s) -> None:
 
 
 def _warn_dynamic_head(args: dict, shape: tuple, head) -> np.ndarray:
-    """``head <= SMALL_STRAIN_BOUND``, with a UserWarning (at the caller of :func:`impact`)
-    where it is not."""
+    """``head <= SMALL_STRAIN_BOUND``; a UserWarning (to impact's caller) where it is not."""
     small = head <= SMALL_STRAIN_BOUND
     if not np.all(small):
         j = int(np.argmax(np.broadcast_to(head, shape).ravel()))

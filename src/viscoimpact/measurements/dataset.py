@@ -12,6 +12,7 @@ import xarray as xr
 from scipy.stats import t as student_t
 
 from .. import __version__, universal
+from ..cf import cf_var as _v
 from ..fit_full import FIT_RTOL
 from ..ladder import Eq10Law
 from ..paper import PAPER
@@ -70,10 +71,6 @@ FIT_FULL_NOTE = (
     "s^2 (J'J)^-1, s^2 = RSS/(n - 3); T, C errors by the delta method "
     "(viscoimpact.measurements.full.fit_full)"
 )
-
-
-def _v(dim: str, data, long_name: str, units: str, **extra) -> tuple:
-    return (dim, np.asarray(data), {"long_name": long_name, "units": units, **extra})
 
 
 def time_grid(t, n: int, pad: float = 1.5) -> np.ndarray:

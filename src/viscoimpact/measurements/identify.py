@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import universal
+from ..cf import cf_vars
 from ..scales import similarity_parameter
 from ..universal import s_of_k
 from .fit import FIT_RTOL, FORWARD_MODELS, PARAMETRISATIONS, S_HI, S_LO, fit, law_of
@@ -139,25 +140,24 @@ def derived(pl: Plan, th: Mapping[str, float], cov: np.ndarray) -> tuple[dict, d
         values[name] = float(val)
         stderr[name] = float(math.sqrt(max(g @ cov @ g, 0.0)))
 
+    def put_exp(name, key):  # a quantity fitted as its logarithm
+        v = math.exp(th[key])
+        put(name, v, {key: v})
+        return v
+
     if law == "constant":
         if "ln_P" in th:
-            P = math.exp(th["ln_P"])
-            put("P_eta_over_G35", P, {"ln_P": P})
+            put_exp("P_eta_over_G35", "ln_P")
         else:
-            G, eta = math.exp(th["ln_G"]), math.exp(th["ln_eta"])
-            put("G_i_Pa", G, {"ln_G": G})
-            put("eta_i_Pa_s", eta, {"ln_eta": eta})
+            G, eta = put_exp("G_i_Pa", "ln_G"), put_exp("eta_i_Pa_s", "ln_eta")
             put("P_eta_over_G35", eta / G**0.6, {"ln_eta": eta / G**0.6,
                                                  "ln_G": -0.6 * eta / G**0.6})
     else:
         put("q", th["q"], {"q": 1.0})
         if "ln_TC25" in th:
-            v = math.exp(th["ln_TC25"])
-            put("T_C25", v, {"ln_TC25": v})
+            put_exp("T_C25", "ln_TC25")
         else:
-            T, C = math.exp(th["ln_T"]), math.exp(th["ln_C"])
-            put("T_s", T, {"ln_T": T})
-            put("C_Pa", C, {"ln_C": C})
+            T, C = put_exp("T_s", "ln_T"), put_exp("C_Pa", "ln_C")
             v = T * C**0.4
             put("T_C25", v, {"ln_T": v, "ln_C": 0.4 * v})
     return values, stderr
@@ -365,9 +365,6 @@ def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
                       stacklevel=2)
     m = fit.model
 
-    def v(data, long_name, units):
-        return ("impact", np.asarray(data), {"long_name": long_name, "units": units})
-
     t_ok = "ln_T" in fit.theta or "ln_G" in fit.theta
     nan = np.full(imp.n, np.nan)
     attrs = _restitution_attrs(imp, entry, name, fit, choice, law, nu)
@@ -375,24 +372,24 @@ def restitution_dataset(imp: Impacts, entry: Mapping, name: str | None = None):
         attrs[k] = val
         attrs[f"{k}_stderr"] = fit.stderr[k]
     return xr.Dataset(
-        {
-            "line": v(imp.line, "line of the impact in the input file", "1"),
-            "ball_diameter": v(imp.ball_diameter_m, "ball diameter", "m"),
-            "ball_density": v(imp.ball_density_kg_m3, "ball density", "kg m-3"),
-            "speed": v(imp.speed_m_s, f"impact speed U0 (from {imp.speed_source})", "m s-1"),
-            "K": v(imp.K, "measured restitution coefficient K (energy ratio)", "1"),
-            "contact_time": v(imp.contact_time_s, "measured contact time (NaN: none)", "s"),
-            "mass_speed": v(imp.mass_speed, "X = (M^2/(R U0))^(1/5), Eq. (14)",
-                            "kg2/5 s1/5 m-2/5"),
-            "synthetic": v(imp.synthetic.astype(np.int8), "1 if generated, not measured", "1"),
-            "K_fit": v(m["K"], "K of the fitted model (the full model where it served)", "1"),
-            "s_fit": v(m["s"], "s of the fitted model", "1"),
-            "beta_fit": v(m["beta"], "beta = eta_i/(G_i t_i) of the fitted model", "1"),
-            "t_fit": v(m["t_i"] if t_ok else nan, "t_i of the fitted model, Eq. (14) or the "
-                       "full model where it served (NaN: not identifiable)", "s"),
-            "approx7_bound": v(bounds, "ladder's bound of the error of (7) in K and "
-                               "t_i at this impact on the (7)-fitted law", "1"),
-        },
+        cf_vars({
+            "line": (imp.line, "line of the impact in the input file", "1"),
+            "ball_diameter": (imp.ball_diameter_m, "ball diameter", "m"),
+            "ball_density": (imp.ball_density_kg_m3, "ball density", "kg m-3"),
+            "speed": (imp.speed_m_s, f"impact speed U0 (from {imp.speed_source})", "m s-1"),
+            "K": (imp.K, "measured restitution coefficient K (energy ratio)", "1"),
+            "contact_time": (imp.contact_time_s, "measured contact time (NaN: none)", "s"),
+            "mass_speed": (imp.mass_speed, "X = (M^2/(R U0))^(1/5), Eq. (14)",
+                           "kg2/5 s1/5 m-2/5"),
+            "synthetic": (imp.synthetic.astype(np.int8), "1 if generated, not measured", "1"),
+            "K_fit": (m["K"], "K of the fitted model (the full model where it served)", "1"),
+            "s_fit": (m["s"], "s of the fitted model", "1"),
+            "beta_fit": (m["beta"], "beta = eta_i/(G_i t_i) of the fitted model", "1"),
+            "t_fit": (m["t_i"] if t_ok else nan, "t_i of the fitted model, Eq. (14) or the "
+                      "full model where it served (NaN: not identifiable)", "s"),
+            "approx7_bound": (bounds, "ladder's bound of the error of (7) in K and "
+                              "t_i at this impact on the (7)-fitted law", "1"),
+        }, "impact"),
         coords={"impact": ("impact", np.arange(imp.n), {"long_name": "impact index",
                                                         "units": "1"})},
         attrs=attrs,

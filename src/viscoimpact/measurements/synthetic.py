@@ -8,7 +8,6 @@ universal curve, data of a world in which (7) is exact (tests of the (7) inversi
 
 from __future__ import annotations
 
-import csv
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -18,7 +17,7 @@ from scipy.optimize import brentq
 
 from ..hereditary_fast import solve_hereditary_fast_batch
 from ..ladder import SPAN_ABOVE, SPAN_BELOW, Eq10Law
-from ..materials import load_materials, quantity
+from ..materials import load_materials, quantity, write_commented_csv
 from ..model import DEFAULT_RTOL, solve_impact
 from ..scales import eq14_mass_speed, mass_speed_variable, scales, sphere_mass
 from ..spectrum import relaxation_modulus
@@ -108,17 +107,9 @@ def write_impacts_csv(rows: Sequence[Mapping], path: str | Path, comment: str = 
     17 round-trips a double exactly)."""
     cols = list(columns) if columns is not None else [
         c for c in ALLOWED_COLUMNS if c in rows[0]]
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    with open(p, "w", encoding="utf-8", newline="") as fh:
-        for ln in comment.splitlines():
-            fh.write(f"# {ln}\n".replace("# \n", "#\n"))
-        w = csv.writer(fh, lineterminator="\n")
-        w.writerow(cols)
-        for r in rows:
-            w.writerow([("true" if r[c] else "false") if c == "synthetic"
-                        else _sig(float(r[c]), digits) for c in cols])
-    return p
+    return write_commented_csv(path, comment, cols, ([
+        ("true" if r[c] else "false") if c == "synthetic" else _sig(float(r[c]), digits)
+        for c in cols] for r in rows))
 
 
 #: Fig. 4b ball diameters (cm) and 5 speeds log-spaced over Southern & Thomas' 0.03-1.7 m/s
@@ -168,8 +159,8 @@ BR_SYNTHETIC_COMMENT = (
 
 def regenerate_br_synthetic_csv(path: str | Path | None = None) -> Path:
     """Rewrite data/examples/br_synthetic.csv from :func:`br_synthetic_rows`."""
-    p = Path(path) if path is not None else BR_SYNTHETIC_CSV
-    return write_impacts_csv(br_synthetic_rows(), p, BR_SYNTHETIC_COMMENT, digits=6)
+    return write_impacts_csv(br_synthetic_rows(), path or BR_SYNTHETIC_CSV, BR_SYNTHETIC_COMMENT,
+                             digits=6)
 
 
 def _generator(model: str) -> str:

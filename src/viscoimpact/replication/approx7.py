@@ -27,6 +27,7 @@ import pandas as pd
 import xarray as xr
 
 from .. import __version__
+from ..cf import cf_var, cf_vars
 from ..hereditary_fast import solve_hereditary_fast
 from ..io import progress
 from ..ladder import impact_approx7 as _impact_approx7
@@ -126,33 +127,32 @@ def br_dataset(diameters, speeds, lam_min: float = 1e-9, lam_max: float = 1e3,
         out["constraint"][i, j] = h.constraint
         out["K_7"][i, j], out["t_7"][i, j] = a7["K"], a7["t_i"]
         out["beta_7"][i, j], out["s_7"][i, j] = a7["beta"], a7["s"]
-    meta = {
-        "K_full": ("restitution coefficient, full hereditary model, Eqs. (1)-(6)", "1"),
-        "t_full": ("impact duration, full hereditary model", "s"),
-        "K_7": ("restitution coefficient, approximation (7) + Eqs. (8)-(9) (paper's Fig. 4b)",
-                "1"),
-        "t_7": ("impact duration, approximation (7), self-consistent t_i (paper's Fig. 4a)",
-                "s"),
-        "beta_7": ("beta = (T/t_i)^q of approximation (7)", "1"),
-        "s_7": ("s = g2/g1^(3/5) of approximation (7)", "1"),
-        "hm_full": ("maximal indentation, full model", "m"),
-        "hend_full": ("indentation at detachment, full model (unrecovered surface)", "m"),
-        "constraint": ("max residual of Eq. (5) along stage 2, relative to x_m^2", "1"),
-    }
+    DS = ("diameter", "speed")
     ds = xr.Dataset(
-        {k: (("diameter", "speed"), out[k], {"long_name": ln, "units": u})
-         for k, (ln, u) in meta.items()},
+        cf_vars({
+            "K_full": (out["K_full"], "restitution coefficient, full hereditary model, Eqs. "
+                       "(1)-(6)", "1"),
+            "t_full": (out["t_full"], "impact duration, full hereditary model", "s"),
+            "K_7": (out["K_7"], "restitution coefficient, approximation (7) + Eqs. (8)-(9) "
+                    "(paper's Fig. 4b)", "1"),
+            "t_7": (out["t_7"], "impact duration, approximation (7), self-consistent t_i "
+                    "(paper's Fig. 4a)", "s"),
+            "beta_7": (out["beta_7"], "beta = (T/t_i)^q of approximation (7)", "1"),
+            "s_7": (out["s_7"], "s = g2/g1^(3/5) of approximation (7)", "1"),
+            "hm_full": (out["hm_full"], "maximal indentation, full model", "m"),
+            "hend_full": (out["hend_full"], "indentation at detachment, full model "
+                          "(unrecovered surface)", "m"),
+            "constraint": (out["constraint"], "max residual of Eq. (5) along stage 2, relative "
+                           "to x_m^2", "1"),
+        }, DS),
         coords={"diameter": ("diameter", d, {"long_name": "steel ball diameter", "units": "m"}),
                 "speed": ("speed", v, {"long_name": "impact speed U0", "units": "m/s"})},
     )
-    ds["dK"] = (("diameter", "speed"), out["K_full"] / out["K_7"] - 1,
-                {"long_name": "K_full/K_7 - 1", "units": "1"})
-    ds["dt"] = (("diameter", "speed"), out["t_full"] / out["t_7"] - 1,
-                {"long_name": "t_full/t_7 - 1", "units": "1"})
+    ds["dK"] = cf_var(DS, out["K_full"] / out["K_7"] - 1, "K_full/K_7 - 1", "1")
+    ds["dt"] = cf_var(DS, out["t_full"] / out["t_7"] - 1, "t_full/t_7 - 1", "1")
     M = sphere_mass(d / 2, mat["rho_steel"])
-    ds["X"] = (("diameter", "speed"), mass_speed_variable(M[:, None], d[:, None] / 2, v[None, :]),
-               {"long_name": "(M^2/(R U0))^(1/5), the abscissa of Fig. 4a",
-                "units": "kg^(2/5) s^(1/5) m^(-2/5)"})
+    ds["X"] = cf_var(DS, mass_speed_variable(M[:, None], d[:, None] / 2, v[None, :]),
+                     "(M^2/(R U0))^(1/5), the abscissa of Fig. 4a", "kg^(2/5) s^(1/5) m^(-2/5)")
     ds.attrs = {
         "title": "Approximation (7) against the full hereditary impact: steel balls on butyl "
                  "rubber",

@@ -77,48 +77,39 @@ def nr_dense_modulus(data: dict, nu: float) -> float:
                                nu))
 
 
-def _br_vars_on(dim: str, d: dict, x: np.ndarray, p: dict) -> dict:
-    """The BR characteristics ``d`` (:func:`_br_both`) on the durations ``x`` of ``dim``."""
-    T, q, Ge, sfx = p["T"], p["q"], p["G_e"], "" if dim == "t" else "_at"
-    rows = {
-        "beta": (beta_power_law(x, T, q), "beta = (T/t_i)^q, BR fit of Fig. 4b", "1"),
-        "G_closed": (d["G_closed"], "G_i, Eq. (10) closed form with exponent (1-q)/q", "Pa"),
-        "G_numeric": (d["G_numeric"], "G_i by quadrature of d ln G_i/d ln t_i = -(1 + d ln "
-                      "beta/d ln t_i) beta/(1+beta), G_i(inf) = C", "Pa"),
-        "G_ratio": (d["G_closed"] / Ge, "G_i/G_e (closed form)", "1"),
-        "G_ratio_numeric": (d["G_numeric"] / Ge, "G_i/G_e (quadrature)", "1"),
-        "G_ratio_printed": (d["G_printed"] / Ge, "G_i/G_e with the exponent 1-q as printed in "
-                            "Eq. (10)", "1"),
-        "eta_closed": (d["eta_closed"], "eta_i, Eq. (10) closed form", "Pa s"),
-        "eta_numeric": (d["eta_numeric"], "eta_i = beta G_i t_i with G_i by quadrature", "Pa s"),
-        "eta_printed": (d["eta_printed"], "eta_i with the printed exponent 1-q", "Pa s"),
-        "H_closed": (d["H_closed"], "H(t_i), Eq. (10)", "Pa"),
-        "H_numeric": (d["H_numeric"], "H = -t_i dG_i/dt_i from the quadrature G_i and the "
-                      "differential relation", "Pa"),
-        "exponent_numeric": (d["exponent_numeric"], "ln(G_i/C)/ln(1 + beta) of the quadrature "
-                             "G_i (closed form: (1-q)/q)", "1"),
-        "H_local_slope": (-spectrum_local_log_slope(x, T, q),
-                          "negative local slope -d ln H/d ln t_i", "1"),
-    }
-    return cf_vars({k + sfx: row for k, row in rows.items()}, dim)
-
-
-def _br_both(x: np.ndarray, p: dict) -> dict:
-    """G_i, eta_i, H of BR at the durations ``x``: closed form, quadrature, printed exponent."""
-    T, q, C = p["T"], p["q"], p["C"]
+def _br_vars_on(dim: str, x: np.ndarray, p: dict) -> dict:
+    """G_i, eta_i, H of BR on the durations ``x`` of ``dim``: closed form, quadrature of the
+    differential relation (d ln beta/d ln t by finite differences), printed exponent."""
+    T, q, C, Ge = p["T"], p["q"], p["C"], p["G_e"]
 
     def beta(y):
         return beta_power_law(y, T, q)
 
-    G_n = modulus_by_quadrature(x, beta, C)  # d ln beta/d ln t by finite differences
-    return {
-        "G_closed": relaxation_modulus(x, T, q, C), "G_numeric": G_n,
-        "eta_closed": effective_viscosity(x, T, q, C), "eta_numeric": beta(x) * G_n * x,
-        "H_closed": spectrum(x, T, q, C), "H_numeric": spectrum_from_modulus(x, G_n, beta),
-        "G_printed": relaxation_modulus_printed(x, T, q, C),
-        "eta_printed": effective_viscosity_printed(x, T, q, C),
-        "exponent_numeric": np.log(G_n / C) / np.log1p(beta(x)),
+    G_c = relaxation_modulus(x, T, q, C)
+    G_n = modulus_by_quadrature(x, beta, C)
+    rows = {
+        "beta": (beta(x), "beta = (T/t_i)^q, BR fit of Fig. 4b", "1"),
+        "G_closed": (G_c, "G_i, Eq. (10) closed form with exponent (1-q)/q", "Pa"),
+        "G_numeric": (G_n, "G_i by quadrature of d ln G_i/d ln t_i = -(1 + d ln beta/d ln "
+                      "t_i) beta/(1+beta), G_i(inf) = C", "Pa"),
+        "G_ratio": (G_c / Ge, "G_i/G_e (closed form)", "1"),
+        "G_ratio_numeric": (G_n / Ge, "G_i/G_e (quadrature)", "1"),
+        "G_ratio_printed": (relaxation_modulus_printed(x, T, q, C) / Ge, "G_i/G_e with the "
+                            "exponent 1-q as printed in Eq. (10)", "1"),
+        "eta_closed": (effective_viscosity(x, T, q, C), "eta_i, Eq. (10) closed form", "Pa s"),
+        "eta_numeric": (beta(x) * G_n * x, "eta_i = beta G_i t_i with G_i by quadrature",
+                        "Pa s"),
+        "eta_printed": (effective_viscosity_printed(x, T, q, C), "eta_i with the printed "
+                        "exponent 1-q", "Pa s"),
+        "H_closed": (spectrum(x, T, q, C), "H(t_i), Eq. (10)", "Pa"),
+        "H_numeric": (spectrum_from_modulus(x, G_n, beta), "H = -t_i dG_i/dt_i from the "
+                      "quadrature G_i and the differential relation", "Pa"),
+        "exponent_numeric": (np.log(G_n / C) / np.log1p(beta(x)), "ln(G_i/C)/ln(1 + beta) of "
+                             "the quadrature G_i (closed form: (1-q)/q)", "1"),
+        "H_local_slope": (-spectrum_local_log_slope(x, T, q),
+                          "negative local slope -d ln H/d ln t_i", "1"),
     }
+    return cf_vars({k + ("" if dim == "t" else "_at"): row for k, row in rows.items()}, dim)
 
 
 def br_spectrum_dataset(data: dict, nu: float, t: np.ndarray, t_H_nr: float) -> xr.Dataset:
@@ -128,17 +119,17 @@ def br_spectrum_dataset(data: dict, nu: float, t: np.ndarray, t_H_nr: float) -> 
     T, q, C, Ge = p["T"], p["q"], p["C"], p["G_e"]
     t = np.asarray(t, float)
     t_chk = np.asarray(data["materials"]["BR"]["G_over_Ge_reported"]["at"], float)
-    grid, chk = _br_both(t, p), _br_both(t_chk, p)
+    chk = _br_vars_on("t_check", t_chk, p)
+    H_chk = chk["H_numeric_at"][1]
     chord = float(-spectrum_chord_log_slope(t_chk[0], t_chk[-1], T, q))
-    chord_num = float(-np.log(chk["H_numeric"][-1] / chk["H_numeric"][0])
-                      / np.log(t_chk[-1] / t_chk[0]))
+    chord_num = float(-np.log(H_chk[-1] / H_chk[0]) / np.log(t_chk[-1] / t_chk[0]))
     lam = mt.quantity(data, "materials.NR.eta_over_G")
     G_nr = nr_dense_modulus(data, nu)
     eta_nr, H_nr = linear_law_estimates(lam, G_nr, t_H_nr)
     return xr.Dataset(
         {
-            **_br_vars_on("t", grid, t, p),
-            **_br_vars_on("t_check", chk, t_chk, p),
+            **_br_vars_on("t", t, p),
+            **chk,
             "G_ratio_reported_at": _v("t_check", mt.quantity(data, "materials.BR."
                                                              "G_over_Ge_reported"),
                                       "G/G_e printed in the paper", "1"),

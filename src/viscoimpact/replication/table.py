@@ -14,7 +14,9 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -119,6 +121,12 @@ class Reproduced:
     note: str = ""
     verdict: str | None = None
 
+    @classmethod
+    def spread(cls, x: np.ndarray, value: float | None = None, note: str = "") -> Reproduced:
+        """Values ``x`` recomputed as a range [min, max] about ``value`` (default: the mean)."""
+        return cls(float(np.mean(x)) if value is None else value, lo=float(np.min(x)),
+                   hi=float(np.max(x)), note=note)
+
     @property
     def interval(self) -> tuple[float, float]:
         lo = self.value if self.lo is None else self.lo
@@ -161,65 +169,64 @@ def load_paper_numbers(path: str | Path, materials: dict) -> dict[str, PaperNumb
     raw = load_yaml_guarded(path, "paper-numbers YAML file", error=MaterialsError)
     if not isinstance(raw, dict) or not raw:
         raise MaterialsError(f"{path}: expected a non-empty mapping of ids to entries")
-    out: dict[str, PaperNumber] = {}
+    return {nid: _paper_number(nid, e, partial(_entry_error, path, nid), materials, path)
+            for nid, e in raw.items()}
+
+
+def _paper_number(nid: str, e: Any, bad: Callable[[str], MaterialsError], materials: dict,
+                  path: Path) -> PaperNumber:
+    """One entry of paper_numbers.yaml checked (``bad(message)``: the error naming it)."""
     allowed = {"quantity", "rule", "printed", "from", "index", "formula", "printed_formula",
                "corrected_formula", "symbols", "unit", "source", "note"}
-    for nid, e in raw.items():
-        if not isinstance(e, dict):
-            raise _entry_error(path, nid, "expected a mapping")
-        extra = set(e) - allowed
-        if extra:
-            raise _entry_error(path, nid, f"unknown keys {sorted(extra)}")
-        for k in ("quantity", "rule", "printed", "unit"):
-            if not isinstance(e.get(k), str) or not e[k].strip():
-                raise _entry_error(path, nid, f"'{k}' must be a non-empty string")
-        rule = e["rule"]
-        if rule not in RULES:
-            raise _entry_error(path, nid, f"'rule' must be one of {RULES}; got {rule!r}")
-        if ("from" in e) == ("source" in e):
-            raise _entry_error(path, nid, "give exactly one of 'from' (a materials.yaml key) "
-                                          "or 'source'")
-        symbols = {}
-        for name, key in (e.get("symbols") or {}).items():
-            symbols[name] = _materials_value(materials, key, None, path, nid)[0]
-        pf = cf = ""
-        corrected = float("nan")
-        try:
-            if rule == "formula":
-                if "formula" not in e:
-                    raise _entry_error(path, nid, "rule formula needs 'formula'")
-                value, digits = eval_formula(e["formula"], symbols), 0
-            elif rule == "misprint":
-                if "printed_formula" not in e or "corrected_formula" not in e:
-                    raise _entry_error(path, nid, "rule misprint needs 'printed_formula' and "
-                                                  "'corrected_formula'")
-                pf, cf = e["printed_formula"], e["corrected_formula"]
-                value, digits = eval_formula(pf, symbols), 0
-                corrected = eval_formula(cf, symbols)
-            else:
-                value, digits, bare = parse_printed(e["printed"])
-                if bare != (rule == "order"):
-                    raise _entry_error(path, nid, "a bare power of ten takes rule 'order', "
-                                                  "and only it")
-        except (ValueError, SyntaxError) as err:
-            raise _entry_error(path, nid, str(err)) from None
-        if "from" in e:
-            v, source = _materials_value(materials, e["from"], e.get("index"), path, nid)
-            if rule in ("digits", "order", "upper_bound") and not math.isclose(v, value,
-                                                                                rel_tol=1e-12):
-                raise _entry_error(path, nid, f"printed {e['printed']!r} is {value!r} but "
-                                              f"{e['from']} is {v!r}")
+    if not isinstance(e, dict):
+        raise bad("expected a mapping")
+    extra = set(e) - allowed
+    if extra:
+        raise bad(f"unknown keys {sorted(extra)}")
+    for k in ("quantity", "rule", "printed", "unit"):
+        if not isinstance(e.get(k), str) or not e[k].strip():
+            raise bad(f"'{k}' must be a non-empty string")
+    rule = e["rule"]
+    if rule not in RULES:
+        raise bad(f"'rule' must be one of {RULES}; got {rule!r}")
+    if ("from" in e) == ("source" in e):
+        raise bad("give exactly one of 'from' (a materials.yaml key) or 'source'")
+    symbols = {name: _materials_value(materials, key, None, path, nid)[0]
+               for name, key in (e.get("symbols") or {}).items()}
+    pf = cf = ""
+    corrected = float("nan")
+    try:
+        if rule == "formula":
+            if "formula" not in e:
+                raise bad("rule formula needs 'formula'")
+            value, digits = eval_formula(e["formula"], symbols), 0
+        elif rule == "misprint":
+            if "printed_formula" not in e or "corrected_formula" not in e:
+                raise bad("rule misprint needs 'printed_formula' and 'corrected_formula'")
+            pf, cf = e["printed_formula"], e["corrected_formula"]
+            value, digits = eval_formula(pf, symbols), 0
+            corrected = eval_formula(cf, symbols)
         else:
-            source = e["source"]
-        if not isinstance(source, str) or e["printed"] not in source:
-            raise _entry_error(path, nid, f"'printed' {e['printed']!r} is not in its source")
-        out[nid] = PaperNumber(
-            id=nid, quantity=" ".join(e["quantity"].split()), rule=rule, printed=e["printed"],
-            value=value, digits=digits, unit=e["unit"], source=" ".join(source.split()),
-            note=" ".join(str(e.get("note", "")).split()), printed_formula=pf,
-            corrected_formula=cf, corrected_value=corrected,
-        )
-    return out
+            value, digits, bare = parse_printed(e["printed"])
+            if bare != (rule == "order"):
+                raise bad("a bare power of ten takes rule 'order', and only it")
+    except (ValueError, SyntaxError) as err:
+        raise bad(str(err)) from None
+    if "from" in e:
+        v, source = _materials_value(materials, e["from"], e.get("index"), path, nid)
+        if rule in ("digits", "order", "upper_bound") and not math.isclose(v, value,
+                                                                            rel_tol=1e-12):
+            raise bad(f"printed {e['printed']!r} is {value!r} but {e['from']} is {v!r}")
+    else:
+        source = e["source"]
+    if not isinstance(source, str) or e["printed"] not in source:
+        raise bad(f"'printed' {e['printed']!r} is not in its source")
+    return PaperNumber(
+        id=nid, quantity=" ".join(e["quantity"].split()), rule=rule, printed=e["printed"],
+        value=value, digits=digits, unit=e["unit"], source=" ".join(source.split()),
+        note=" ".join(str(e.get("note", "")).split()), printed_formula=pf,
+        corrected_formula=cf, corrected_value=corrected,
+    )
 
 
 def _unit_of_last_digit(p: float, digits: int) -> float:
@@ -329,15 +336,13 @@ def _solver_rows(fig3: xr.Dataset) -> dict[str, Reproduced]:
                                      "t_i_U0_exponent")}
     r["tau_i_elastic"] = Reproduced(f["tau_i_elastic"], note=(
         f"solver tau_i(1, 0) = {f['tau_i_elastic']:.15g}"))
-    c1_cf = float(fig3["c1"].attrs["closed_form"])
     r["coeff_3460"] = Reproduced(f["c1"], note=(
         f"solver: Richardson extrapolation of (1 - K)/s to s = 0: {f['c1']:.12g}; closed form "
-        f"3 (4/5)^(2/5) B(3/2, 3/5) = {c1_cf:.12g}"))
+        f"3 (4/5)^(2/5) B(3/2, 3/5) = {float(fig3['c1'].attrs['closed_form']):.12g}"))
     r["coeff_3460_closed_form"] = Reproduced(f["c1"], note=f"solver c1 = {f['c1']:.12g}")
-    sl_cf = float(fig3["slope_eq11"].attrs["closed_form"])
     r["slope_11136"] = Reproduced(f["slope_eq11"], note=(
         f"c1 tau_i(1, 0), both from the solver: {f['slope_eq11']:.12g}; (120 pi/11) tan(pi/10)"
-        f" = {sl_cf:.12g}"))
+        f" = {float(fig3['slope_eq11'].attrs['closed_form']):.12g}"))
     r["slope_11136_closed_form"] = Reproduced(f["slope_eq11"], note=(
         f"solver c1 tau_i(1, 0) = {f['slope_eq11']:.12g}"))
     r["coeff_1444"] = Reproduced(f["coeff_eq13"], note=(
@@ -353,22 +358,18 @@ def _okuda_rows(fig3: xr.Dataset, fig4: xr.Dataset,
     """The dynamic heads, and Fig. 3's durations, viscosities and law III of PMMA and PS."""
     r: dict[str, Reproduced] = {}
     smat = fig3["sample_material"].values
-    ps = fig3["point_sample"].values
-    pmat = smat[ps]
+    pmat = smat[fig3["point_sample"].values]
     head = fig3["point_dynamic_head"].values
     per = ", ".join(f"{m} {head[pmat == m].max():.4f}" for m in fig3["material"].values)
     r["dynamic_head_okuda"] = Reproduced(float(head.max()), note=(
         f"largest rho U0^2/(2G) over the E_d points: {per}"))
-    rub = fig4["rubber"].values
-    dh = fig4["rubber_dynamic_head"].values
-    dht = fig4["rubber_dynamic_head_tensile"].values
+    rub, dh, dht = (fig4[k].values for k in ("rubber", "rubber_dynamic_head",
+                                             "rubber_dynamic_head_tensile"))
     r["dynamic_head_southern"] = Reproduced(float(dh.max()), note=(
         f"steel {float(fig4['density_steel']):g} kg/m^3 at 1.7 m/s, G = E/3: "
         + ", ".join(f"{n} {x:.4f}" for n, x in zip(rub, dh, strict=True))
         + f"; with the tensile moduli at most {dht.max():.4f}"))
-
-    t_p = fig3["point_t_i"].values
-    th = fig3["point_t_i_hertz"].values
+    t_p, th = fig3["point_t_i"].values, fig3["point_t_i_hertz"].values
     r["okuda_t_i_min"] = Reproduced(float(t_p.min()), note=(
         f"Eq. (14) at the eta_i of Fig. 3: {t_p.min():.3g}-{t_p.max():.3g} s over the spheres "
         f"and speeds (Hertz {th.min():.3g}-{th.max():.3g} s)"))
@@ -377,14 +378,9 @@ def _okuda_rows(fig3: xr.Dataset, fig4: xr.Dataset,
         f"Eq. (14): at most {t_p.max():.3g} s, {np.log10(p_max / t_p.max()):.2f} decade below "
         f"the printed value; reaching it needs a modulus {(p_max / t_p.max()) ** 2.5:.3g} "
         "times smaller"))
-
     nu = float(fig3.attrs["poisson_ratio"])
-    eta = fig3["eta_i"].values
-    eta_fit = fig3["eta_i_fit"].values
-    eta_fit_se = fig3["eta_i_fit_stderr"].values
-    pe = fig3["point_eta_full"].values
-    pK = fig3["point_K"].values
-    diam = fig3["sample_diameter"].values
+    eta, eta_fit, eta_fit_se, pe, pK, diam = (fig3[k].values for k in (
+        "eta_i", "eta_i_fit", "eta_i_fit_stderr", "point_eta_full", "point_K", "sample_diameter"))
     mats = list(fig3["material"].values)
     k = int(np.flatnonzero(smat == "PMMA")[0])
     mm = mats.index("PMMA")
@@ -404,8 +400,7 @@ def _okuda_rows(fig3: xr.Dataset, fig4: xr.Dataset,
     ps_note = ", ".join(f"{diam[j]:g} mm {eta[j]:.3g}" for j in kps)
     p_ps = paper["eta_PS"].value if "eta_PS" in paper else float("nan")
     nu_needed = [1 - (p_ps / eta[j]) ** 2.5 * (1 - nu) for j in kps]
-    r["eta_PS"] = Reproduced(float(np.mean(eta_ps)), lo=float(eta_ps.min()),
-                             hi=float(eta_ps.max()), note=(
+    r["eta_PS"] = Reproduced.spread(eta_ps, note=(
         f"Eq. (13), fixed-exponent fit c = {float(fig3['fit_fixed_c'][mp]):.4f} +- "
         f"{float(fig3['fit_fixed_c_stderr'][mp]):.4f}, "
         f"G = {float(fig3['shear_modulus'][kps[0]]):.3g} Pa, nu = {nu:g}: {ps_note} Pa s; "
@@ -419,8 +414,7 @@ def _okuda_rows(fig3: xr.Dataset, fig4: xr.Dataset,
         f" (rms log residual {float(fig3['fit_fixed_rms'][mm]):.3f}); free fit n = "
         f"{float(fig3['fit_free_n'][mm]):.3f}"))
     H = fig3["point_H"].values
-    r["H_glassy"] = Reproduced(float(np.exp(np.mean(np.log(H)))), lo=float(H.min()),
-                               hi=float(H.max()), note=(
+    r["H_glassy"] = Reproduced.spread(H, float(np.exp(np.mean(np.log(H)))), note=(
         "eta_i/t_i over the E_d points: " + ", ".join(
             f"{m} {H[pmat == m].min():.2g}-{H[pmat == m].max():.2g} Pa" for m in mats)))
     return r
@@ -452,7 +446,7 @@ def _br_rows(br: xr.Dataset, paper: dict[str, PaperNumber]) -> dict[str, Reprodu
     ne, nh = br["nr_eta"].values, br["nr_H"].values
     lam = br["nr_eta_over_G"].values
     Gnr = float(br["nr_G"])
-    r["NR_eta"] = Reproduced(float(ne.mean()), lo=float(ne.min()), hi=float(ne.max()), note=(
+    r["NR_eta"] = Reproduced.spread(ne, note=(
         f"({lam[0]:.2g}-{lam[-1]:.2g}) s x G = E/3 = {Gnr:.4g} Pa: {ne.min():.3g}-"
         f"{ne.max():.3g} Pa s; with the tensile modulus as G: {ne.min() * 3:.3g}-"
         f"{ne.max() * 3:.3g}"))
@@ -462,7 +456,7 @@ def _br_rows(br: xr.Dataset, paper: dict[str, PaperNumber]) -> dict[str, Reprodu
         ratio = (f"; the printed {paper['NR_eta'].value:g} Pa s / "
                  f"{paper['NR_H'].value:g} Pa = {paper['NR_eta'].value / paper['NR_H'].value:g}"
                  " s")
-    r["NR_H"] = Reproduced(float(nh.mean()), lo=float(nh.min()), hi=float(nh.max()), note=(
+    r["NR_H"] = Reproduced.spread(nh, note=(
         f"eta_i/t_i at t_i = {t_h:g} s: {nh.min():.3g}-{nh.max():.3g} Pa{ratio}"))
     ex = br["exponent_numeric"].values
     r["eq10_exponent"] = Reproduced(float(np.mean(ex)), note=(

@@ -11,16 +11,15 @@ import pandas as pd
 import xarray as xr
 
 from ... import __version__
+from ...cf import cf_var as _var
 from .calibration import _LINEAR, _calibrate
 from .core import (
     DEFAULT_NU,
     LAWS,
     MATERIALS,
     RHO_STEEL,
-    _as_material,
-    _poisson,
-    _positive,
     _speeds,
+    _sphere_case,
     hertz_stiffness,
     model_impact,
     paper_case,
@@ -30,10 +29,6 @@ from .core import (
 # --------------------------------------------------------------------------------------------
 # comparison
 # --------------------------------------------------------------------------------------------
-
-def _var(dims, data, long_name: str, units: str) -> tuple:
-    return (dims, np.asarray(data), {"long_name": long_name, "units": units})
-
 
 def _law_rows(laws, M: float, R: float, k: float, U: np.ndarray, i_ref: int, mod: dict,
               no_tension: bool, stiffness: str) -> tuple:
@@ -142,11 +137,7 @@ def compare_laws(material, M: float, R: float, speeds, U_ref: float, nu: float =
     ``K``, ``beta``, ``s``, ``G_i``, ``eta_i``; ``e_law``, ``t_law``, ``rel_err_e``,
     ``rel_err_t``; per law ``e_input``, ``chi``, ``e_at_ref``, ``rel_err_e_at_ref``.
     """
-    nu = _poisson(nu)
-    mat = _as_material(material, nu)
-    M = _positive("M", M)
-    R = _positive("R", R)
-    U_ref = _positive("U_ref", U_ref)
+    mat, nu, M, R, U_ref = _sphere_case(material, nu, M, R, U_ref)
     s = _speeds(speeds)
     if not (s[0] <= U_ref <= s[-1]):
         raise ValueError(f"U_ref must lie within the speed range [{s[0]:g}, {s[-1]:g}] m/s; "

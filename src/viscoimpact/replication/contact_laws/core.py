@@ -182,6 +182,14 @@ def _as_material(material, nu: float) -> ImpactMaterial:
                      f"{material!r}")
 
 
+def _sphere_case(material, nu, M, R, U_ref) -> tuple[ImpactMaterial, float, float, float, float]:
+    """The material, Poisson ratio, ball mass M (kg), radius R (m) and reference speed U_ref
+    (m/s) of one sphere on the wall, checked."""
+    nu = _poisson(nu)
+    return (_as_material(material, nu), nu, _positive("M", M), _positive("R", R),
+            _positive("U_ref", U_ref))
+
+
 # --------------------------------------------------------------------------------------------
 # the paper's model
 # --------------------------------------------------------------------------------------------

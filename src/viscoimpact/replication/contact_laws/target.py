@@ -11,10 +11,8 @@ from scipy.optimize import brentq
 from .core import (
     DEFAULT_NU,
     ImpactMaterial,
-    _as_material,
-    _poisson,
-    _positive,
     _speeds,
+    _sphere_case,
     hertz_stiffness,
     model_impact,
 )
@@ -189,11 +187,7 @@ class Target:
 def export_target(material, M: float, R: float, U_ref: float, *, nu: float = DEFAULT_NU,
                   speeds=None) -> Target:
     """The checked inputs of :func:`export_parameters` and the model at ``U_ref``."""
-    nu = _poisson(nu)
-    mat = _as_material(material, nu)
-    M = _positive("M", M)
-    R = _positive("R", R)
-    U_ref = _positive("U_ref", U_ref)
+    mat, nu, M, R, U_ref = _sphere_case(material, nu, M, R, U_ref)
     grid = (np.geomspace(0.2 * U_ref, 5.0 * U_ref, 15) if speeds is None else _speeds(speeds))
     mod = model_impact(mat, M, R, np.array([U_ref]), nu)
     e_ref, t_ref = float(mod["e"][0]), float(mod["t_i"][0])
