@@ -193,3 +193,47 @@ def bootstrap_full(jac_lnK, jac_lnt, res_lnK, res_lnt, x, n_resamples: int, seed
         if progress is not None:
             progress(done, n_resamples)
     return out
+
+
+#: residual scale (rms ln) beyond which a law's fit is called far above the data's scatter
+#: when the file has no repeated impacts to measure that scatter (impact data scatter 1-5 %)
+MISFIT_ABSOLUTE = 0.10
+#: ... and the factor over the scatter of repeated impacts when it has them
+MISFIT_FACTOR = 3.0
+
+
+def law_misfit_message(diameter, speed, res_lnK, res_lnt, residual_sd: float,
+                       law: str = "Eq. (10)") -> str | None:
+    """A sentence with the numbers when a law's fit leaves residuals far above the data's
+    scatter, pointing to the Prony law; None otherwise.  The scatter is that of repeated
+    impacts (same ball diameter and speed: pooled sd of ln K and ln t_i about their group
+    means) when there are at least 3 degrees of freedom of repeats, else the fit must stay
+    below MISFIT_ABSOLUTE."""
+    d = np.round(np.log(np.asarray(diameter, float)), 6)
+    u = np.round(np.log(np.asarray(speed, float)), 6)
+    keys = {}
+    for i, key in enumerate(zip(d, u, strict=True)):
+        keys.setdefault(key, []).append(i)
+    ss, dof = 0.0, 0
+    # residuals about the group means measure the repeats' scatter (the law cancels)
+    for idx in keys.values():
+        if len(idx) < 2:
+            continue
+        for r in (np.asarray(res_lnK, float)[idx], np.asarray(res_lnt, float)[idx]):
+            if np.all(r == 0):  # not fitted
+                continue
+            ss += float(np.sum((r - r.mean()) ** 2))
+            dof += len(idx) - 1
+    tail = (f"the {law} law cannot represent this material; `viscoimpact invert --law prony` "
+            "(law: prony in a measurement entry) fits a spectrum without a family")
+    if dof >= 3:
+        scatter = math.sqrt(ss / dof)
+        if residual_sd > MISFIT_FACTOR * max(scatter, 1e-12):
+            return (f"the fit leaves rms ln residual {residual_sd:.3g}, "
+                    f"{residual_sd / max(scatter, 1e-12):.2g} times the scatter of the "
+                    f"repeated impacts ({scatter:.3g}, {dof} dof): {tail}")
+        return None
+    if residual_sd > MISFIT_ABSOLUTE:
+        return (f"the fit leaves rms ln residual {residual_sd:.3g}, above "
+                f"{MISFIT_ABSOLUTE:g} (impact data scatter by 1-5 %): {tail}")
+    return None

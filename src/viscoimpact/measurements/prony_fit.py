@@ -51,6 +51,7 @@ from ..hereditary import Prony
 from ..hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_batch
 from ..scales import sphere_mass
 from .fit import FORWARD_MODELS, Parametrisation, register, scenes
+from .full import MISFIT_ABSOLUTE, MISFIT_FACTOR, law_misfit_message  # noqa: F401 (its home)
 
 #: grid modes per decade and its widening beyond the data's t_i range (each side, factor)
 PER_DECADE, PAD = 6.0, 100.0
@@ -172,8 +173,8 @@ def prony_parametrisation(lam, lam_fast: float) -> Parametrisation:
         return to_prony(lam, [theta[f"G_{k}"] for k in range(lam.size)], theta["G_inf"],
                         theta["eta"], lam_fast)
 
-    bounds = {k: (0.0, np.inf) for k in names}
-    return register(Parametrisation("prony_weights", names, law, bounds=bounds,
+    return register(Parametrisation("prony_weights", names, law,
+                                    bounds={k: (0.0, np.inf) for k in names},
                                     units={k: " Pa" for k in names[:-1]} | {"eta": " Pa s"}))
 
 
@@ -198,11 +199,6 @@ def grid_for(t_i, per_decade: float = PER_DECADE, pad: float = PAD,
         raise SpectrumInversionError(f"per_decade must lie in [1, 30]; got {per_decade!r}")
     n = max(int(math.ceil(math.log10(hi / lo) * per_decade)), 3)
     return np.geomspace(lo, hi, n)
-
-
-def _hertz_modulus(M, R, U0, nu, t_i) -> np.ndarray:
-    """The elastic shear modulus whose Hertz impact lasts t_i (t_i ~ G^(-2/5))."""
-    return (_hertz_duration(M, R, U0, nu, 1.0) / np.asarray(t_i, float)) ** 2.5
 
 
 def check_data(t_i, n_impacts: int, per_decade: float = PER_DECADE) -> None:
@@ -253,8 +249,7 @@ def _prony_inputs(diameter, density, speed, K, t_i, nu, G_inf, per_decade) -> di
 
 
 def _dma_curve(dma: dict, t_est: np.ndarray, pad: float, lam_range):
-    """The master curve of a joint inversion (omega, G', G'', checked) and the grid's range
-    widened to cover 1/omega (``lam_range`` if given)."""
+    """The master curve (omega, G', G'', checked) and the grid's range widened to 1/omega."""
     om, Gs, Gl = (np.atleast_1d(np.asarray(dma[key], float))
                   for key in ("omega", "G_stor", "G_loss"))
     if not (om.shape == Gs.shape == Gl.shape and om.size >= 3
@@ -280,8 +275,9 @@ class _Problem:
         n = self.n = lam.size
         self.lam, self.nu, self.rtol, self.timed, self.curve = lam, nu, rtol, t_i is not None, curve
         self.lam_fast = lf = float(lam[0] / FAST_BELOW)
-        self.G_ref = float(np.median(_hertz_modulus(self.M, self.R, self.u, nu, self.t_est))) \
-            if G_inf is None else float(G_inf)
+        # the modulus scale: G_inf, or the elastic moduli whose Hertz impacts last t_i (~ G^-2/5)
+        self.G_ref = float(G_inf) if G_inf is not None else float(np.median(
+            (_hertz_duration(self.M, self.R, self.u, nu, 1.0) / self.t_est) ** 2.5))
         self.wK, self.wt, self.wd = (1.0 / (s or 1.0) for s in sigma)
         self.lb = np.concatenate([np.zeros(n), [GINF_FLOOR, 0.0]])
         self.free = np.array([True] * n + [G_inf is None, bool(newtonian)])
@@ -304,10 +300,9 @@ class _Problem:
                      np.concatenate([[self.lam_fast], self.lam]))
 
     def theta_of(self, x) -> dict:
-        n, G_ref = self.n, self.G_ref
-        th = {f"G_{j}": float(x[j] * G_ref) for j in range(n)}
-        th.update(G_inf=float(x[n] * G_ref), eta=float(x[n + 1] * G_ref * self.lam_fast))
-        return th
+        v = x * self.G_ref
+        v[-1] *= self.lam_fast  # eta = w_N G_ref lam_fast
+        return dict(zip(self.par.params, map(float, v), strict=True))
 
     def residual(self, Km, tm, x):
         r = [self.wK * (np.log(Km) - np.log(self.k))]
@@ -415,11 +410,10 @@ def _choose_alpha(pb: _Problem, x, alpha, say):
                 f"{ALPHA_GRID[-1]:.0e}] (minimum at the {'lower' if i == 0 else 'upper'} "
                 f"end, V = {gcv[i]:.3g}; {r.size} data, {pb.n} weights): the data do not "
                 "fix the penalty; no spectrum written")
-        a_new = ALPHA_GRID[i] * scale
+        a, a_old = ALPHA_GRID[i] * scale, a
         say("GCV round %d: alpha/alpha_ref = %.3g", rnd, ALPHA_GRID[i])
-        if rnd > 0 and abs(math.log(a_new / a)) < math.log(3.0):
-            return x, r, J, a_new, gcv, scale
-        a = a_new
+        if rnd > 0 and abs(math.log(a / a_old)) < math.log(3.0):
+            return x, r, J, a, gcv, scale
         x, r, J = pb.gauss_newton(x, a, r, J)
         gcv = pb.gcv_curve(J, r, x, scale)
     return x, r, J, a, gcv, scale
@@ -490,9 +484,8 @@ def invert_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: 
     t_start = time.perf_counter()
     say = log.info if log is not None else (lambda *_a: None)
     data = _prony_inputs(diameter, density, speed, K, t_i, nu, G_inf, per_decade)
-    curve = None
-    if dma is not None:
-        curve, lam_range = _dma_curve(dma, data["t_est"], pad, lam_range)
+    curve, lam_range = (None, lam_range) if dma is None else \
+        _dma_curve(dma, data["t_est"], pad, lam_range)
     lam = grid_for(data["t_est"], per_decade, pad, lam_range)
     pb = _Problem(data, t_i, nu, lam, G_inf, newtonian,
                   (sigma_lnK, sigma_lnt, sigma_dma or sigma_lnK), rtol, curve)
@@ -504,8 +497,7 @@ def invert_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: 
     cov, tr, s2, res = _band(pb, x, r, J, a)
     _, at = pb.evaluate(x)
     k_rows = pb.n_imp_rows
-    weights = np.concatenate([np.full(pb.n_imp, pb.wK)]
-                             + ([np.full(pb.n_imp, pb.wt)] if pb.timed else []))
+    weights = np.repeat([pb.wK, pb.wt][:k_rows // pb.n_imp], pb.n_imp)
     return PronyFit(
         lam=lam, G=x[:n] * pb.G_ref, G_inf=float(x[n] * pb.G_ref),
         eta=float(x[n + 1] * pb.G_ref * pb.lam_fast), lam_fast=pb.lam_fast, cov=cov,
@@ -527,13 +519,9 @@ def _window(lam, res) -> tuple[float, float]:
     """The contiguous span of lambda around the largest resolution where it is >=
     WINDOW_LEVEL times that (edges half a grid cell out, geometric)."""
     i = int(np.argmax(res))
-    lev = WINDOW_LEVEL * res[i]
-    lo = i
-    while lo > 0 and res[lo - 1] >= lev:
-        lo -= 1
-    hi = i
-    while hi < res.size - 1 and res[hi + 1] >= lev:
-        hi += 1
+    ok = np.append(res >= WINDOW_LEVEL * res[i], False)  # False: past the last mode
+    lo = i + 1 - int(np.argmin(np.append(ok[i::-1], False)))
+    hi = i - 1 + int(np.argmin(ok[i:]))
     half = math.sqrt(lam[1] / lam[0])
     return float(lam[lo] / half), float(lam[hi] * half)
 
@@ -561,9 +549,8 @@ def impacts_prony_dataset(imp, nu: float, G_inf: float | None = None, name: str 
     Impacts`): :func:`invert_prony` on its rows (ln K and ln t_i when every row has a contact
     time, else K alone with ``G_inf``, Pa), as :func:`prony_dataset` with the data, the model
     at the solution, G_i and eta_i with their bands and the GCV curve."""
-    t_i = imp.contact_time_s if imp.all_times else None
-    fit = invert_prony(imp.ball_diameter_m, imp.ball_density_kg_m3, imp.speed_m_s, imp.K, t_i,
-                    nu=nu, G_inf=G_inf, log=log)
+    fit = invert_prony(imp.ball_diameter_m, imp.ball_density_kg_m3, imp.speed_m_s, imp.K,
+                       imp.contact_time_s if imp.all_times else None, nu=nu, G_inf=G_inf, log=log)
     ds = prony_dataset(fit)
     t = np.geomspace(fit.lam[0], fit.lam[-1], 61)
     mo = fit.moduli(t)
@@ -610,47 +597,3 @@ def read_prony(path) -> Prony:
                          f"{', '.join(missing)})")
     return to_prony(ds["lam"].values, ds["G"].values, float(ds.attrs["G_inf_Pa"]),
                     float(ds.attrs["eta_Pa_s"]), float(ds.attrs["lam_fast_s"]))
-
-
-#: residual scale (rms ln) beyond which a law's fit is called far above the data's scatter
-#: when the file has no repeated impacts to measure that scatter (impact data scatter 1-5 %)
-MISFIT_ABSOLUTE = 0.10
-#: ... and the factor over the scatter of repeated impacts when it has them
-MISFIT_FACTOR = 3.0
-
-
-def law_misfit_message(diameter, speed, res_lnK, res_lnt, residual_sd: float,
-                       law: str = "Eq. (10)") -> str | None:
-    """A sentence with the numbers when a law's fit leaves residuals far above the data's
-    scatter, pointing to the Prony law; None otherwise.  The scatter is that of repeated
-    impacts (same ball diameter and speed: pooled sd of ln K and ln t_i about their group
-    means) when there are at least 3 degrees of freedom of repeats, else the fit must stay
-    below MISFIT_ABSOLUTE."""
-    d = np.round(np.log(np.asarray(diameter, float)), 6)
-    u = np.round(np.log(np.asarray(speed, float)), 6)
-    keys = {}
-    for i, key in enumerate(zip(d, u, strict=True)):
-        keys.setdefault(key, []).append(i)
-    ss, dof = 0.0, 0
-    # residuals about the group means measure the repeats' scatter (the law cancels)
-    for idx in keys.values():
-        if len(idx) < 2:
-            continue
-        for r in (np.asarray(res_lnK, float)[idx], np.asarray(res_lnt, float)[idx]):
-            if np.all(r == 0):  # not fitted
-                continue
-            ss += float(np.sum((r - r.mean()) ** 2))
-            dof += len(idx) - 1
-    tail = (f"the {law} law cannot represent this material; `viscoimpact invert --law prony` "
-            "(law: prony in a measurement entry) fits a spectrum without a family")
-    if dof >= 3:
-        scatter = math.sqrt(ss / dof)
-        if residual_sd > MISFIT_FACTOR * max(scatter, 1e-12):
-            return (f"the fit leaves rms ln residual {residual_sd:.3g}, "
-                    f"{residual_sd / max(scatter, 1e-12):.2g} times the scatter of the "
-                    f"repeated impacts ({scatter:.3g}, {dof} dof): {tail}")
-        return None
-    if residual_sd > MISFIT_ABSOLUTE:
-        return (f"the fit leaves rms ln residual {residual_sd:.3g}, above "
-                f"{MISFIT_ABSOLUTE:g} (impact data scatter by 1-5 %): {tail}")
-    return None
