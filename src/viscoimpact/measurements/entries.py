@@ -49,14 +49,11 @@ def check_entries(entries: Sequence[Mapping], key: str = "measurements",
         where = f"{key}[{i}]"
         name = e.get("name")
         if not (isinstance(name, str) and re.fullmatch(NAME_PATTERN, name)):
-            raise MeasurementsError(
-                f"{where}.name: must match {NAME_PATTERN} (letters, digits, _); got "
-                f"{excerpt(str(name))}"
-            )
+            raise MeasurementsError(f"{where}.name: must match {NAME_PATTERN} (letters, digits, "
+                                    f"_); got {excerpt(str(name))}")
         if name in names:
             raise MeasurementsError(
-                f"{where}.name: {name!r} is already the name of {key}[{names[name]}]"
-            )
+                f"{where}.name: {name!r} is already the name of {key}[{names[name]}]")
         names[name] = i
         entry_model(e, f"{where} ({name}): ")  # model, model_tolerance: before any file
         path = _entry_path(e, where, resolve)
@@ -80,16 +77,13 @@ def _entry_path(e: Mapping, where: str, resolve: Callable[[str], Path]) -> Path:
     if "{" in file or "}" in file:
         raise MeasurementsError(
             f"{where}.file: braces are not allowed in a file path (Snakemake reads "
-            f"{{...}} as a wildcard); rename the file; got {excerpt(file, 80)}"
-        )
+            f"{{...}} as a wildcard); rename the file; got {excerpt(file, 80)}")
     path = resolve(file)
     if not path.exists() and not path.is_symlink():
         base = ("" if path.is_absolute() else
                 f"; relative paths are relative to the working directory {Path.cwd()}")
-        raise MeasurementsError(
-            f"{where}.file: no such file: {file} (looked for "
-            f"{path.resolve()}{base})"
-        )
+        raise MeasurementsError(f"{where}.file: no such file: {file} (looked for "
+                                f"{path.resolve()}{base})")
     return path
 
 

@@ -380,15 +380,13 @@ def br_full_numbers(ds: xr.Dataset) -> str:
                               "speeds": span(float(ds["speed"].min()), float(ds["speed"].max()))}
     for m in ds["model"].values:
         m = str(m)
-        T, q, C = (float(x) for x in ds["params"].sel(model=m).values)
-        values[f"t_{m}"] = number(1e3 * T, 3)
-        values[f"q_{m}"] = number(q, 3)
-        values[f"c_{m}"] = number(C / Ge, 3)
+        for var, sfx, digits in (("params", "", 3), ("params_se", "_se", 2)):
+            if m == "paper" and sfx:  # the paper's T, q, C have no standard errors
+                break
+            T, q, C = (float(x) for x in ds[var].sel(model=m).values)
+            values.update({f"{k}_{m}{sfx}": number(x, digits)
+                           for k, x in zip("tqc", (1e3 * T, q, C / Ge), strict=True)})
         if m != "paper":
-            sT, sq, sC = (float(x) for x in ds["params_se"].sel(model=m).values)
-            values[f"t_{m}_se"] = number(1e3 * sT, 2)
-            values[f"q_{m}_se"] = number(sq, 2)
-            values[f"c_{m}_se"] = number(sC / Ge, 2)
             values[f"rms_{m}"] = percent(float(ds["rms_residual"].sel(reading=m)), 2)
             values[f"rms_paper_{m}"] = percent(float(ds["rms_residual_paper"].sel(reading=m)), 2)
             ratio = (ds["K_paper_full"].sel(reading=m) / ds["K_data"]).values

@@ -101,13 +101,13 @@ def _curve_vars(mat: MaterialData, t_i: float, n_curve: int) -> tuple[dict, np.n
         w = np.geomspace(1e-2, 1e8, n_curve)
         g_data = (np.full(1, np.nan), np.full(1, np.nan))
     gp_fit, gpp_fit = dynamic_moduli(prony_of(mat.law, t_i), w)
-    return {**cf_vars({
-        "omega_data": (w_data, "angular frequency of the master curve", "rad/s"),
-        "G_stor_data": (g_data[0], "storage modulus G' (shear), data", "Pa"),
-        "G_loss_data": (g_data[1], "loss modulus G'' (shear), data", "Pa")}, ("datum",)),
-        **cf_vars({
-            "G_stor_fit": (gp_fit, "storage modulus G' of the Prony fit", "Pa"),
-            "G_loss_fit": (gpp_fit, "loss modulus G'' of the Prony fit", "Pa")}, ("omega",))}, w
+    D, W = ("datum",), ("omega",)
+    return cf_vars({
+        "omega_data": (D, w_data, "angular frequency of the master curve", "rad/s"),
+        "G_stor_data": (D, g_data[0], "storage modulus G' (shear), data", "Pa"),
+        "G_loss_data": (D, g_data[1], "loss modulus G'' (shear), data", "Pa"),
+        "G_stor_fit": (W, gp_fit, "storage modulus G' of the Prony fit", "Pa"),
+        "G_loss_fit": (W, gpp_fit, "loss modulus G'' of the Prony fit", "Pa")}), w
 
 
 def material_dataset(mat: MaterialData, diameters_m, speeds, rho: float, nu: float,

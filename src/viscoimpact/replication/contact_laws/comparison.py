@@ -265,16 +265,13 @@ def paper_comparison(names: Sequence[str] = MATERIALS, n_speeds: int = 25,
     out = xr.concat(parts, dim=pd.Index(np.array(names, dtype=object), name="material"),
                     join="outer",
                     combine_attrs="override", coords="minimal", compat="override")
-    out["speed"].attrs = {"long_name": "impact speed U0 (NaN: beyond this material's grid)",
-                          "units": "m/s"}
-    out["material"].attrs = {"long_name": "the paper's material (data/materials.yaml)",
-                             "units": "1"}
-    out["point"].attrs = {"long_name": "index of the speed on the material's grid",
-                          "units": "1"}
-    out["material_source"].attrs = {"long_name": "where the material's moduli come from",
-                                    "units": "1"}
-    out["calibration"].attrs = {"long_name": "each law's calibrated parameters (JSON, SI)",
-                                "units": "1"}
+    for var, long_name, units in (
+            ("speed", "impact speed U0 (NaN: beyond this material's grid)", "m/s"),
+            ("material", "the paper's material (data/materials.yaml)", "1"),
+            ("point", "index of the speed on the material's grid", "1"),
+            ("material_source", "where the material's moduli come from", "1"),
+            ("calibration", "each law's calibrated parameters (JSON, SI)", "1")):
+        out[var].attrs = {"long_name": long_name, "units": units}
     out.attrs = {
         "title": "Contact laws of DEM and multibody codes against the paper's impact model, "
                  "the paper's materials",
