@@ -17,6 +17,7 @@ import pandas as pd
 import xarray as xr
 
 from .. import __version__
+from ..cf import cf_var, cf_vars
 from ..fit_full import FIT_RTOL, eq10_full_model, fit_eq10_full
 from ..ladder import Eq10Law, approx7_moduli, impact_approx7
 from ..paper import PAPER
@@ -128,7 +129,7 @@ def br_full_dataset(n_speeds: int = 6, materials: dict | None = None, nu: float 
         "H": (md, spec(lambda w: H_of(t, w.T, w.q, w.C)), "H(t_i), Eq. (10)", "Pa"),
     }
     ds = xr.Dataset(
-        {k: (dims, val, {"long_name": ln, "units": un}) for k, (dims, val, ln, un) in v.items()},
+        cf_vars(v),
         coords=_coords(sd, mat, model, t),
         attrs=_attrs(rtol, Ge, mat),
     )
@@ -138,23 +139,18 @@ def br_full_dataset(n_speeds: int = 6, materials: dict | None = None, nu: float 
 def _coords(sd: dict, mat: dict, model: tuple, t: np.ndarray) -> dict:
     """The coordinates of br_full.nc."""
     return {
-        "impact": ("impact", np.arange(sd["K"].size), {"long_name": "impact", "units": "1"}),
-        "diameter": ("impact", sd["diameter"], {"long_name": "steel ball diameter",
-                                                "units": "m"}),
-        "speed": ("impact", sd["speed"], {"long_name": "impact speed U0", "units": "m/s"}),
-        "X": ("impact", _fig4a_abscissa(sd["diameter"], sd["speed"], mat["rho_steel"]),
-              {"long_name": "(M^2/(R U0))^(1/5), the abscissa of Fig. 4a",
-               "units": "kg^(2/5) m^(-2/5) s^(1/5)"}),
-        "reading": ("reading", np.array(READINGS), {"long_name": "Newtonian part C T of "
-                    "Eq. (10) in the full model", "units": ""}),
-        "model": ("model", np.array(model), {"long_name": "paper's (T, q, C) or the "
-                  "full-model fit with C T kept/dropped", "units": ""}),
-        "param": ("param", np.array(["T", "q", "C"]), {"long_name": "parameter",
-                                                       "units": ""}),
-        "param2": ("param2", np.array(["T", "q", "C"]), {"long_name": "parameter",
-                                                         "units": ""}),
-        "t": ("t", t, {"long_name": "impact duration t_i", "units": "s"}),
-
+        "impact": cf_var("impact", np.arange(sd["K"].size), "impact", "1"),
+        "diameter": cf_var("impact", sd["diameter"], "steel ball diameter", "m"),
+        "speed": cf_var("impact", sd["speed"], "impact speed U0", "m/s"),
+        "X": cf_var("impact", _fig4a_abscissa(sd["diameter"], sd["speed"], mat["rho_steel"]),
+                    "(M^2/(R U0))^(1/5), the abscissa of Fig. 4a", "kg^(2/5) m^(-2/5) s^(1/5)"),
+        "reading": cf_var("reading", np.array(READINGS), "Newtonian part C T of Eq. (10) in the "
+                          "full model", ""),
+        "model": cf_var("model", np.array(model), "paper's (T, q, C) or the full-model fit with "
+                        "C T kept/dropped", ""),
+        "param": cf_var("param", np.array(["T", "q", "C"]), "parameter", ""),
+        "param2": cf_var("param2", np.array(["T", "q", "C"]), "parameter", ""),
+        "t": cf_var("t", t, "impact duration t_i", "s"),
     }
 
 
