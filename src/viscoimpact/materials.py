@@ -64,8 +64,7 @@ def _check_value(where: str, v: Any) -> None:
         return
     raise MaterialsError(
         f"{where}: 'value' must be a finite number, a non-empty list of numbers or a mapping "
-        f"of numbers; got {excerpt(repr(v))} (YAML reads 1.2e3 as a string: write 1.2e+3)"
-    )
+        f"of numbers; got {excerpt(repr(v))} (YAML reads 1.2e3 as a string: write 1.2e+3)")
 
 
 def _check_entry(where: str, e: Any, text_key: str) -> None:
@@ -106,8 +105,7 @@ def validate_materials(data: Any, path: str | Path = "<materials>") -> dict:
     if "assumed" in data:
         raise MaterialsError(
             f"{path}: section 'assumed' is not read: values the paper does not give are "
-            "pipeline settings (config section materials)"
-        )
+            "pipeline settings (config section materials)")
     for sec in _QUANTITY_SECTIONS:
         if not isinstance(data.get(sec), dict) or not data[sec]:
             raise MaterialsError(f"{path}: missing or empty section '{sec}'")
@@ -195,15 +193,13 @@ def read_ed_csv(path: str | Path | None = None) -> EdTable:
     if missing or extra or len(set(header)) != len(header):
         raise MaterialsError(
             f"{p}:{hline}: header must have columns {', '.join(ED_COLUMNS)} once each; "
-            f"missing {missing}, unexpected {extra}"
-        )
+            f"missing {missing}, unexpected {extra}")
     idx = {c: header.index(c) for c in ED_COLUMNS}
     cols: dict[str, list] = {c: [] for c in ED_COLUMNS}
     for (line, _), row in zip(numbered[1:], rows[1:], strict=False):
         if len(row) != len(header):
             raise MaterialsError(
-                f"{p}:{line}: expected {len(header)} fields, got {len(row)}"
-            )
+                f"{p}:{line}: expected {len(header)} fields, got {len(row)}")
         f = {c: row[idx[c]].strip() for c in ED_COLUMNS}
         if not f["material"]:
             raise MaterialsError(f"{p}:{line}: column 'material': empty")
@@ -213,8 +209,7 @@ def read_ed_csv(path: str | Path | None = None) -> EdTable:
         flag = f["reconstructed"].lower()
         if flag not in ("true", "false"):
             raise MaterialsError(
-                f"{p}:{line}: column 'reconstructed': must be true or false; got {flag!r}"
-            )
+                f"{p}:{line}: column 'reconstructed': must be true or false; got {flag!r}")
         cols["reconstructed"].append(flag == "true")
     if len(rows) == 1:
         raise MaterialsError(f"{p}: no data rows")

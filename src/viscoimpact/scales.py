@@ -190,8 +190,7 @@ def _check_similarity(args: dict, shape: tuple, s) -> None:
             f"eta_i too large for G_i, R, U0 and the ball: the similarity parameter s = eta_i "
             f"U0^(1/5) [2/(pi kappa (1-nu) rho)]^(2/5)/(R G_i^(3/5)) = {s.ravel()[j]:.3g} "
             f"exceeds {S_MAX:g} (K < 1e-100; Eq. 12 is exact there), at "
-            f"{_values_at(args, shape, j)}"
-        )
+            f"{_values_at(args, shape, j)}")
 
 
 def _warn_dynamic_head(args: dict, shape: tuple, head) -> np.ndarray:

@@ -216,8 +216,7 @@ def _positive(path: Path, line: int, col: str, text: str) -> float:
     if not lo <= x <= hi:
         raise MeasurementsError(
             f"{_where(path, line, col)}: must lie in [{lo:g}, {hi:g}] (the physical range "
-            f"the inversion accepts, SI units); got {excerpt(text)}"
-        )
+            f"the inversion accepts, SI units); got {excerpt(text)}")
     return x
 
 
@@ -227,8 +226,7 @@ def _ratio(path: Path, line: int, col: str, text: str) -> float:
         what = "the energy ratio K" if col == "K" else "the velocity ratio e"
         hint = f" (a percentage? write {x / 100:g})" if 1 < x <= 100 else ""
         raise MeasurementsError(
-            f"{_where(path, line, col)}: {what} must lie in (0, 1]; got {excerpt(text)}{hint}"
-        )
+            f"{_where(path, line, col)}: {what} must lie in (0, 1]; got {excerpt(text)}{hint}")
     return x
 
 
@@ -266,8 +264,7 @@ def _rows(path: Path, data: bytes) -> list[tuple[int, list[str]]]:
             if len(out) > MAX_ROWS:  # the header and MAX_ROWS data rows
                 raise MeasurementsError(
                     f"{path}:{start}: more than {MAX_ROWS} data rows, the limit "
-                    "(viscoimpact.measurements.read.MAX_ROWS) for an impact file"
-                )
+                    "(viscoimpact.measurements.read.MAX_ROWS) for an impact file")
             out.append((start, [f.strip() for f in row]))
     except csv.Error as err:
         raise MeasurementsError(
@@ -279,8 +276,7 @@ def _header(path: Path, line: int, header: list[str]) -> dict[str, int]:
     if any(";" in h for h in header):
         raise MeasurementsError(
             f"{path}:{line}: the header is separated by ';', not ',' (a spreadsheet export in a "
-            f"locale with decimal commas?): {EXPORT_HINT}"
-        )
+            f"locale with decimal commas?): {EXPORT_HINT}")
     seen: dict[str, int] = {}
     for j, h in enumerate(header):
         if not h:
@@ -288,61 +284,52 @@ def _header(path: Path, line: int, header: list[str]) -> dict[str, int]:
         if h in seen:
             raise MeasurementsError(
                 f"{path}:{line}: column {excerpt(h)} appears twice in the header "
-                f"(fields {seen[h] + 1} and {j + 1})"
-            )
+                f"(fields {seen[h] + 1} and {j + 1})")
         seen[h] = j
     unknown = [h for h in header if h not in ALLOWED_COLUMNS]
     if unknown:
         raise MeasurementsError(
             f"{path}:{line}: column {excerpt(unknown[0])}: unknown column; allowed: "
-            f"{', '.join(ALLOWED_COLUMNS)} (SI units)"
-        )
+            f"{', '.join(ALLOWED_COLUMNS)} (SI units)")
     missing = [c for c in REQUIRED_COLUMNS if c not in seen]
     if missing:
         raise MeasurementsError(
             f"{path}:{line}: column '{missing[0]}': missing from the header; required: "
             f"{', '.join(REQUIRED_COLUMNS)}, and speed_m_s with K or e, or drop_height_m with "
-            "rebound_height_m, or bounce_interval_s"
-        )
+            "rebound_height_m, or bounce_interval_s")
     forms = [f for f, cols in (("speed", SPEED_COLUMNS), ("heights", HEIGHT_COLUMNS),
                                ("bounce", BOUNCE_COLUMNS)) if any(c in seen for c in cols)]
     if not forms:
         raise MeasurementsError(
             f"{path}:{line}: column 'speed_m_s': missing from the header; give speed_m_s with "
-            "K or e, or drop_height_m and rebound_height_m, or bounce_interval_s"
-        )
+            "K or e, or drop_height_m and rebound_height_m, or bounce_interval_s")
     if len(forms) > 1:
         cols = {"speed": "speed_m_s", "heights": "drop_height_m", "bounce": "bounce_interval_s"}
         raise MeasurementsError(
             f"{path}:{line}: column '{cols[forms[1]]}': a file gives the impacts in one form; "
-            f"this header has both {cols[forms[0]]} and {cols[forms[1]]}"
-        )
+            f"this header has both {cols[forms[0]]} and {cols[forms[1]]}")
     form = forms[0]
     if form == "speed" and not any(c in seen for c in RESTITUTION_COLUMNS):
         raise MeasurementsError(
             f"{path}:{line}: column 'K': missing from the header; give K (energy restitution) "
-            "or e (velocity ratio, K = e^2)"
-        )
+            "or e (velocity ratio, K = e^2)")
     if form != "speed":
         extra = [c for c in RESTITUTION_COLUMNS if c in seen]
         if extra:
             raise MeasurementsError(
                 f"{path}:{line}: column '{extra[0]}': not with "
                 f"{'drop/rebound heights' if form == 'heights' else 'bounce intervals'}, "
-                "which give the restitution themselves"
-            )
+                "which give the restitution themselves")
     if form == "heights":
         for c in HEIGHT_COLUMNS:
             if c not in seen:
                 raise MeasurementsError(
                     f"{path}:{line}: column '{c}': missing from the header; drop and rebound "
-                    "heights go together"
-                )
+                    "heights go together")
     if form == "bounce" and "contact_time_s" in seen:
         raise MeasurementsError(
             f"{path}:{line}: column 'contact_time_s': not with bounce intervals (one row per "
-            "flight, not per impact)"
-        )
+            "flight, not per impact)")
     seen["__form__"] = form  # type: ignore[assignment]
     return seen
 
@@ -360,8 +347,7 @@ def _restitution(path: Path, line: int, f: dict[str, str]) -> float:
         if abs(K - e * e) > tol:
             raise MeasurementsError(
                 f"{path}:{line}: columns 'K' and 'e' disagree: K = {f['K']} but e^2 = "
-                f"{e * e:.6g} (K = e^2 to within the printed digits, +-{tol:.2g})"
-            )
+                f"{e * e:.6g} (K = e^2 to within the printed digits, +-{tol:.2g})")
     k = K if K is not None else e * e
     col = "K" if K is not None else "e"
     text = f[col]
@@ -369,13 +355,11 @@ def _restitution(path: Path, line: int, f: dict[str, str]) -> float:
     if k < K_MIN:
         raise MeasurementsError(
             f"{_where(path, line, col)}: K must be >= {K_MIN:g} (the universal curve's range "
-            f"the inversion accepts); got {excerpt(text)}"
-        )
+            f"the inversion accepts); got {excerpt(text)}")
     if 1.0 - K_ELASTIC_GAP < k < 1.0:
         raise MeasurementsError(
             f"{_where(path, line, col)}: K is within {K_ELASTIC_GAP:g} of 1, closer than the "
-            f"solver resolves: write 1 for an elastic impact; got {excerpt(text)}"
-        )
+            f"solver resolves: write 1 for an elastic impact; got {excerpt(text)}")
     return k
 
 
@@ -456,8 +440,7 @@ def _parse_row(p: Path, line: int, f: Mapping[str, str], form: str, g: float,
     if flag not in ("true", "false"):
         raise MeasurementsError(
             f"{_where(p, line, 'synthetic')}: must be true or false; got "
-            f"{excerpt(f['synthetic'])}"
-        )
+            f"{excerpt(f['synthetic'])}")
     cols["synthetic"].append(flag == "true")
 
 
@@ -485,8 +468,7 @@ def parse_impacts(path: str | Path, data: bytes,
             hint = f" (decimal commas? {EXPORT_HINT})" if commas else ""
             raise MeasurementsError(
                 f"{p}:{line}: expected {len(header)} fields as in the header (line {hline}), "
-                f"got {len(row)}{hint}"
-            )
+                f"got {len(row)}{hint}")
         f = {c: row[j] for c, j in idx.items()}
         key = tuple(_value_key(c) for c in row)  # 6.4e-3 and 0.0064 are one value
         if key in first:
@@ -514,8 +496,7 @@ def parse_impacts(path: str | Path, data: bytes,
         lines = cols["line"]
         raise MeasurementsError(
             f"{p}:{lines[0]}-{lines[-1]}: column '{'K' if 'K' in idx else 'e'}': every K is "
-            f"below {K_ALL_BELOW} (largest {K.max():.3g}); {PERCENT_HINT}"
-        )
+            f"below {K_ALL_BELOW} (largest {K.max():.3g}); {PERCENT_HINT}")
     t = np.asarray(cols["contact_time_s"], float)
     if np.all(np.isfinite(t)):
         distinct = np.unique(t[K < 1.0])
@@ -524,8 +505,7 @@ def parse_impacts(path: str | Path, data: bytes,
                 f"{p}:{lines[0]}-{lines[-1]}: column 'contact_time_s': the fit beta = "
                 f"(T/t_i)^q needs impacts at >= {MIN_DISTINCT_TIMES} distinct contact times "
                 f"with K < 1; got {distinct.size} (leave the cells empty where no time was "
-                "measured: the restitution-only fit, docs/own-data.md)"
-            )
+                "measured: the restitution-only fit, docs/own-data.md)")
     src = {"speed": ",".join(c for c in RESTITUTION_COLUMNS if c in idx),
            "heights": ",".join(HEIGHT_COLUMNS), "bounce": "bounce_interval_s"}[form]
     if dups:
