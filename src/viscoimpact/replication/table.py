@@ -443,21 +443,18 @@ def _br_rows(br: xr.Dataset, paper: dict[str, PaperNumber]) -> dict[str, Reprodu
         f"{float(br['t_check'][-1]):g} s: {float(br['H_chord_slope']):.4f} (quadrature "
         f"{float(br['H_chord_slope_numeric']):.4f}); the local slope falls from {sl[0]:.3f} to "
         f"{sl[-1]:.3f} and equals the mean at {1e3 * float(br['t_local_slope_chord']):.2f} ms"))
-    ne, nh = br["nr_eta"].values, br["nr_H"].values
-    lam = br["nr_eta_over_G"].values
-    Gnr = float(br["nr_G"])
+    ne, nh, lam = (br[k].values for k in ("nr_eta", "nr_H", "nr_eta_over_G"))
     r["NR_eta"] = Reproduced.spread(ne, note=(
-        f"({lam[0]:.2g}-{lam[-1]:.2g}) s x G = E/3 = {Gnr:.4g} Pa: {ne.min():.3g}-"
+        f"({lam[0]:.2g}-{lam[-1]:.2g}) s x G = E/3 = {float(br['nr_G']):.4g} Pa: {ne.min():.3g}-"
         f"{ne.max():.3g} Pa s; with the tensile modulus as G: {ne.min() * 3:.3g}-"
         f"{ne.max() * 3:.3g}"))
-    t_h = float(br["nr_t_H"])
     ratio = ""
     if "NR_eta" in paper and "NR_H" in paper:
         ratio = (f"; the printed {paper['NR_eta'].value:g} Pa s / "
                  f"{paper['NR_H'].value:g} Pa = {paper['NR_eta'].value / paper['NR_H'].value:g}"
                  " s")
     r["NR_H"] = Reproduced.spread(nh, note=(
-        f"eta_i/t_i at t_i = {t_h:g} s: {nh.min():.3g}-{nh.max():.3g} Pa{ratio}"))
+        f"eta_i/t_i at t_i = {float(br['nr_t_H']):g} s: {nh.min():.3g}-{nh.max():.3g} Pa{ratio}"))
     ex = br["exponent_numeric"].values
     r["eq10_exponent"] = Reproduced(float(np.mean(ex)), note=(
         f"ln(G_i/C)/ln(1 + beta) of the quadrature: {np.mean(ex):.10g}, constant to "
@@ -468,16 +465,14 @@ def _br_rows(br: xr.Dataset, paper: dict[str, PaperNumber]) -> dict[str, Reprodu
 
 def _southern_rows(fig4: xr.Dataset) -> dict[str, Reproduced]:
     """The durations of Southern & Thomas' impacts on the BR curve of Fig. 4a."""
-    r: dict[str, Reproduced] = {}
     tc = fig4["t_curve_at_X_range"].values
     xr_ = (float(fig4["X_min"].min()), float(fig4["X_max"].max()))
-    for j, nid in enumerate(("southern_t_i_min", "southern_t_i_max")):
-        r[nid] = Reproduced(float(tc[j]), note=(
-            f"the BR curve (Eq. 14, C = 0.87 G_e) at (M^2/(R U0))^(1/5) = {xr_[j]:.3g} "
-            f"(balls {100 * float(fig4['ball_diameter'].min()):g}-"
-            f"{100 * float(fig4['ball_diameter'].max()):g} cm at 0.03-1.7 m/s): "
-            f"{1e3 * tc[0]:.3g}-{1e3 * tc[1]:.3g} ms"))
-    return r
+    return {nid: Reproduced(float(tc[j]), note=(
+        f"the BR curve (Eq. 14, C = 0.87 G_e) at (M^2/(R U0))^(1/5) = {xr_[j]:.3g} "
+        f"(balls {100 * float(fig4['ball_diameter'].min()):g}-"
+        f"{100 * float(fig4['ball_diameter'].max()):g} cm at 0.03-1.7 m/s): "
+        f"{1e3 * tc[0]:.3g}-{1e3 * tc[1]:.3g} ms"))
+        for j, nid in enumerate(("southern_t_i_min", "southern_t_i_max"))}
 
 
 def replication_table(paper: dict[str, PaperNumber],
