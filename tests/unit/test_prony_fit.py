@@ -244,3 +244,21 @@ def test_law_misfit_message_against_the_scatter_of_repeats():
     d1, u1 = np.geomspace(0.01, 0.05, 6), np.geomspace(0.1, 1, 6)
     assert "above 0.1" in law_misfit_message(d1, u1, np.zeros(6) + 0.2, np.zeros(6), 0.2)
     assert law_misfit_message(d1, u1, np.zeros(6), np.zeros(6), 0.05) is None
+
+
+@pytest.mark.parametrize(("res", "lo", "hi"), [
+    ([0.1, 0.6, 1.0, 0.7, 0.2, 0.9], 1, 3),  # a gap (0.2) ends the span before the 0.9
+    ([1.0, 0.5, 0.4, 0.8], 0, 1),  # the largest at the first mode; 0.5 is at the level
+    ([0.3, 0.2, 0.6, 1.0], 2, 3),  # the largest at the last mode
+    ([0.9, 0.8, 1.0, 0.6], 0, 3),  # every mode above the level
+])
+def test_window_is_the_span_around_the_largest_resolution_above_the_level(res, lo, hi):
+    """The sensed window, worked out by hand: the modes next to the largest resolution whose
+    resolution is >= WINDOW_LEVEL (0.5) of it, edges half a grid cell (geometric) out."""
+    from viscoimpact.measurements.prony_fit import WINDOW_LEVEL, _window
+
+    assert WINDOW_LEVEL == 0.5
+    lam = np.geomspace(1e-4, 1e-4 * 10 ** (len(res) - 1), len(res))  # a decade a cell
+    edge = np.sqrt(10.0)
+    assert _window(lam, np.array(res)) == pytest.approx((lam[lo] / edge, lam[hi] * edge),
+                                                        rel=1e-12)
