@@ -12,6 +12,7 @@ import numpy as np
 import xarray as xr
 
 from .. import __version__
+from ..cf import cf_var as _v
 from ..model import DEFAULT_RTOL, SOLVER, trajectory
 from ..paper import PAPER
 
@@ -55,24 +56,19 @@ def contact_radius_dataset(s_values, n_t: int = 401, rtol: float = DEFAULT_RTOL)
     dims = ("s", "t_frac")
     return xr.Dataset(
         {
-            "x": (dims, x, {"long_name": "contact radius a/a0", "units": "1"}),
-            "y": (dims, y, {"long_name": "displacement of the centre of mass h/h0", "units": "1"}),
-            "u": (dims, u, {"long_name": "speed U/U0, positive toward the barrier", "units": "1"}),
-            "t1_frac": (dims, t1, {
-                "long_name": "t_1(t)/t_i: earlier instant with the same contact radius",
-                "units": "1", "comment": "defined for t > t_m (stage 2) only"}),
-            "tau_m": ("s", scal["tau_m"], {"long_name": "end of stage 1 tau_m(1, s)",
-                                           "units": "1"}),
-            "tau_i": ("s", scal["tau_i"], {"long_name": "impact duration tau_i(1, s)",
-                                           "units": "1"}),
-            "y_m": ("s", scal["y_m"], {"long_name": "maximal displacement y_m(1, s)",
-                                       "units": "1"}),
-            "K": ("s", scal["K"], {"long_name": "restitution coefficient", "units": "1"}),
+            "x": _v(dims, x, "contact radius a/a0", "1"),
+            "y": _v(dims, y, "displacement of the centre of mass h/h0", "1"),
+            "u": _v(dims, u, "speed U/U0, positive toward the barrier", "1"),
+            "t1_frac": _v(dims, t1, "t_1(t)/t_i: earlier instant with the same contact radius",
+                          "1", comment="defined for t > t_m (stage 2) only"),
+            "tau_m": _v("s", scal["tau_m"], "end of stage 1 tau_m(1, s)", "1"),
+            "tau_i": _v("s", scal["tau_i"], "impact duration tau_i(1, s)", "1"),
+            "y_m": _v("s", scal["y_m"], "maximal displacement y_m(1, s)", "1"),
+            "K": _v("s", scal["K"], "restitution coefficient", "1"),
         },
         coords={
-            "s": ("s", s_values, {"long_name": "similarity parameter g2/g1^(3/5)", "units": "1"}),
-            "t_frac": ("t_frac", frac, {"long_name": "time over impact duration t/t_i",
-                                        "units": "1"}),
+            "s": _v("s", s_values, "similarity parameter g2/g1^(3/5)", "1"),
+            "t_frac": _v("t_frac", frac, "time over impact duration t/t_i", "1"),
         },
         attrs={
             "title": "Contact radius through the impact, Fig. 1",
