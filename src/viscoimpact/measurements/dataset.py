@@ -145,17 +145,15 @@ def spectrum_fit(imp: Impacts, nu: float, model: str = DEFAULT_MODEL,
 
 def _full_parts(ff: FitResult) -> tuple[dict, dict, dict]:
     """Variables, attributes and coordinate of a full-model fit in spectrum.nc."""
-    par = ("parameter", list(ff.params), {"long_name": "fitted parameter (natural log "
-                                          "of T s, C Pa)", "units": "1"})
+    par = _v("parameter", list(ff.params), "fitted parameter (natural log of T s, C Pa)", "1")
+    IP = ("impact", "parameter")
     variables = {
         "K_full": _v("impact", ff.K, "K of the full model at the fitted law", "1"),
         "t_full": _v("impact", ff.t_i, "t_i of the full model at the fitted law", "s"),
-        "jac_lnK": (("impact", "parameter"), ff.jac_lnK,
-                    {"long_name": "Jacobian of ln K (full model) in the parameters at the "
-                                  "fit (0: impact not fitted)", "units": "1"}),
-        "jac_lnt": (("impact", "parameter"), ff.jac_lnt,
-                    {"long_name": "Jacobian of ln t_i (full model) in the parameters at "
-                                  "the fit (0: impact not fitted)", "units": "1"}),
+        "jac_lnK": _v(IP, ff.jac_lnK, "Jacobian of ln K (full model) in the parameters at the "
+                      "fit (0: impact not fitted)", "1"),
+        "jac_lnt": _v(IP, ff.jac_lnt, "Jacobian of ln t_i (full model) in the parameters at "
+                      "the fit (0: impact not fitted)", "1"),
         "res_lnK": _v("impact", ff.res_lnK, "residual ln K_model - ln K (0: not fitted)", "1"),
         "res_lnt": _v("impact", ff.res_lnt, "residual ln t_model - ln t_i (0: not fitted)",
                       "1"),
