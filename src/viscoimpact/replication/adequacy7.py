@@ -14,6 +14,7 @@ import numpy as np
 import xarray as xr
 
 from .. import __version__
+from ..cf import cf_var
 from ..hereditary import Prony
 from ..hereditary_fast import solve_hereditary_fast
 from ..io import progress
@@ -88,15 +89,12 @@ def adequacy_dataset(n_d: int = 9, n_u: int = 9, n_r: int = 17,
     ds = xr.Dataset(
         {k: (dims, val, {"long_name": ln, "units": "1"}) for k, (dims, val, ln) in v.items()},
         coords={
-            "diameter": ("diameter", d, {"long_name": "steel ball diameter", "units": "m"}),
-            "speed": ("speed", u, {"long_name": "impact speed U0", "units": "m/s"}),
-            "spectrum": ("spectrum", np.array(kinds), {"long_name": "spectrum: one mode "
-                         "G_inf + G_inf exp(-t/lambda), or Eq. (10) law with this q",
-                         "units": ""}),
-            "lam": ("lam", r, {"long_name": "lambda (or T) / t0 (t0 of Eqs. 8-9 with G_inf)",
-                               "units": "1"}),
-            "level": ("level", np.array(LEVELS), {"long_name": "tolerance levels of the chart",
-                                                  "units": "1"}),
+            "diameter": cf_var("diameter", d, "steel ball diameter", "m"),
+            "speed": cf_var("speed", u, "impact speed U0", "m/s"),
+            "spectrum": cf_var("spectrum", np.array(kinds), "spectrum: one mode G_inf + G_inf "
+                               "exp(-t/lambda), or Eq. (10) law with this q", ""),
+            "lam": cf_var("lam", r, "lambda (or T) / t0 (t0 of Eqs. 8-9 with G_inf)", "1"),
+            "level": cf_var("level", np.array(LEVELS), "tolerance levels of the chart", "1"),
         },
         attrs={
             "title": "Where approximation (7) is adequate: its error against the full "
