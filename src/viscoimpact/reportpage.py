@@ -169,82 +169,93 @@ def _csv_frame(entry: dict, path: Path) -> pd.DataFrame:
     return pd.read_csv(io.BytesIO(raw))
 
 
+class _Results:
+    """The report's results as the page shows them: in the report's order, each figure's PDF
+    as a link beside its PNG, grouped into tables, figures, benchmarks and other files."""
+
+    def __init__(self, results: dict, categories: dict, work: Path):
+        self.results, self.work = results, work
+        order = [key for cat in categories.values() for files in cat.values() for key in files]
+        order += [k for k in results if k not in order]
+        self.cat_of = {key: (cat, sub) for cat, subs in categories.items()
+                       for sub, files in subs.items() for key in files}
+        self.pdf_of = {}
+        for key in results:
+            if key.endswith(".png"):
+                pdf = key.removesuffix(".png") + ".pdf"
+                if pdf in results or (work / pdf).is_file():
+                    self.pdf_of[key] = pdf
+        shown_as_link = set(self.pdf_of.values())
+        self.groups: dict[str, list[str]] = {"table": [], "figure": [], "bench": [], "file": []}
+        for key in order:
+            if key not in shown_as_link:
+                group = "bench" if key.startswith(BENCH_PREFIX) else self.kind(key)
+                self.groups[group].append(key)
+
+    def kind(self, key: str) -> str:
+        mime = self.results[key]["mime_type"]
+        return "table" if mime == "text/csv" else ("figure" if mime.startswith("image/")
+                                                   else "file")
+
+    def title(self, key: str) -> str:
+        cat, sub = self.cat_of.get(key, ("", ""))
+        label = " / ".join(x for x in (cat, sub) if x and x != "Other")
+        return f"{html.escape(label)}: {html.escape(Path(key).name)}" if label \
+            else html.escape(Path(key).name)
+
+    def render(self, key: str) -> str:
+        """One result: a table in full, a figure with its PDF linked, or a file's link."""
+        entry, k = self.results[key], self.kind(key)
+        caption = entry["caption"] if k == "figure" else _without_tables(entry["caption"])
+        if k == "table":
+            df = _csv_frame(entry, self.work / key)
+            inner = (f'<div class="caption">{caption}</div><p class="files">{_link(key)} '
+                     f"(every digit; {len(df)} rows)</p>{csv_table(df, 't-' + _anchor(key))}")
+        elif k == "figure":
+            links = ([_link(self.pdf_of[key], "PDF")] if key in self.pdf_of else []) \
+                + [_link(key, "PNG")]
+            inner = (f'<img src="{html.escape(_rel(key))}" alt="{html.escape(key)}">'
+                     f'<p class="files">{" ".join(links)}</p><div class="caption">{caption}'
+                     "</div>")
+        else:
+            inner = (f'<p class="files">{_link(key)} ({html.escape(entry["size"])})</p>'
+                     f'<div class="caption">{caption}</div>')
+        return (f'<section class="item" id="{_anchor(key)}"><h3>{self.title(key)}</h3>{inner}'
+                "</section>")
+
+    def toc(self, group: str) -> str:
+        return "".join(f'<li><a href="#{_anchor(k)}">{self.title(k)}</a></li>'
+                       for k in self.groups[group])
+
+
+def _rel(key: str) -> str:
+    """A result's link from the page in results/ (the report's keys are relative to the
+    run's folder)."""
+    return Path(key).relative_to("results").as_posix() if key.startswith("results/") \
+        else Path("..", key).as_posix()
+
+
+def _link(key: str, text: str | None = None) -> str:
+    return f'<a href="{html.escape(_rel(key))}">{html.escape(text or key)}</a>'
+
+
 def build_page(report_html: str | Path, dest: str | Path) -> Path:
     """Write the readable page at ``dest`` from the Snakemake report ``report_html`` (both
     in results/; the links are relative to ``dest``'s folder, the report's keys to its
     parent's)."""
     report_html, dest = Path(report_html), Path(dest)
     results, categories, _front = read_report(report_html)
-    here = dest.parent.resolve()
-    work = here.parent  # the report's keys (results/...) are relative to the run's folder
-
-    def rel(key: str) -> str:
-        return Path(key).relative_to("results").as_posix() if key.startswith("results/") \
-            else Path("..", key).as_posix()
-
-    order = [key for cat in categories.values() for files in cat.values() for key in files]
-    order += [k for k in results if k not in order]
-    cat_of = {key: (cat, sub) for cat, subs in categories.items()
-              for sub, files in subs.items() for key in files}
-    pdf_of = {}
-    for key in results:
-        if key.endswith(".png"):
-            pdf = key.removesuffix(".png") + ".pdf"
-            if pdf in results or (work / pdf).is_file():
-                pdf_of[key] = pdf
-    shown_as_link = set(pdf_of.values())
-
-    def kind(key: str) -> str:
-        mime = results[key]["mime_type"]
-        return "table" if mime == "text/csv" else ("figure" if mime.startswith("image/")
-                                                   else "file")
-
-    groups: dict[str, list[str]] = {"table": [], "figure": [], "bench": [], "file": []}
-    for key in order:
-        if key not in shown_as_link:
-            groups["bench" if key.startswith(BENCH_PREFIX) else kind(key)].append(key)
-    tables, figures = groups["table"], groups["figure"]
-
-    def title(key: str) -> str:
-        cat, sub = cat_of.get(key, ("", ""))
-        label = " / ".join(x for x in (cat, sub) if x and x != "Other")
-        return f"{html.escape(label)}: {html.escape(Path(key).name)}" if label \
-            else html.escape(Path(key).name)
-
-    def link(key: str, text: str | None = None) -> str:
-        return f'<a href="{html.escape(rel(key))}">{html.escape(text or key)}</a>'
-
-    def render(key: str) -> str:
-        """One result: a table in full, a figure with its PDF linked, or a file's link."""
-        entry, k = results[key], kind(key)
-        caption = entry["caption"] if k == "figure" else _without_tables(entry["caption"])
-        if k == "table":
-            df = _csv_frame(entry, work / key)
-            inner = (f'<div class="caption">{caption}</div><p class="files">{link(key)} '
-                     f"(every digit; {len(df)} rows)</p>{csv_table(df, 't-' + _anchor(key))}")
-        elif k == "figure":
-            links = ([link(pdf_of[key], "PDF")] if key in pdf_of else []) + [link(key, "PNG")]
-            inner = (f'<img src="{html.escape(rel(key))}" alt="{html.escape(key)}">'
-                     f'<p class="files">{" ".join(links)}</p><div class="caption">{caption}'
-                     "</div>")
-        else:
-            inner = (f'<p class="files">{link(key)} ({html.escape(entry["size"])})</p>'
-                     f'<div class="caption">{caption}</div>')
-        return (f'<section class="item" id="{_anchor(key)}"><h3>{title(key)}</h3>{inner}'
-                "</section>")
-
+    # the report's keys (results/...) are relative to the run's folder
+    res = _Results(results, categories, dest.parent.resolve().parent)
+    groups = res.groups
     blocks = [
-        ("tables", "Tables", "".join(map(render, tables))),
-        ("figures", "Figures", "".join(map(render, figures))),
+        ("tables", "Tables", "".join(map(res.render, groups["table"]))),
+        ("figures", "Figures", "".join(map(res.render, groups["figure"]))),
         ("benchmarks", "Benchmarks",
-         "".join(map(render, groups["bench"])) or f'<p id="no-bench">{NO_BENCH}</p>'),
+         "".join(map(res.render, groups["bench"])) or f'<p id="no-bench">{NO_BENCH}</p>'),
     ]
     if groups["file"]:
-        blocks.append(("files", "Other results", "".join(map(render, groups["file"]))))
-
-    def toc(keys):
-        return "".join(f'<li><a href="#{_anchor(k)}">{title(k)}</a></li>' for k in keys)
-
+        blocks.append(("files", "Other results", "".join(map(res.render, groups["file"]))))
     nav = "".join(f'<li><a href="#{bid}">{name}</a></li>' for bid, name, _ in blocks)
     body = "".join(f'<h2 id="{bid}">{name}</h2>{content}' for bid, name, content in blocks)
     page = f"""<!DOCTYPE html>
@@ -258,7 +269,7 @@ def build_page(report_html: str | Path, dest: str | Path) -> Path:
 its caption and PDF, the benchmarks. The record of the run (rules, code, run times,
 configuration) is Snakemake's report, <a href="{html.escape(report_html.name)}">{
 html.escape(report_html.name)}</a>.</p>
-<nav><ul>{nav}</ul><ul>{toc(tables)}</ul><ul>{toc(figures)}</ul></nav>
+<nav><ul>{nav}</ul><ul>{res.toc("table")}</ul><ul>{res.toc("figure")}</ul></nav>
 </header><main>{body}</main>
 <script>{_FILTER_JS}</script></body></html>
 """

@@ -105,8 +105,19 @@ class _Rows:
         return b.fmul(p, b.bitcast(e, self.vec))
 
 
-def _lanes(nl) -> int | None:
-    return nl.literal_value if isinstance(nl, types.IntegerLiteral) else None
+def _lane_kernel(emit, args: tuple):
+    """The typing result of an intrinsic on rows of lanes: ``(signature, codegen)``, where
+    codegen builds the body with ``emit(v, builder, llvm_args)`` (``v``: the :class:`_Rows`
+    helpers); None unless the last argument, the lane count, is a literal."""
+    nl = args[-1]
+    if not isinstance(nl, types.IntegerLiteral):
+        return None
+
+    def codegen(context, builder, signature, llvm_args):
+        emit(_Rows(context, builder, signature, llvm_args, nl.literal_value), builder, llvm_args)
+        return context.get_dummy_value()
+
+    return types.void(*args), codegen
 
 
 @intrinsic(prefer_literal=True)
@@ -123,14 +134,7 @@ def vtaylor(typingctx, P, U, T, A, W, S, n, two, nl):
     the products).  ``A * P = p^3`` is formed only when ``two`` is nonzero (some lane in
     stage 2; ``pf = 0`` in stage 1).
     """
-    w = _lanes(nl)
-    if w is None:
-        return None
-    sig = types.void(P, U, T, A, W, S, n, two, nl)
-
-    def codegen(context, builder, signature, args):
-        v = _Rows(context, builder, signature, args, w)
-        b = builder
+    def emit(v, b, args):
         iP, iU, iT, iA, iW, iS = range(6)
         n, two = args[6], args[7]
         ph, pf, wa, wu, ue, tt = (v.load(iS, r) for r in (S_PH, S_PF, S_WA, S_WU, S_UE, S_T))
@@ -190,9 +194,8 @@ def vtaylor(typingctx, P, U, T, A, W, S, n, two, nl):
             v.store(iP, k1, b.fmul(rk, v.fma(pf, f, b.fmul(ph, uk))))
             v.store(iU, k1, b.fmul(rk, b.fmul(ue, e)))
             v.store(iT, k1, b.fmul(rk, b.fmul(tt, v.load(iP, k))))
-        return context.get_dummy_value()
 
-    return sig, codegen
+    return _lane_kernel(emit, (P, U, T, A, W, S, n, two, nl))
 
 
 @intrinsic(prefer_literal=True)
@@ -205,14 +208,7 @@ def vstep(typingctx, out, orow, P, U, n, shift, nl):
     Logarithms and powers are the bit-pattern approximations of :class:`_Rows` (h to ~1e-3,
     far inside the step rule's own safety margin); h is clamped to 2**[-1000, 1000].
     """
-    w = _lanes(nl)
-    if w is None:
-        return None
-    sig = types.void(out, orow, P, U, n, shift, nl)
-
-    def codegen(context, builder, signature, args):
-        v = _Rows(context, builder, signature, args, w)
-        b = builder
+    def emit(v, b, args):
         orow, n, shift = args[1], args[4], args[5]
         tail = []
         for t in range(5):
@@ -243,22 +239,14 @@ def vstep(typingctx, out, orow, P, U, n, shift, nl):
             y = b.fadd(rho, v.splat(shift))
             h = v.exp2(v.max(v.min(y, v.splat(1000.0)), v.splat(-1000.0)))
         v.store(0, orow, h)
-        return context.get_dummy_value()
 
-    return sig, codegen
+    return _lane_kernel(emit, (out, orow, P, U, n, shift, nl))
 
 
 @intrinsic(prefer_literal=True)
 def vhorner(typingctx, out, orow, C, n, hv, hrow, nl):
     """``out[orow] = sum_k C[k] h^k`` (k = 0..n) with each lane's own ``h = hv[hrow]``."""
-    w = _lanes(nl)
-    if w is None:
-        return None
-    sig = types.void(out, orow, C, n, hv, hrow, nl)
-
-    def codegen(context, builder, signature, args):
-        v = _Rows(context, builder, signature, args, w)
-        b = builder
+    def emit(v, b, args):
         orow, n, hrow = args[1], args[3], args[5]
         h = v.load(4, hrow)
         acc = cgutils.alloca_once_value(b, v.load(2, n))
@@ -266,6 +254,5 @@ def vhorner(typingctx, out, orow, C, n, hv, hrow, nl):
             k = b.sub(b.sub(n, lp.index), ir.Constant(_I64, 1))
             b.store(v.fma(b.load(acc), h, v.load(2, k)), acc)
         v.store(0, orow, b.load(acc))
-        return context.get_dummy_value()
 
-    return sig, codegen
+    return _lane_kernel(emit, (out, orow, C, n, hv, hrow, nl))

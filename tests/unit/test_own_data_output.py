@@ -18,6 +18,7 @@ import pytest
 import xarray as xr
 
 from viscoimpact.cli import _cli_terms, build_parser
+from viscoimpact.plots import common
 from viscoimpact.plots import restitution_fit as rf
 from viscoimpact.replication.captions import identifiability_reason, law_hint
 
@@ -60,7 +61,8 @@ class Drawn:
 
 def _drawn(monkeypatch, ds) -> Drawn:
     out = []
-    monkeypatch.setattr(rf, "save_figure", lambda fig, stem: out.append(Drawn(fig)) or [])
+    # every figure is written by common.save_figure (through common.draw_and_save)
+    monkeypatch.setattr(common, "save_figure", lambda fig, stem: out.append(Drawn(fig)) or [])
     rf.plot_restitution_fit(ds, "unused")
     return out[0]
 

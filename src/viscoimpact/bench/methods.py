@@ -122,71 +122,59 @@ def _root(y, clamp):
 
 
 @njit(cache=True)
+def _rk2_rhs(stage2, g1, g2, y, u, clamp):
+    """Eq. (8), ``dy = u, du = -g1 y^{3/2} - (3/2) g2 y^{1/2} u`` (stage 1), or Eq. (9),
+    ``dy_e = -u - g2 y_e^{3/2}, du = g1 y_e^{3/2}`` (stage 2), and 1 if y < 0 (counted)."""
+    r = _root(y, clamp)
+    if stage2:
+        w = y * r
+        return -u - g2 * w, g1 * w, int(y < 0.0)
+    return u, -g1 * y * r - 1.5 * g2 * r * u, int(y < 0.0)
+
+
+@njit(cache=True)
+def _rk2_stage(stage2, g1, g2, dt, tau, y, u, steps, max_steps, clamp, neg):
+    """Heun steps of one stage from (tau, y, u) until its event (u = 0 in stage 1, y_e = 0 in
+    stage 2), located by linear interpolation between the two steps around it.
+
+    Returns tau, y, u at the event, the steps, the evaluations at y < 0 and a status: 0 at
+    the event, 1 at a NaN (a naive loop ``while u > 0`` just stops), 3 out of steps.
+    """
+    while True:
+        if steps >= max_steps:
+            return np.nan, np.nan, np.nan, steps, neg, 3
+        k1y, k1u, n1 = _rk2_rhs(stage2, g1, g2, y, u, clamp)
+        yp = y + dt * k1y
+        up = u + dt * k1u
+        k2y, k2u, n2 = _rk2_rhs(stage2, g1, g2, yp, up, clamp)
+        neg += n1 + n2
+        yn = y + 0.5 * dt * (k1y + k2y)
+        un = u + 0.5 * dt * (k1u + k2u)
+        steps += 1
+        if not (un == un and yn == yn):
+            return np.nan, np.nan, np.nan, steps, neg, 1
+        e, en = (y, yn) if stage2 else (u, un)
+        if en <= 0.0:
+            th = e / (e - en)
+            return tau + th * dt, y + th * (yn - y), u + th * (un - u), steps, neg, 0
+        tau, y, u = tau + dt, yn, un
+
+
+@njit(cache=True)
 def _rk2_one(g1, g2, dt, max_steps, clamp):
     """Heun's method on Eqs. (8)-(9) with a fixed step ``dt``; events by linear interpolation.
 
     Returns tau_m, y_m, tau_i, u_e, steps, raw status, evaluations at y < 0.
     """
-    neg = 0
-    steps = 0
-    # stage 1, Eq. (8): du = -g1 y^{3/2} - (3/2) g2 y^{1/2} u, dy = u, until u = 0
-    tau, y, u = 0.0, 0.0, 1.0
-    tau_m = np.nan
-    y_m = np.nan
-    while True:
-        if steps >= max_steps:
-            return tau_m, y_m, np.nan, np.nan, steps, 3, neg
-        r = _root(y, clamp)
-        if y < 0.0:
-            neg += 1
-        k1y = u
-        k1u = -g1 * y * r - 1.5 * g2 * r * u
-        yp = y + dt * k1y
-        up = u + dt * k1u
-        rp = _root(yp, clamp)
-        if yp < 0.0:
-            neg += 1
-        k2y = up
-        k2u = -g1 * yp * rp - 1.5 * g2 * rp * up
-        yn = y + 0.5 * dt * (k1y + k2y)
-        un = u + 0.5 * dt * (k1u + k2u)
-        steps += 1
-        if not (un == un and yn == yn):  # NaN: a naive loop `while u > 0` just stops
-            return np.nan, np.nan, np.nan, np.nan, steps, 0, neg
-        if un <= 0.0:
-            th = u / (u - un)
-            tau_m = tau + th * dt
-            y_m = y + th * (yn - y)
-            break
-        tau, y, u = tau + dt, yn, un
-    # stage 2, Eq. (9): du = g1 y_e^{3/2}, dy_e = -u - g2 y_e^{3/2}, until y_e = 0
-    tau, ye, u = tau_m, y_m, 0.0
-    while True:
-        if steps >= max_steps:
-            return tau_m, y_m, np.nan, np.nan, steps, 3, neg
-        r = _root(ye, clamp)
-        if ye < 0.0:
-            neg += 1
-        w = ye * r
-        k1y = -u - g2 * w
-        k1u = g1 * w
-        yp = ye + dt * k1y
-        up = u + dt * k1u
-        rp = _root(yp, clamp)
-        if yp < 0.0:
-            neg += 1
-        wp = yp * rp
-        k2y = -up - g2 * wp
-        k2u = g1 * wp
-        yn = ye + 0.5 * dt * (k1y + k2y)
-        un = u + 0.5 * dt * (k1u + k2u)
-        steps += 1
-        if not (un == un and yn == yn):
-            return tau_m, y_m, np.nan, np.nan, steps, 0, neg
-        if yn <= 0.0:
-            th = ye / (ye - yn)
-            return tau_m, y_m, tau + th * dt, u + th * (un - u), steps, 0, neg
-        tau, ye, u = tau + dt, yn, un
+    tau_m, y_m, _, steps, neg, st = _rk2_stage(False, g1, g2, dt, 0.0, 0.0, 1.0, 0, max_steps,
+                                               clamp, 0)
+    if st != 0:  # stage 1 out of steps (dnf) or at a NaN (finished, NaN results)
+        return np.nan, np.nan, np.nan, np.nan, steps, DNF if st == 3 else FINISHED, neg
+    tau_i, _, u_e, steps, neg, st = _rk2_stage(True, g1, g2, dt, tau_m, y_m, 0.0, steps,
+                                               max_steps, clamp, neg)
+    if st != 0:
+        return tau_m, y_m, np.nan, np.nan, steps, DNF if st == 3 else FINISHED, neg
+    return tau_m, y_m, tau_i, u_e, steps, FINISHED, neg
 
 
 def solve_rk2(g1, g2, dt: float, guard: str = "clamp", max_steps: int = 10**7) -> dict:
@@ -379,13 +367,20 @@ def solve_vector(method: str, g1, g2, rtol: float | None = None) -> dict:
         warnings.simplefilter("ignore")
         k, tau1 = f(g1, g2)
     dt = time.perf_counter() - t0
+    return _batch_result(g1, g2, np.asarray(k, dtype=float), np.asarray(tau1, dtype=float), dt)
+
+
+def _batch_result(g1, g2, K, tau_i1, dt: float, tau_i=None, u_e=None, raw=None) -> dict:
+    """The output keys of the per-point methods for a call on the whole batch that took
+    ``dt`` seconds (no y_m, tau_m or step count: NaN, 0)."""
     n = g1.size
     nan = np.full(n, np.nan)
     return {
-        "K": np.asarray(k, dtype=float), "tau_i1": np.asarray(tau1, dtype=float),
-        "s": s_of(g1, g2), "tau_m": nan, "y_m": nan, "tau_i": nan, "u_e": nan,
+        "K": K, "tau_i1": tau_i1, "s": s_of(g1, g2), "tau_m": nan, "y_m": nan,
+        "tau_i": nan if tau_i is None else tau_i, "u_e": nan if u_e is None else u_e,
         "seconds": np.full(n, dt / n), "steps": np.zeros(n, dtype=np.int64),
-        "raw": np.zeros(n, dtype=np.int8), "negative": np.zeros(n, dtype=np.int64),
+        "raw": np.zeros(n, dtype=np.int8) if raw is None else raw,
+        "negative": np.zeros(n, dtype=np.int64),
     }
 
 
@@ -405,16 +400,9 @@ def solve_peer(method: str, g1, g2, rtol: float) -> dict:
     t0 = time.perf_counter()
     r = solve(g1, g2, rtol=float(rtol))
     dt = time.perf_counter() - t0
-    n = g1.size
-    nan = np.full(n, np.nan)
     K, tau_i = np.asarray(r["K"], float), np.asarray(r["tau_i"], float)
-    return {
-        "K": K, "tau_i1": tau_i * g1**0.4, "s": s_of(g1, g2), "tau_m": nan, "y_m": nan,
-        "tau_i": tau_i, "u_e": np.sqrt(np.abs(K)), "seconds": np.full(n, dt / n),
-        "steps": np.zeros(n, dtype=np.int64),
-        "raw": np.where(np.asarray(r["status"]) == 0, FINISHED, FAILED).astype(np.int8),
-        "negative": np.zeros(n, dtype=np.int64),
-    }
+    raw = np.where(np.asarray(r["status"]) == 0, FINISHED, FAILED).astype(np.int8)
+    return _batch_result(g1, g2, K, tau_i * g1**0.4, dt, tau_i, np.sqrt(np.abs(K)), raw)
 
 
 def peer_method_available(method: str) -> bool:

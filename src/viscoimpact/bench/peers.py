@@ -39,6 +39,8 @@ import time
 
 import numpy as np
 
+from ..checks import bounded
+
 #: the peers and the package each needs
 PEERS = {"heyoka": "heyoka", "heyoka_batch": "heyoka", "lsoda": "numbalsoda",
          "dop853": "numbalsoda"}
@@ -62,11 +64,11 @@ def peer_available(name: str) -> bool:
     return importlib.util.find_spec(pkg) is not None
 
 
-def _arrays(g1, g2) -> tuple[np.ndarray, np.ndarray]:
-    b1, b2 = np.broadcast_arrays(np.asarray(g1, dtype=float), np.asarray(g2, dtype=float))
-    if np.any(~(b1 > 0)) or np.any(~(b2 >= 0)) or not np.all(np.isfinite(b1 + b2)):
-        raise ValueError("the peers need finite g1 > 0 and g2 >= 0")
-    return np.ascontiguousarray(b1).ravel(), np.ascontiguousarray(b2).ravel()
+def _arrays(g1, g2) -> tuple[np.ndarray, np.ndarray, tuple]:
+    """``g1`` (finite, > 0) and ``g2`` (finite, >= 0) broadcast and flattened, and their
+    broadcast shape (:func:`viscoimpact.checks.bounded`: the message names the argument)."""
+    b1, b2 = np.broadcast_arrays(bounded("g1", g1, 0.0, low_open=True), bounded("g2", g2, 0.0))
+    return np.ascontiguousarray(b1).ravel(), np.ascontiguousarray(b2).ravel(), b1.shape
 
 
 def _result(K, tau_i, status, shape) -> dict:
@@ -125,8 +127,7 @@ _T_END = 1e300
 
 def solve_heyoka(g1, g2, rtol: float = TIGHTEST["heyoka"]) -> dict:
     """heyoka's scalar taylor_adaptive, one reused integrator per stage (module docstring)."""
-    shape = np.broadcast(np.asarray(g1), np.asarray(g2)).shape
-    f1, f2 = _arrays(g1, g2)
+    f1, f2, shape = _arrays(g1, g2)
     ta1, ta2 = _heyoka_integrators("scalar", rtol)
     K = np.empty(f1.size)
     tau_i = np.empty(f1.size)
@@ -185,8 +186,7 @@ def _heyoka_stage(ta, lanes: int, state0: np.ndarray, out: np.ndarray) -> np.nda
 
 def solve_heyoka_batch(g1, g2, rtol: float = TIGHTEST["heyoka_batch"], lanes: int = 8) -> dict:
     """heyoka's taylor_adaptive_batch with ``lanes`` lanes over points sorted by s."""
-    shape = np.broadcast(np.asarray(g1), np.asarray(g2)).shape
-    f1, f2 = _arrays(g1, g2)
+    f1, f2, shape = _arrays(g1, g2)
     ta1, ta2 = _heyoka_integrators("batch", rtol, lanes)
     m = f1.size
     order = np.argsort(f2 / f1**0.6, kind="stable")
@@ -221,6 +221,84 @@ def solve_heyoka_batch(g1, g2, rtol: float = TIGHTEST["heyoka_batch"], lanes: in
 _NUMBALSODA: dict = {}
 
 
+def _shooting_driver(integrate, f1, f2):
+    """The numba loop over the points of one numbalsoda integrator ``integrate`` (lsoda or
+    dop853 with the call of :func:`_numbalsoda_kernels`) on the stage right-hand sides at the
+    cfunc addresses ``f1``, ``f2``: each stage ended by shooting (module docstring)."""
+    from numba import njit
+
+    @njit(error_model="numpy")
+    def leg(f, y0, x, d, rtol, atol):
+        sol, ok = integrate(f, y0, np.array([0.0, x]), d, rtol, atol)
+        return sol[1].copy(), ok
+
+    @njit(error_model="numpy")
+    def stage(f, y0, e, H, d, rtol, atol):
+        """March from y0 in legs of growing length until component e changes sign, then
+        find the end by regula falsi (Illinois) on the length of the last leg, each trial
+        a fresh integration from the last state before the sign change."""
+        y = y0.copy()
+        dt = 0.25 * H
+        y1 = y
+        ok = True
+        for _ in range(400):
+            y1, ok = leg(f, y, dt, d, rtol, atol)
+            if not ok or y1[e] <= 0.0:
+                break
+            y = y1
+            dt *= 1.5
+        if not ok or y1[e] > 0.0:
+            return y1, False
+        lo, hi = 0.0, dt
+        flo, fhi = y[e], y1[e]
+        best = y1
+        side = 0
+        for _ in range(60):
+            x = (lo * fhi - hi * flo) / (fhi - flo)
+            if not lo < x < hi:
+                x = 0.5 * (lo + hi)
+            yx, ok = leg(f, y, x, d, rtol, atol)
+            if not ok:
+                return yx, False
+            best = yx
+            fx = yx[e]
+            if fx == 0.0 or hi - lo <= 4e-16 * hi:
+                break
+            if fx > 0.0:
+                lo, flo = x, fx
+                if side == 1:
+                    fhi *= 0.5
+                side = 1
+            else:
+                hi, fhi = x, fx
+                if side == -1:
+                    flo *= 0.5
+                side = -1
+            if abs(fx) <= 1e-16 * abs(y[e]):
+                break
+        return best, True
+
+    @njit(error_model="numpy")
+    def run(g1, g2, rtol, atol, K, tau_i, status):
+        d = np.zeros(2)
+        for i in range(g1.size):
+            a, b = g1[i], g2[i]
+            d[0] = a
+            d[1] = b
+            h1 = a**-0.2 if b == 0.0 else min(a**-0.2, b ** (-1.0 / 3.0))
+            ym, ok1 = stage(f1, np.array([0.0, 1.0, 0.0]), 1, h1, d, rtol, atol)
+            pm = ym[0]
+            h2 = 1.0 / math.sqrt(a * pm * pm * pm)
+            if b > 0.0:
+                h2 = min(h2, 1.0 / (b * pm * pm))
+            ye, ok2 = stage(f2, np.array([pm, 0.0, 0.0]), 0, h2, d, rtol, atol)
+            K[i] = ye[1] * ye[1]
+            tau_i[i] = ym[2] + ye[2]
+            status[i] = 0 if (ok1 and ok2) else 1
+
+    return run
+
+
 def _numbalsoda_kernels():
     """Right-hand sides of the two stages (cfuncs) and the numba driver loops, built once."""
     if _NUMBALSODA:
@@ -246,78 +324,6 @@ def _numbalsoda_kernels():
 
     f1, f2 = rhs1.address, rhs2.address
 
-    def make(integrate):
-        @njit(error_model="numpy")
-        def leg(f, y0, x, d, rtol, atol):
-            sol, ok = integrate(f, y0, np.array([0.0, x]), d, rtol, atol)
-            return sol[1].copy(), ok
-
-        @njit(error_model="numpy")
-        def stage(f, y0, e, H, d, rtol, atol):
-            """March from y0 in legs of growing length until component e changes sign, then
-            find the end by regula falsi (Illinois) on the length of the last leg, each trial
-            a fresh integration from the last state before the sign change."""
-            y = y0.copy()
-            dt = 0.25 * H
-            y1 = y
-            ok = True
-            for _ in range(400):
-                y1, ok = leg(f, y, dt, d, rtol, atol)
-                if not ok or y1[e] <= 0.0:
-                    break
-                y = y1
-                dt *= 1.5
-            if not ok or y1[e] > 0.0:
-                return y1, False
-            lo, hi = 0.0, dt
-            flo, fhi = y[e], y1[e]
-            best = y1
-            side = 0
-            for _ in range(60):
-                x = (lo * fhi - hi * flo) / (fhi - flo)
-                if not lo < x < hi:
-                    x = 0.5 * (lo + hi)
-                yx, ok = leg(f, y, x, d, rtol, atol)
-                if not ok:
-                    return yx, False
-                best = yx
-                fx = yx[e]
-                if fx == 0.0 or hi - lo <= 4e-16 * hi:
-                    break
-                if fx > 0.0:
-                    lo, flo = x, fx
-                    if side == 1:
-                        fhi *= 0.5
-                    side = 1
-                else:
-                    hi, fhi = x, fx
-                    if side == -1:
-                        flo *= 0.5
-                    side = -1
-                if abs(fx) <= 1e-16 * abs(y[e]):
-                    break
-            return best, True
-
-        @njit(error_model="numpy")
-        def run(g1, g2, rtol, atol, K, tau_i, status):
-            d = np.zeros(2)
-            for i in range(g1.size):
-                a, b = g1[i], g2[i]
-                d[0] = a
-                d[1] = b
-                h1 = a**-0.2 if b == 0.0 else min(a**-0.2, b ** (-1.0 / 3.0))
-                ym, ok1 = stage(f1, np.array([0.0, 1.0, 0.0]), 1, h1, d, rtol, atol)
-                pm = ym[0]
-                h2 = 1.0 / math.sqrt(a * pm * pm * pm)
-                if b > 0.0:
-                    h2 = min(h2, 1.0 / (b * pm * pm))
-                ye, ok2 = stage(f2, np.array([pm, 0.0, 0.0]), 0, h2, d, rtol, atol)
-                K[i] = ye[1] * ye[1]
-                tau_i[i] = ym[2] + ye[2]
-                status[i] = 0 if (ok1 and ok2) else 1
-
-        return run
-
     @njit
     def _lsoda(f, y0, t, d, rtol, atol):
         return lsoda(f, y0, t, data=d, rtol=rtol, atol=atol, mxstep=100000)
@@ -326,14 +332,13 @@ def _numbalsoda_kernels():
     def _dop853(f, y0, t, d, rtol, atol):
         return dop853(f, y0, t, data=d, rtol=rtol, atol=atol, mxstep=100000)
 
-    _NUMBALSODA["lsoda"] = make(_lsoda)
-    _NUMBALSODA["dop853"] = make(_dop853)
+    _NUMBALSODA["lsoda"] = _shooting_driver(_lsoda, f1, f2)
+    _NUMBALSODA["dop853"] = _shooting_driver(_dop853, f1, f2)
     return _NUMBALSODA
 
 
 def _solve_numbalsoda(name: str, g1, g2, rtol: float, atol: float | None) -> dict:
-    shape = np.broadcast(np.asarray(g1), np.asarray(g2)).shape
-    f1, f2 = _arrays(g1, g2)
+    f1, f2, shape = _arrays(g1, g2)
     run = _numbalsoda_kernels()[name]
     K = np.empty(f1.size)
     tau_i = np.empty(f1.size)
@@ -374,36 +379,16 @@ def _max_rel_err(x: np.ndarray, ref: list) -> float:
     return max(float(abs(mpf(float(v)) / r - 1)) for v, r in zip(x, ref, strict=True))
 
 
-def compare_peers(n: int = 2000, s_min: float = 1e-6, s_max: float = 1e6, rounds: int = 11,
-                  seed: int = 20240613, n_ref: int = 64, ours_rtol=(None, 2e-16),
-                  lanes=(4, 8), peers=None):
-    """Time ours and each available peer interleaved (rotated rounds, the minimum), one thread.
-
-    ``n`` points with g1 = 1 and s = g2 log-uniform in [s_min, s_max]; errors are the maximum
-    relative errors in K and tau_i against the 30-digit reference on ``n_ref`` of them; peers
-    run at their tightest tolerance (TIGHTEST).  Returns an xarray.Dataset over ``solver``:
-    ``us_per_solve``, ``err_K``, ``err_tau_i``, ``failed``, ``ratio`` (ours / method, ours
-    being our fastest row with both errors <= 1e-14), ``compile_s``; attrs carry the load
-    average before and after.
-    """
-    import numba
-    import xarray as xr
-    from mpmath import mp
-
+def _peer_methods(g1, g2, ours_rtol, lanes, peers) -> dict:
+    """The rows of the comparison: name -> (call on the points, rtol); the peers that are
+    installed, at their tightest tolerance."""
     from ..model import DEFAULT_RTOL
-    from ..reference import reference_impact
-    from .points import log_uniform_s
 
-    load0 = os.getloadavg()
-    s = log_uniform_s(n, s_min, s_max, seed)
-    g1 = np.ones(n)
-    g2 = s.copy()
     methods = {}
     for r in ours_rtol:
         rt = DEFAULT_RTOL if r is None else r
         methods[f"ours rtol={rt:g}"] = (lambda rt=rt: solve_ours(g1, g2, rt), rt)
-    want = list(PEERS) if peers is None else list(peers)
-    for name in want:
+    for name in (list(PEERS) if peers is None else list(peers)):
         if not peer_available(name):
             continue
         tol = TIGHTEST[name]
@@ -417,6 +402,14 @@ def compare_peers(n: int = 2000, s_min: float = 1e-6, s_max: float = 1e6, rounds
             methods["numbalsoda LSODA"] = (lambda tol=tol: solve_lsoda(g1, g2, tol), tol)
         elif name == "dop853":
             methods["numbalsoda DOP853"] = (lambda tol=tol: solve_dop853(g1, g2, tol), tol)
+    return methods
+
+
+def _time_rotated(methods: dict, rounds: int) -> tuple[dict, dict, dict]:
+    """On one numba thread: each row's first call (compiling, building integrators), then
+    ``rounds`` rotated rounds; the first results, first-call and best times by row."""
+    import numba
+
     threads = numba.get_num_threads()
     numba.set_num_threads(1)
     try:
@@ -435,6 +428,49 @@ def compare_peers(n: int = 2000, s_min: float = 1e-6, s_max: float = 1e6, rounds
                 best[name] = min(best[name], time.perf_counter() - t0)
     finally:
         numba.set_num_threads(threads)
+    return results, t_first, best
+
+
+def _compile_seconds(methods: dict, t_first: dict) -> dict:
+    """Build time of each row's integrators (COMPILE_SECONDS); ours: its first call."""
+    out = {}
+    for m in methods:
+        key = None
+        if m == "heyoka scalar":
+            key = ("scalar", float(methods[m][1]), 1)
+        elif m.startswith("heyoka batch"):
+            key = ("batch", float(methods[m][1]), int(m.split()[-1]))
+        elif m.startswith("numbalsoda"):
+            key = ("numbalsoda", "lsoda" if "LSODA" in m else "dop853")
+        out[m] = COMPILE_SECONDS.get(key, t_first[m] if m.startswith("ours") else np.nan)
+    return out
+
+
+def compare_peers(n: int = 2000, s_min: float = 1e-6, s_max: float = 1e6, rounds: int = 11,
+                  seed: int = 20240613, n_ref: int = 64, ours_rtol=(None, 2e-16),
+                  lanes=(4, 8), peers=None):
+    """Time ours and each available peer interleaved (rotated rounds, the minimum), one thread.
+
+    ``n`` points with g1 = 1 and s = g2 log-uniform in [s_min, s_max]; errors are the maximum
+    relative errors in K and tau_i against the 30-digit reference on ``n_ref`` of them; peers
+    run at their tightest tolerance (TIGHTEST).  Returns an xarray.Dataset over ``solver``:
+    ``us_per_solve``, ``err_K``, ``err_tau_i``, ``failed``, ``ratio`` (ours / method, ours
+    being our fastest row with both errors <= 1e-14), ``compile_s``; attrs carry the load
+    average before and after.
+    """
+    import xarray as xr
+    from mpmath import mp
+
+    from ..reference import reference_impact
+    from .points import log_uniform_s
+
+    load0 = os.getloadavg()
+    s = log_uniform_s(n, s_min, s_max, seed)
+    g1 = np.ones(n)
+    g2 = s.copy()
+    methods = _peer_methods(g1, g2, ours_rtol, lanes, peers)
+    results, t_first, best = _time_rotated(methods, rounds)
+    names = list(methods)
     sub = np.unique(np.linspace(0, n - 1, min(n_ref, n)).round().astype(int))
     with mp.workdps(30):
         refs = [reference_impact(1.0, float(g2[i])) for i in sub]
@@ -445,17 +481,8 @@ def compare_peers(n: int = 2000, s_min: float = 1e-6, s_max: float = 1e6, rounds
     us = {m: best[m] / n * 1e6 for m in names}
     ours = [m for m in names if m.startswith("ours") and max(eK[m], eT[m]) <= 1e-14]
     ours = min(ours, key=us.get) if ours else names[0]
-    compile_s = {}
-    for m in names:
-        key = None
-        if m == "heyoka scalar":
-            key = ("scalar", float(methods[m][1]), 1)
-        elif m.startswith("heyoka batch"):
-            key = ("batch", float(methods[m][1]), int(m.split()[-1]))
-        elif m.startswith("numbalsoda"):
-            key = ("numbalsoda", "lsoda" if "LSODA" in m else "dop853")
-        compile_s[m] = COMPILE_SECONDS.get(key, t_first[m] if m.startswith("ours") else np.nan)
-    ds = xr.Dataset(
+    compile_s = _compile_seconds(methods, t_first)
+    return xr.Dataset(
         {
             "us_per_solve": ("solver", [us[m] for m in names]),
             "err_K": ("solver", [eK[m] for m in names]),
@@ -474,7 +501,6 @@ def compare_peers(n: int = 2000, s_min: float = 1e-6, s_max: float = 1e6, rounds
             "versions": _versions(),
         },
     )
-    return ds
 
 
 def _versions() -> str:

@@ -52,6 +52,11 @@ def _best_level(ds, method: str) -> int | None:
     return int(np.flatnonzero(ok)[np.argmin(err[ok])]) if np.any(ok) else None
 
 
+def _max_err(wp, i: int, j: int) -> float:
+    """The larger of the max errors in K and tau_i of level ``j`` of method ``i``."""
+    return float(max(wp["max_err_K"].values[i, j], wp["max_err_tau_i"].values[i, j]))
+
+
 def speed_measurements(wp, n: int, s_min: float, s_max: float, seed: int, dop853_n: int,
                        fresh_n: int, fresh_runs: int, repeats: int, limits: dict,
                        log=None) -> dict:
@@ -91,10 +96,8 @@ def speed_measurements(wp, n: int, s_min: float, s_max: float, seed: int, dop853
     return {
         "batch_n": n, "batch_seconds": t_all, "batch_seconds_1thread": t_one,
         "batch_threads": threads, "dop853_n": len(g1[::step][:dop853_n]), "dop853_rtol": rtol,
-        "dop853_max_err": float(max(wp["max_err_K"].values[i, j],
-                                    wp["max_err_tau_i"].values[i, j])),
-        "taylor_max_err": np.nan if lt is None else float(
-            max(wp["max_err_K"].values[it, lt], wp["max_err_tau_i"].values[it, lt])),
+        "dop853_max_err": _max_err(wp, i, j),
+        "taylor_max_err": np.nan if lt is None else _max_err(wp, it, lt),
         "dop853_seconds_per_solve": t_dop, "taylor_seconds_per_solve": t_all / n,
         "ratio_dop853": t_dop / (t_all / n), "ratio_dop853_1thread": t_dop / (t_one / n),
         "fresh_n": fresh_n, "fresh_wall_first": fresh[0]["wall"], "fresh_wall_best": best["wall"],
@@ -132,8 +135,7 @@ def _peer_lines(wp, methods: list, it: int, target: float) -> list[str]:
         return lines + [f"  no peer ran (skipped: {skipped}; `pip install .[bench]`)"]
     if skipped != "none":
         lines.append(f"  skipped (package not installed): {skipped}")
-    ok = wp["n_fail"].values == 0
-    err = np.where(ok, wp["max_err_K"].values, np.nan)
+    err = _usable_err_k(wp)
     tps = wp["time_per_solve"].values
 
     def cheapest(i, level):
@@ -161,14 +163,15 @@ def _peer_lines(wp, methods: list, it: int, target: float) -> list[str]:
     return lines
 
 
-def summary(wp, stab, target: float = 1e-10) -> str:
-    """The benchmark summary: the speed measurements, the speed ratios at equal accuracy
-    (each method at the first setting whose max error in K is <= ``target`` with no failure,
-    against the project's solver at its first such setting and at its default), the
-    work-precision table and where each method fails in the stability sweep."""
-    methods = list(wp["method"].values)
+def _usable_err_k(wp) -> np.ndarray:
+    """Max error in K of each (method, level), NaN where some point failed."""
+    return np.where(wp["n_fail"].values == 0, wp["max_err_K"].values, np.nan)
+
+
+def _speed_lines(wp) -> list[str]:
+    """The header and the speed measurements (:data:`SPEED_VARIABLES`) against their targets."""
     v = {k: float(wp[k]) for k in SPEED_VARIABLES}
-    lines = [
+    return [
         "viscoimpact benchmark: speed against accuracy (written by `make bench`)",
         "=" * 72,
         "",
@@ -201,72 +204,89 @@ def summary(wp, stab, target: float = 1e-10) -> str:
         f"  machine: {int(v['cores'])} cores, 1-minute load average {v['load_start']:.1f} at "
         f"the start of the timing job and {v['load_end']:.1f} at its end (a load above the "
         "core count means other processes competed for the CPU during the timings)",
-        "",
-        f"Equal accuracy: first setting with max relative error in K <= {target:g} and no "
-        "failure",
     ]
-    it = methods.index("taylor")
-    jt = first_reaching(np.where(wp["n_fail"].values[it] == 0, wp["max_err_K"].values[it],
-                                 np.nan), target)
+
+
+def _row(wp, m: str, i: int, j: int) -> str:
+    """Method, setting, time per solve and max error in K of level ``j`` of method ``i``."""
+    return (f"  {m:<18} {_fmt_setting(m, wp['setting'].values[i, j]):<12} "
+            f"{wp['time_per_solve'].values[i, j]:>10.3g} {wp['max_err_K'].values[i, j]:>10.1e}")
+
+
+def _equal_accuracy_lines(wp, methods: list, it: int, target: float) -> list[str]:
+    """Each method at its first setting reaching ``target`` with no failure, against ours."""
+    err = _usable_err_k(wp)
+    jt = first_reaching(err[it], target)
     t_ours = float(wp["time_per_solve"].values[it, jt]) if jt is not None else np.nan
-    lines.append(f"  {'method':<18} {'setting':<12} {'s/solve':>10} {'max err K':>10} "
-                 f"{'vs ours':>9}")
+    lines = ["", f"Equal accuracy: first setting with max relative error in K <= {target:g} and "
+             "no failure",
+             f"  {'method':<18} {'setting':<12} {'s/solve':>10} {'max err K':>10} {'vs ours':>9}"]
     for i, m in enumerate(methods):
-        errs = np.where(wp["n_fail"].values[i] == 0, wp["max_err_K"].values[i], np.nan)
-        j = first_reaching(errs, target)
+        j = first_reaching(err[i], target)
         if j is None:
             finite = np.isfinite(wp["max_err_K"].values[i])
             best = np.nanmin(wp["max_err_K"].values[i]) if np.any(finite) else np.nan
             lines.append(f"  {m:<18} never (best max error in K {best:.1e})")
-            continue
-        t = float(wp["time_per_solve"].values[i, j])
-        lines.append(f"  {m:<18} {_fmt_setting(m, wp['setting'].values[i, j]):<12} {t:>10.3g} "
-                     f"{wp['max_err_K'].values[i, j]:>10.1e} {t / t_ours:>8.3g}x")
-    lines += _peer_lines(wp, methods, it, target)
-    lines += ["", "Work-precision table (time per solve; max / median relative error; "
-              "failures of the points)"]
-    lines.append(f"  {'method':<18} {'setting':<12} {'s/solve':>10} {'max err K':>10} "
-                 f"{'med err K':>10} {'max err tau':>11} {'fail':>5}")
+        else:
+            t = float(wp["time_per_solve"].values[i, j])
+            lines.append(f"{_row(wp, m, i, j)} {t / t_ours:>8.3g}x")
+    return lines
+
+
+def _table_lines(wp, methods: list) -> list[str]:
+    """The work-precision table: every method at every setting it ran."""
+    lines = ["", "Work-precision table (time per solve; max / median relative error; "
+             "failures of the points)",
+             f"  {'method':<18} {'setting':<12} {'s/solve':>10} {'max err K':>10} "
+             f"{'med err K':>10} {'max err tau':>11} {'fail':>5}"]
     for i, m in enumerate(methods):
-        for j in range(wp.sizes["level"]):
-            if wp["n_fail"].values[i, j] < 0:
-                continue
-            lines.append(
-                f"  {m:<18} {_fmt_setting(m, wp['setting'].values[i, j]):<12} "
-                f"{wp['time_per_solve'].values[i, j]:>10.3g} {wp['max_err_K'].values[i, j]:>10.1e}"
-                f" {wp['median_err_K'].values[i, j]:>10.1e} "
-                f"{wp['max_err_tau_i'].values[i, j]:>11.1e} {int(wp['n_fail'].values[i, j]):>5}")
-    lines += [
-        "", f"Stability map: s in [{stab['s'].values.min():.0e}, "
-        f"{stab['s'].values.max():.0e}] ({stab.sizes['point']} points) x settings; "
-        "statuses other than ok, with the smallest and largest s where they occur.",
+        for j in np.flatnonzero(wp["n_fail"].values[i] >= 0):
+            lines.append(f"{_row(wp, m, i, j)} {wp['median_err_K'].values[i, j]:>10.1e} "
+                         f"{wp['max_err_tau_i'].values[i, j]:>11.1e} "
+                         f"{int(wp['n_fail'].values[i, j]):>5}")
+    return lines
+
+
+def _stability_lines(stab) -> list[str]:
+    """Per method of the stability map: its statuses other than ok, with where they occur."""
+    s = stab["s"].values
+    lines = [
+        "", f"Stability map: s in [{s.min():.0e}, {s.max():.0e}] ({stab.sizes['point']} points)"
+        " x settings; statuses other than ok, with the smallest and largest s where they occur.",
         "  guards: rk2, rk45, dop853, radau, lsoda take sqrt(max(y, 0)); the *_nan variants take"
         " sqrt(y), NaN at y < 0.",
         f"  limits per solve: {stab.attrs.get('limits', '?')} (-> dnf).",
         f"  {stab.attrs.get('tolerance', '?')}.",
         "  eq11, eq12 'nan': outside the range where the formula gives a K (Eq. 11: K <= 0; "
         "Eq. 12: mu >= 9/4 or y_m <= 0).", ""]
-    s = stab["s"].values
     for m in stab["method"].values:
         st = stab["status"].sel({"method": m}).values
-        neg = stab["negative"].sel({"method": m}).values
         sets = stab["setting"].sel({"method": m}).values
         parts = []
         for code, name in enumerate(STATUS):
-            if code == OK:
-                continue
             hit = st == code
-            if np.any(hit):
+            if code != OK and np.any(hit):
                 cols = np.flatnonzero(hit.any(axis=0))
                 levels = [_fmt_setting(str(m), sets[j]) for j in np.flatnonzero(hit.any(axis=1))]
                 parts.append(f"{name} {int(hit.sum())} (s {s[cols].min():.0e} to "
                              f"{s[cols].max():.0e}; {', '.join(levels)})")
         ran = st >= 0
-        nneg = int(((neg > 0) & ran).sum())
+        nneg = int(((stab["negative"].sel({"method": m}).values > 0) & ran).sum())
         head = f"  {m:<18} {int((st == OK).sum())}/{int(ran.sum())} ok"
         lines.append(head + ("; " + "; ".join(parts) if parts else ""))
         if nneg:
             lines.append(f"  {'':<12} y < 0 visited (a step or stage overshooting the stop) in "
                          f"{nneg} of {int(ran.sum())} solves")
-    lines.append("")
-    return "\n".join(lines)
+    return lines
+
+
+def summary(wp, stab, target: float = 1e-10) -> str:
+    """The benchmark summary: the speed measurements, the speed ratios at equal accuracy
+    (each method at the first setting whose max error in K is <= ``target`` with no failure,
+    against the project's solver at its first such setting and at its default), the
+    work-precision table and where each method fails in the stability sweep."""
+    methods = list(wp["method"].values)
+    it = methods.index("taylor")
+    return "\n".join([*_speed_lines(wp), *_equal_accuracy_lines(wp, methods, it, target),
+                      *_peer_lines(wp, methods, it, target), *_table_lines(wp, methods),
+                      *_stability_lines(stab), ""])

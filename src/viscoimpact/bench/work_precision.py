@@ -60,6 +60,28 @@ def _time_passes(run: Callable[[], dict], repeats: int, repeat_below: float):
     return res, best
 
 
+def _levels(method: str, settings: dict[str, Sequence[float]]) -> list:
+    """The settings of ``method``, ``[None]`` for one that takes none."""
+    return list(settings[method]) if SETTING_KIND[method] != "none" else [None]
+
+
+def _timed_level(m: str, st, g1, g2, limits: dict, repeats: int, repeat_below: float,
+                 vector_n: int) -> tuple[dict, float]:
+    """Method ``m`` at setting ``st`` on the points: its results and the wall time per solve
+    (a vectorised method timed on the points tiled to at least ``vector_n``, in one call)."""
+    if SETTING_KIND[m] == "none" or m == "taylor":
+        reps = -(-vector_n // g1.size)
+        t1, t2 = np.tile(g1, reps), np.tile(g2, reps)
+        f = vector_method(m, st)
+        _, best = _time_passes(lambda: f(t1, t2), repeats, 0.0)
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
+            r = solve_vector(m, g1, g2, st) if m != "taylor" else solve_taylor(g1, g2, st)
+        return r, best / t1.size
+    r, best = _time_passes(lambda: run_method(m, st, g1, g2, **limits), repeats, repeat_below)
+    return r, best / g1.size
+
+
 def work_precision(ref, settings: dict[str, Sequence[float]], methods: Sequence[str],
                    limits: dict, repeats: int = 3, repeat_below: float = 1.0,
                    vector_n: int = 10_000, tolerance_factor: float = 100.0, log=None):
@@ -72,54 +94,52 @@ def work_precision(ref, settings: dict[str, Sequence[float]], methods: Sequence[
     median relative error in K and tau_i(1, s) over the points that returned finite values,
     and the number of failures (any status but ok and inaccurate).
     """
-    import xarray as xr
-
     g1 = ref["g1"].values
     g2 = ref["g2"].values
     n = g1.size
-    levels = max(len(settings.get(m, [None])) if SETTING_KIND[m] != "none" else 1
-                 for m in methods)
+    levels = max(len(_levels(m, settings)) for m in methods)
     shape3 = (len(methods), levels, n)
-    shape2 = (len(methods), levels)
     per = {k: np.full(shape3, np.nan) for k in ("K", "tau_i1", "err_K", "err_tau_i")}
-    status = np.full(shape3, -1, dtype=np.int8)
-    negative = np.full(shape3, -1, dtype=np.int64)
-    setting = np.full(shape2, np.nan)
-    tps = np.full(shape2, np.nan)
+    per["status"] = np.full(shape3, -1, dtype=np.int8)
+    per["negative"] = np.full(shape3, -1, dtype=np.int64)
+    setting = np.full((len(methods), levels), np.nan)
+    tps = np.full((len(methods), levels), np.nan)
     load_start = os.getloadavg()[0]
     # compile and warm up every method once, outside the timing; each peer at every setting
     # (heyoka compiles one integrator pair per tolerance)
     for m in methods:
-        first = settings[m][0] if SETTING_KIND[m] != "none" else None
-        for st in (settings[m] if m in PEER_METHODS else [first]):
+        for st in (settings[m] if m in PEER_METHODS else _levels(m, settings)[:1]):
             run_method(m, st, g1[:1], g2[:1], **limits)
-    total = sum(len(settings[m]) if SETTING_KIND[m] != "none" else 1 for m in methods)
-    prog = Progress(log, total, "work-precision")
+    prog = Progress(log, sum(len(_levels(m, settings)) for m in methods), "work-precision")
     for i, m in enumerate(methods):
-        levels_m = settings[m] if SETTING_KIND[m] != "none" else [None]
-        for j, st in enumerate(levels_m):
-            if SETTING_KIND[m] in ("none",) or m == "taylor":
-                reps = -(-vector_n // n)
-                t1, t2 = np.tile(g1, reps), np.tile(g2, reps)
-                f = vector_method(m, st)
-                res, best = _time_passes(lambda f=f, t1=t1, t2=t2: f(t1, t2), repeats, 0.0)
-                with warnings.catch_warnings(), np.errstate(all="ignore"):
-                    warnings.simplefilter("ignore")
-                    r = solve_vector(m, g1, g2, st) if m != "taylor" else solve_taylor(g1, g2, st)
-                tps[i, j] = best / t1.size
-            else:
-                r, best = _time_passes(lambda m=m, st=st: run_method(m, st, g1, g2, **limits),
-                                       repeats, repeat_below)
-                tps[i, j] = best / n
-            tol = nominal_tolerance(m, st, tolerance_factor)
-            c = _compare(m, r, ref, tol)
+        for j, st in enumerate(_levels(m, settings)):
+            r, tps[i, j] = _timed_level(m, st, g1, g2, limits, repeats, repeat_below, vector_n)
+            c = _compare(m, r, ref, nominal_tolerance(m, st, tolerance_factor))
             per["K"][i, j], per["tau_i1"][i, j] = r["K"], r["tau_i1"]
             per["err_K"][i, j], per["err_tau_i"][i, j] = c["err_K"], c["err_tau_i"]
-            status[i, j] = c["status"]
-            negative[i, j] = r["negative"]
+            per["status"][i, j] = c["status"]
+            per["negative"][i, j] = r["negative"]
             setting[i, j] = np.nan if st is None else float(st)
             prog.step(note=f"{m} {st}: {tps[i, j]:.3g} s/solve, max err K "
                       f"{np.nanmax(c['err_K']) if np.any(np.isfinite(c['err_K'])) else np.nan:.2g}")
+    ds = _work_precision_dataset(ref, methods, per, setting, tps)
+    ds.attrs.update(_common_attrs(tolerance_factor))
+    ds.attrs["load_start"] = load_start
+    ds.attrs["timing"] = (
+        f"per-point methods: fastest of up to {repeats} passes over the {n} points (one pass "
+        f"if it took >= {repeat_below} s); vectorised methods (taylor, interpolant, eq11, eq12):"
+        f" fastest of {repeats} calls on the points tiled to >= {vector_n}"
+    )
+    return ds
+
+
+def _work_precision_dataset(ref, methods: Sequence[str], per: dict, setting: np.ndarray,
+                            tps: np.ndarray):
+    """The per-point results ``per`` and the statistics over the points as a Dataset over
+    (method, level, point)."""
+    import xarray as xr
+
+    status = per["status"]
     fail = (status != OK) & (status != INACCURATE) & (status >= 0)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # all-NaN slices of the padding levels
@@ -129,11 +149,12 @@ def work_precision(ref, settings: dict[str, Sequence[float]], methods: Sequence[
             "max_err_tau_i": np.nanmax(per["err_tau_i"], axis=2),
             "median_err_tau_i": np.nanmedian(per["err_tau_i"], axis=2),
         }
+    levels = setting.shape[1]
     n_fail = np.where(np.isfinite(setting) | (np.arange(levels) == 0)[None, :],
                       fail.sum(axis=2), -1)
     d3 = ("method", "level", "point")
     d2 = ("method", "level")
-    ds = xr.Dataset(
+    return xr.Dataset(
         {
             "K": (d3, per["K"], {"long_name": "restitution coefficient K", "units": "1"}),
             "tau_i": (d3, per["tau_i1"], {"long_name": "impact duration tau_i(1, s)",
@@ -143,7 +164,7 @@ def work_precision(ref, settings: dict[str, Sequence[float]], methods: Sequence[
             "err_tau_i": (d3, per["err_tau_i"], {
                 "long_name": "relative error in tau_i vs the reference", "units": "1"}),
             "status": (d3, status, _status_attrs()),
-            "negative": (d3, negative, {
+            "negative": (d3, per["negative"], {
                 "long_name": "right-hand-side evaluations at y < 0 or y_e < 0 (-1: not run)",
                 "units": "1"}),
             "setting": (d2, setting, {
@@ -161,23 +182,16 @@ def work_precision(ref, settings: dict[str, Sequence[float]], methods: Sequence[
             "method": ("method", list(methods), {"long_name": "method", "units": "1"}),
             "level": ("level", np.arange(levels), {"long_name": "setting index, loose to tight",
                                                    "units": "1"}),
-            "point": ("point", np.arange(n), {"long_name": "point index", "units": "1"}),
+            "point": ("point", np.arange(ref.sizes["point"]), {"long_name": "point index",
+                                                                "units": "1"}),
             "s": ("point", ref["s"].values, {"long_name": "s = g2/g1^(3/5)", "units": "1"}),
-            "g1": ("point", g1, {"long_name": "g1 (g1 + g2 = 1)", "units": "1"}),
-            "g2": ("point", g2, {"long_name": "g2", "units": "1"}),
+            "g1": ("point", ref["g1"].values, {"long_name": "g1 (g1 + g2 = 1)", "units": "1"}),
+            "g2": ("point", ref["g2"].values, {"long_name": "g2", "units": "1"}),
             "K_ref": ("point", ref["K"].values, {"long_name": "reference K", "units": "1"}),
             "tau_i_ref": ("point", ref["tau_i1"].values, {
                 "long_name": "reference tau_i(1, s)", "units": "1"}),
         },
     )
-    ds.attrs.update(_common_attrs(tolerance_factor))
-    ds.attrs["load_start"] = load_start
-    ds.attrs["timing"] = (
-        f"per-point methods: fastest of up to {repeats} passes over the {n} points (one pass "
-        f"if it took >= {repeat_below} s); vectorised methods (taylor, interpolant, eq11, eq12):"
-        f" fastest of {repeats} calls on the points tiled to >= {vector_n}"
-    )
-    return ds
 
 
 def _status_attrs() -> dict:

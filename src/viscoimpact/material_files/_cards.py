@@ -25,11 +25,9 @@ from ._common import (
 _KEYWORD = re.compile(r"^\s*\*(?!\*)\s*([A-Za-z][A-Za-z ]*?)\s*(?:,(.*))?$")
 
 
-def _read_abaqus(path, nu, modulus_unit):
-    text = read_text(path)
-    if modulus_unit not in MODULUS_UNITS:
-        raise MaterialFileError(f"modulus_unit {modulus_unit!r} not understood; one of "
-                                f"{', '.join(MODULUS_UNITS)}")
+def _abaqus_blocks(text: str) -> list:
+    """The keyword blocks of an Abaqus input: [KEYWORD, {OPTION: VALUE}, line, [(line,
+    data line), ...]] each, comments and empty lines skipped."""
     blocks, cur = [], None
     for n, raw in enumerate(text.splitlines(), start=1):
         line = raw.strip()
@@ -46,6 +44,47 @@ def _read_abaqus(path, nu, modulus_unit):
             blocks.append(cur)
         elif cur is not None:
             cur[3].append((n, line))
+    return blocks
+
+
+def _numbers(path, n: int, line: str, k: int, what: str) -> list[float]:
+    """The first ``k`` comma-separated numbers of data line ``n``, naming line and column."""
+    parts = [p.strip() for p in line.rstrip(",").split(",")]
+    if len(parts) < k:
+        raise _err(path, f"{what}: {k} values expected, got {len(parts)}", line=n)
+    out = []
+    for j, p in enumerate(parts[:k]):
+        try:
+            out.append(float(p))
+        except ValueError:
+            raise _err(path, f"{what}: not a number", n, j + 1) from None
+    return out
+
+
+def _prony_rows(path, vrows: list) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(g_i, k_i, tau_i) of the *VISCOELASTIC data lines, each checked."""
+    g, k, tau = [], [], []
+    for n, line in vrows:
+        gi, ki, ti = _numbers(path, n, line, 3, "*VISCOELASTIC (g_i, k_i, tau_i)")
+        for j, (v, nm) in enumerate(((gi, "g_i"), (ki, "k_i"))):
+            if not (math.isfinite(v) and 0 <= v < 1):
+                raise _err(path, f"{nm} must lie in [0, 1); got {v!r}", n, j + 1)
+        if not (math.isfinite(ti) and ti > 0):
+            raise _err(path, f"tau_i must be finite and > 0; got {ti!r}", n, 3)
+        if ti in tau:
+            raise _err(path, f"tau_i {ti!r} duplicated", n, 3)
+        g.append(gi)
+        k.append(ki)
+        tau.append(ti)
+    return np.array(g), np.array(k), np.array(tau)
+
+
+def _read_abaqus(path, nu, modulus_unit):
+    text = read_text(path)
+    if modulus_unit not in MODULUS_UNITS:
+        raise MaterialFileError(f"modulus_unit {modulus_unit!r} not understood; one of "
+                                f"{', '.join(MODULUS_UNITS)}")
+    blocks = _abaqus_blocks(text)
     elastic = [b for b in blocks if b[0] == "ELASTIC"]
     visco = [b for b in blocks if b[0] == "VISCOELASTIC"]
     if not elastic:
@@ -62,23 +101,10 @@ def _read_abaqus(path, nu, modulus_unit):
                    "TIME=PRONY is read", line=vline)
     if eopts.get("TYPE", "ISOTROPIC") != "ISOTROPIC":
         raise _err(path, f"*ELASTIC, TYPE={eopts['TYPE']}: only isotropic", line=eline)
-
-    def numbers(n, line, k, what):
-        parts = [p.strip() for p in line.rstrip(",").split(",")]
-        if len(parts) < k:
-            raise _err(path, f"{what}: {k} values expected, got {len(parts)}", line=n)
-        out = []
-        for j, p in enumerate(parts[:k]):
-            try:
-                out.append(float(p))
-            except ValueError:
-                raise _err(path, f"{what}: not a number", n, j + 1) from None
-        return out
-
     if not erows:
         raise _err(path, "*ELASTIC has no data line (E, nu)", line=eline)
     n, line = erows[0]
-    E, nu_file = numbers(n, line, 2, "*ELASTIC (E, nu)")
+    E, nu_file = _numbers(path, n, line, 2, "*ELASTIC (E, nu)")
     if not (math.isfinite(E) and E > 0):
         raise _err(path, f"*ELASTIC: E must be > 0; got {E!r}", n, 1)
     if not 0.0 <= nu_file <= 0.5:
@@ -91,22 +117,9 @@ def _read_abaqus(path, nu, modulus_unit):
             stacklevel=3)
     factor = MODULUS_UNITS[modulus_unit]
     _plausible(path, "E", "1 (*ELASTIC E)", np.array([E]), factor, modulus_unit)
-    g, k, tau = [], [], []
-    for n, line in vrows:
-        gi, ki, ti = numbers(n, line, 3, "*VISCOELASTIC (g_i, k_i, tau_i)")
-        for j, (v, nm) in enumerate(((gi, "g_i"), (ki, "k_i"))):
-            if not (math.isfinite(v) and 0 <= v < 1):
-                raise _err(path, f"{nm} must lie in [0, 1); got {v!r}", n, j + 1)
-        if not (math.isfinite(ti) and ti > 0):
-            raise _err(path, f"tau_i must be finite and > 0; got {ti!r}", n, 3)
-        if ti in tau:
-            raise _err(path, f"tau_i {ti!r} duplicated", n, 3)
-        g.append(gi)
-        k.append(ki)
-        tau.append(ti)
-    if not g:
+    g, k, tau = _prony_rows(path, vrows)
+    if not g.size:
         raise _err(path, "*VISCOELASTIC has no data line (g_i, k_i, tau_i)", line=vline)
-    g, k, tau = np.array(g), np.array(k), np.array(tau)
     if g.sum() >= 1:
         raise _err(path, f"the g_i sum to {g.sum():.6g} >= 1: no equilibrium modulus",
                    line=vrows[0][0], column=1)

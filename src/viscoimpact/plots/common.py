@@ -99,6 +99,15 @@ def _fit_label(c, c_se, n=None, n_se=None) -> str:
     return rf"fit $c\,U_0^n$: $c$ = {c:.4f}, $n$ = {_pm(n, n_se, 3)}"
 
 
+def log_axes(ax, xlabel: str, ylabel: str, title: str) -> None:
+    """Log-log axes with their labels and a title at the left."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, loc="left")
+
+
 def _plain_log_ticks(ax, ticks, axis: str = "x") -> None:
     a = ax.xaxis if axis == "x" else ax.yaxis
     a.set_major_locator(matplotlib.ticker.FixedLocator(ticks))

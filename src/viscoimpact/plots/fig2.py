@@ -5,12 +5,11 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
 
-from .common import FIG2_LINEAR_BETA_MAX, STYLE, save_figure
+from .common import FIG2_LINEAR_BETA_MAX, draw_and_save
 
 
 def plot_fig2(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
@@ -20,6 +19,10 @@ def plot_fig2(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
     grid.  The solver's curve is solid, the asymptotes Eq. (11) (small beta) and Eq. (12)
     (large beta) dashed.  Writes ``stem.png`` and ``stem.pdf``; returns their paths.
     """
+    return draw_and_save(_draw_fig2, ds, stem)
+
+
+def _draw_fig2(ds: xr.Dataset):
     beta = ds["beta"].values
     curves = [
         ("K", "numerical solution, Eqs. (8)-(9)", {"color": "k", "ls": "-", "lw": 1.5}),
@@ -27,32 +30,28 @@ def plot_fig2(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
         ("K_large_beta", "Eq. (12), large $\\beta$", {"color": "tab:red", "ls": "--", "lw": 1.2}),
     ]
     xlabel = r"$\beta = \eta_i/(G_i t_i)$ (dimensionless)"
-    with matplotlib.rc_context(STYLE):
-        fig, (ax_lin, ax_log) = plt.subplots(1, 2, figsize=(7.2, 3.2), layout="constrained")
-        try:
-            lin = beta <= FIG2_LINEAR_BETA_MAX
-            for var, label, style in curves:
-                k = 100.0 * ds[var].values
-                ax_lin.plot(beta[lin], k[lin], label=label, **style)
-                ax_log.plot(beta, k, label=label, **style)
-            ax_lin.set_xlim(0.0, min(FIG2_LINEAR_BETA_MAX, float(beta.max())))
-            ax_lin.set_ylim(0.0, 100.0)
-            ax_lin.set_xlabel(xlabel)
-            ax_lin.set_ylabel("restitution coefficient $K$ (%)")
-            ax_lin.set_title("(a)", loc="left")
-            ax_lin.legend(loc="upper right")
+    fig, (ax_lin, ax_log) = plt.subplots(1, 2, figsize=(7.2, 3.2), layout="constrained")
+    lin = beta <= FIG2_LINEAR_BETA_MAX
+    for var, label, style in curves:
+        k = 100.0 * ds[var].values
+        ax_lin.plot(beta[lin], k[lin], label=label, **style)
+        ax_log.plot(beta, k, label=label, **style)
+    ax_lin.set_xlim(0.0, min(FIG2_LINEAR_BETA_MAX, float(beta.max())))
+    ax_lin.set_ylim(0.0, 100.0)
+    ax_lin.set_xlabel(xlabel)
+    ax_lin.set_ylabel("restitution coefficient $K$ (%)")
+    ax_lin.set_title("(a)", loc="left")
+    ax_lin.legend(loc="upper right")
 
-            ax_log.set_xscale("log")
-            ax_log.set_yscale("log")
-            ax_log.set_xlim(float(beta.min()), float(beta.max()))
-            k_all = 100.0 * ds["K"].values
-            k_pos = k_all[np.isfinite(k_all) & (k_all > 0)]
-            if k_pos.size:
-                ax_log.set_ylim(0.5 * float(k_pos.min()), 200.0)
-            ax_log.set_xlabel(xlabel)
-            ax_log.set_ylabel("restitution coefficient $K$ (%)")
-            ax_log.set_title("(b)", loc="left")
-            ax_log.legend(loc="lower left")
-            return save_figure(fig, stem)
-        finally:
-            plt.close(fig)
+    ax_log.set_xscale("log")
+    ax_log.set_yscale("log")
+    ax_log.set_xlim(float(beta.min()), float(beta.max()))
+    k_all = 100.0 * ds["K"].values
+    k_pos = k_all[np.isfinite(k_all) & (k_all > 0)]
+    if k_pos.size:
+        ax_log.set_ylim(0.5 * float(k_pos.min()), 200.0)
+    ax_log.set_xlabel(xlabel)
+    ax_log.set_ylabel("restitution coefficient $K$ (%)")
+    ax_log.set_title("(b)", loc="left")
+    ax_log.legend(loc="lower left")
+    return fig

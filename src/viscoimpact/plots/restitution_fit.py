@@ -5,13 +5,12 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
 from matplotlib.ticker import FormatStrFormatter, MaxNLocator, NullFormatter
 
-from .common import STYLE, save_figure
+from .common import draw_and_save
 
 #: readable names of the fitted parameters (the fit's internal names, ds.attrs["parameters"])
 PARAMETER_LABELS = {
@@ -49,46 +48,44 @@ def plot_restitution_fit(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
     """(a) K against X = (M^2/(R U0))^(1/5): the impacts and the fitted model (which depends
     on X only); (b) the contact times, measured and of the model, drawn only where there is
     one of them (a fit of restitutions alone, without a modulus, has neither: one panel)."""
+    return draw_and_save(_draw_restitution_fit, ds, stem)
+
+
+def _draw_restitution_fit(ds: xr.Dataset):
     X = ds["mass_speed"].values
     o = np.argsort(X)
     t = ds["contact_time"].values
     tf = ds["t_fit"].values
     measured, fitted = np.isfinite(t), np.isfinite(tf)
     two = bool(measured.any() or fitted.any())
-    with matplotlib.rc_context(STYLE):
-        fig, axes = plt.subplots(1, 2 if two else 1, figsize=(7.2 if two else 4.6, 3.4),
-                                 layout="constrained", squeeze=False)
-        try:
-            a = axes[0, 0]
-            a.plot(X, ds["K"].values, "o", mfc="none", ms=4, label="impacts")
-            a.plot(X[o], ds["K_fit"].values[o], "-", color="C1", lw=1.3,
-                   label=f"fit ({ds.attrs['law']})")
-            a.set_ylabel("K")
-            _scale(a, "y", np.concatenate([ds["K"].values, ds["K_fit"].values]))
-            if two:
-                b = axes[0, 1]
-                if measured.any():
-                    b.plot(X[measured], 1e3 * t[measured], "o", mfc="none", ms=4,
-                           label="measured")
-                if fitted.any():
-                    b.plot(X[o], 1e3 * tf[o], "-", color="C1", lw=1.3, label="fit, Eq. (14)")
-                else:
-                    b.text(0.5, 0.9, "fitted t_i not identifiable (no modulus)",
-                           transform=b.transAxes, ha="center", va="top", fontsize=8)
-                b.set_ylabel(r"$t_i$ (ms)")
-                _scale(b, "y", 1e3 * np.concatenate([t[measured], tf[fitted]]))
-            for ax in axes.flat:
-                _scale(ax, "x", X)
-                ax.set_xlabel(_X_LABEL)
-                ax.legend(fontsize=7)
-            missing = str(ds.attrs.get("not_identifiable", "")).strip()
-            title = (f"{ds.attrs['measurement']}: "
-                     f"{readable_parameters(str(ds.attrs['parameters']))} fitted")
-            if missing and missing.lower() != "none":
-                title += f"; not identifiable: {missing}"
-            if not two:
-                title += "\n(no t_i measured and no modulus given: no t_i panel)"
-            fig.suptitle(title, fontsize=8)
-            return save_figure(fig, stem)
-        finally:
-            plt.close(fig)
+    fig, axes = plt.subplots(1, 2 if two else 1, figsize=(7.2 if two else 4.6, 3.4),
+                             layout="constrained", squeeze=False)
+    a = axes[0, 0]
+    a.plot(X, ds["K"].values, "o", mfc="none", ms=4, label="impacts")
+    a.plot(X[o], ds["K_fit"].values[o], "-", color="C1", lw=1.3, label=f"fit ({ds.attrs['law']})")
+    a.set_ylabel("K")
+    _scale(a, "y", np.concatenate([ds["K"].values, ds["K_fit"].values]))
+    if two:
+        b = axes[0, 1]
+        if measured.any():
+            b.plot(X[measured], 1e3 * t[measured], "o", mfc="none", ms=4, label="measured")
+        if fitted.any():
+            b.plot(X[o], 1e3 * tf[o], "-", color="C1", lw=1.3, label="fit, Eq. (14)")
+        else:
+            b.text(0.5, 0.9, "fitted t_i not identifiable (no modulus)",
+                   transform=b.transAxes, ha="center", va="top", fontsize=8)
+        b.set_ylabel(r"$t_i$ (ms)")
+        _scale(b, "y", 1e3 * np.concatenate([t[measured], tf[fitted]]))
+    for ax in axes.flat:
+        _scale(ax, "x", X)
+        ax.set_xlabel(_X_LABEL)
+        ax.legend(fontsize=7)
+    missing = str(ds.attrs.get("not_identifiable", "")).strip()
+    title = (f"{ds.attrs['measurement']}: "
+             f"{readable_parameters(str(ds.attrs['parameters']))} fitted")
+    if missing and missing.lower() != "none":
+        title += f"; not identifiable: {missing}"
+    if not two:
+        title += "\n(no t_i measured and no modulus given: no t_i panel)"
+    fig.suptitle(title, fontsize=8)
+    return fig
