@@ -136,27 +136,27 @@ def csv_table(df: pd.DataFrame, table_id: str) -> str:
         parts.append(f'<div class="filter">Show verdicts: {boxes} — '
                      f'<span id="{table_id}-count">{len(df)}</span> rows shown</div>')
     head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
-    shown = [[_cell(x.item() if hasattr(x, "item") else x)[0] for x in col]
-             for _, col in df.items()]
+    raw = [list(col) for _, col in df.items()]
+    cells = [[_cell(x.item() if hasattr(x, "item") else x) for x in col] for col in raw]
     # column widths in proportion to what they hold (a long note wide, a verdict narrow)
-    weights = [_width(str(c), col) for c, col in zip(df.columns, shown, strict=True)]
+    weights = [_width(str(c), [t for t, _ in col]) for c, col in zip(df.columns, cells,
+                                                                      strict=True)]
     cols = "".join(f'<col style="width:{100 * w / sum(weights):.1f}%">' for w in weights)
-    short = {c for c, col in zip(df.columns, shown, strict=True)
-             if max([len(t) for t in col] or [0]) <= 16}  # units, codes: never broken
+    short = [max([len(t) for t, _ in col] or [0]) <= 16 for col in cells]  # units, codes
     rows = []
-    for rec in df.itertuples(index=False, name=None):
-        cells = []
-        for col, x in zip(df.columns, rec, strict=True):
-            text, numeric = _cell(x.item() if hasattr(x, "item") else x)
-            cls = "verdict" if col == VERDICT_COLUMN else (
-                "num" if numeric else ("short" if col in short else ""))
-            cells.append(f'<td class="{cls}">{html.escape(text)}</td>' if cls
-                         else f"<td>{html.escape(text)}</td>")
+    for i in range(len(df)):
+        tds = []
+        for c, col, is_short in zip(df.columns, cells, short, strict=True):
+            text, numeric = col[i]
+            cls = "verdict" if c == VERDICT_COLUMN else (
+                "num" if numeric else ("short" if is_short else ""))
+            tds.append(f'<td class="{cls}">{html.escape(text)}</td>' if cls
+                       else f"<td>{html.escape(text)}</td>")
         attrs = ""
         if has_verdict:
-            v = html.escape(str(rec[list(df.columns).index(VERDICT_COLUMN)]))
+            v = html.escape(str(raw[list(df.columns).index(VERDICT_COLUMN)][i]))
             attrs = f' class="{v}" data-verdict="{v}"'
-        rows.append(f"<tr{attrs}>{''.join(cells)}</tr>")
+        rows.append(f"<tr{attrs}>{''.join(tds)}</tr>")
     parts.append(f'<table id="{table_id}"><colgroup>{cols}</colgroup><thead><tr>{head}</tr></thead>'
                  f"<tbody>{''.join(rows)}</tbody></table>")
     return "\n".join(parts)

@@ -15,6 +15,7 @@ import os
 import subprocess
 import sys
 import time
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -41,6 +42,16 @@ print(t1 - t0, t2 - t1, t3 - t2, len(mat.law.G))
 
 #: the floor of any fresh process that solves: Python with the libraries the solver needs
 _FLOOR = "import numpy, scipy.integrate, scipy.optimize, numba"
+
+
+def _best(f, repeats: int, clock=time.process_time):
+    """The last result of ``repeats`` calls of ``f()`` and the shortest of them on ``clock``."""
+    best = np.inf
+    for _ in range(repeats):
+        c = clock()
+        out = f()
+        best = min(best, clock() - c)
+    return out, best
 
 
 def prony_25():
@@ -74,22 +85,15 @@ def prony_speed(repeats: int = 5) -> dict:
     for rtol in RTOLS:
         err, cpu = 0.0, 0.0
         for (d, u), (M, r) in zip(SCENES, ref, strict=True):
-            best = np.inf
-            for _ in range(repeats):
-                c = time.process_time()
-                h = solve_hereditary_fast(p, M, d / 2, u, 0.5, rtol=rtol)
-                best = min(best, time.process_time() - c)
+            h, best = _best(partial(solve_hereditary_fast, p, M, d / 2, u, 0.5, rtol=rtol),
+                            repeats)
             cpu += best
             err = max(err, abs(h.K / r.K - 1), abs(h.t_i / r.t_i - 1))
         out["rtols"][f"{rtol:g}"] = {"max_rel_error": err, "cpu_s_per_impact": cpu / len(SCENES)}
     # the ladder as served (restitution, tol 1e-2): (7)'s self-consistent t_i, then a rung
     cpu, levels = 0.0, []
     for (d, u), (M, _r) in zip(SCENES, ref, strict=True):
-        best = np.inf
-        for _ in range(repeats):
-            c = time.process_time()
-            served = restitution(p, M, d / 2, u, 0.5)
-            best = min(best, time.process_time() - c)
+        served, best = _best(partial(restitution, p, M, d / 2, u, 0.5), repeats)
         cpu += best
         levels.append(served.level)
     out["restitution_cpu_s_per_impact"] = cpu / len(SCENES)
@@ -109,25 +113,18 @@ def fresh_process(master: Path, repeats: int = 3) -> dict:
     cmd = [sys.executable, "-m", "viscoimpact", "impact", "--material", str(master),
            "--diameter", "0.01", "--mass", "0.0040841", "--speed-range", "0.1", "1",
            "--n", "10", "--poisson", "0.5", "--csv"]
-    walls = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        subprocess.run(cmd, env=env, check=True, capture_output=True)
-        walls.append(time.perf_counter() - t)
+    _, wall = _best(partial(subprocess.run, cmd, env=env, check=True, capture_output=True),
+                    repeats, time.perf_counter)
     parts = []
     for _ in range(repeats):
         r = subprocess.run([sys.executable, "-c", _FRESH, str(master)], env=env, check=True,
                            capture_output=True, text=True)
         parts.append([float(x) for x in r.stdout.split()])
     best = min(parts, key=sum)
-    floor = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        subprocess.run([sys.executable, "-c", _FLOOR], env=env, check=True)
-        floor.append(time.perf_counter() - t)
-    return {"file": str(master), "wall_s": min(walls), "import_s": best[0],
-            "read_fit_s": best[1], "solve_10_s": best[2], "modes": int(best[3]),
-            "floor_wall_s": min(floor)}
+    _, floor = _best(partial(subprocess.run, [sys.executable, "-c", _FLOOR], env=env,
+                             check=True), repeats, time.perf_counter)
+    return {"file": str(master), "wall_s": wall, "import_s": best[0], "read_fit_s": best[1],
+            "solve_10_s": best[2], "modes": int(best[3]), "floor_wall_s": floor}
 
 
 def run(repeats: int = 5, masters=()) -> dict:

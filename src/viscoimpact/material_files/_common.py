@@ -189,7 +189,23 @@ def _modulus_unit(path, names, units, name, line=2) -> float:
     return MODULUS_UNITS[u]
 
 
-def _check_modulus(path, names, cols, lines, name, unit_factor, unit, positive=False):
+def _check_unit(path, names, units, name, unit) -> None:
+    """The units row gives ``unit`` for column ``name``."""
+    u = units[names.index(name)]
+    if u != unit:
+        raise _err(path, f"unit {u[:12]!r} of {name} not understood; {name} is in {unit}", 2,
+                   _col_label(names, name))
+
+
+def _shear_note(kind: str, nu: float | None) -> str:
+    return f", shear G = E/(2(1+nu)) with nu = {nu:g}" if kind == "E" else ""
+
+
+def _check_modulus(path, names, units, cols, lines, name, positive=False):
+    """Column ``name`` in Pa: its unit understood (:data:`MODULUS_UNITS`), finite and >= 0
+    (> 0 if ``positive``), plausible for a polymer (a warning otherwise)."""
+    unit_factor = _modulus_unit(path, names, units, name)
+    unit = units[names.index(name)]
     x = cols[name]
     col = _col_label(names, name)
     bad = np.flatnonzero(~np.isfinite(x) | ((x <= 0) if positive else (x < 0)))
@@ -206,16 +222,13 @@ def _plausible(path, name, col, x, factor, unit):
     if not pos.size:
         return
     lo, hi = float(pos.min()) * factor, float(pos.max()) * factor
-    if hi < PLAUSIBLE_PA[0]:
+    if hi < PLAUSIBLE_PA[0] or lo > PLAUSIBLE_PA[1]:
+        side = (f"below {PLAUSIBLE_PA[0]:g} Pa, soft for a polymer: MPa labelled Pa?"
+                if hi < PLAUSIBLE_PA[0] else
+                f"above {PLAUSIBLE_PA[1]:g} Pa, stiffer than steel: Pa labelled MPa?")
         warnings.warn(MaterialFileWarning(
             f"{path}, column {col}: {name} is labelled {unit} but its values "
-            f"({float(pos.min()):.3g}-{float(pos.max()):.3g} {unit}) are below "
-            f"{PLAUSIBLE_PA[0]:g} Pa, soft for a polymer: MPa labelled Pa?"), stacklevel=4)
-    elif lo > PLAUSIBLE_PA[1]:
-        warnings.warn(MaterialFileWarning(
-            f"{path}, column {col}: {name} is labelled {unit} but its values "
-            f"({float(pos.min()):.3g}-{float(pos.max()):.3g} {unit}) are above "
-            f"{PLAUSIBLE_PA[1]:g} Pa, stiffer than steel: Pa labelled MPa?"), stacklevel=4)
+            f"({float(pos.min()):.3g}-{float(pos.max()):.3g} {unit}) are {side}"), stacklevel=4)
 
 
 def _kind(path, names, stem_options) -> tuple[str, str]:

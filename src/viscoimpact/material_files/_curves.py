@@ -13,11 +13,12 @@ from ._common import (
     MaterialFileWarning,
     _check_axis,
     _check_modulus,
+    _check_unit,
     _col_label,
     _err,
     _kind,
-    _modulus_unit,
     _read_table,
+    _shear_note,
     _to_shear,
 )
 from ._fit import EXTEND_MASTER, EXTEND_RELAXATION, _tau_grid, fit_prony
@@ -41,22 +42,15 @@ def _read_master(path, nu, per_decade):
         xname, xunit, factor = "omega", "rad/s", 1.0
     else:
         raise _err(path, "no frequency column f (Hz) or omega (rad/s) in the names row", line=1)
-    u = units[names.index(xname)]
-    if u != xunit:
-        raise _err(path, f"unit {u[:12]!r} of {xname} not understood; {xname} is in {xunit}",
-                   2, _col_label(names, xname))
+    _check_unit(path, names, units, xname, xunit)
     kind, stor = _kind(path, names, ("stor",))
     loss = f"{kind}_loss"
     if loss not in names:
         raise _err(path, f"no column {loss} beside {stor}", line=1)
     f = _check_axis(path, names, cols, lines, xname, "frequency")
-    uf = _modulus_unit(path, names, units, stor)
-    ul = _modulus_unit(path, names, units, loss)
     s = _to_shear(kind, nu, path)
-    Gp = _check_modulus(path, names, cols, lines, stor, uf, units[names.index(stor)],
-                        positive=True) * s
-    Gpp = _check_modulus(path, names, cols, lines, loss, ul, units[names.index(loss)],
-                         positive=True) * s
+    Gp = _check_modulus(path, names, units, cols, lines, stor, positive=True) * s
+    Gpp = _check_modulus(path, names, units, cols, lines, loss, positive=True) * s
     omega = f * factor
     t_lo, t_hi = 1.0 / omega[-1], 1.0 / omega[0]
     prony, info = fit_prony(_tau_grid(t_lo, t_hi, per_decade, EXTEND_MASTER), omega=omega,
@@ -64,8 +58,7 @@ def _read_master(path, nu, per_decade):
     info["per_decade"] = per_decade
     return MaterialData(prony, str(path), "master", kind, nu, (t_lo, t_hi), info,
                         {"omega": omega, "G_stor": Gp, "G_loss": Gpp},
-                        (f"{kind}' and {kind}'' from columns {stor}, {loss}"
-                         + (f", shear G = E/(2(1+nu)) with nu = {nu:g}" if kind == "E" else ""),
+                        (f"{kind}' and {kind}'' from columns {stor}, {loss}{_shear_note(kind, nu)}",
                          f"Prony fit: NNLS on {info['grid']} relaxation times over the data's "
                          f"{t_lo:.3g}-{t_hi:.3g} s and {EXTEND_MASTER} decades beyond, "
                          f"{info['modes']} modes kept, rms relative residual "
@@ -76,23 +69,20 @@ def _read_relaxation(path, nu, per_decade):
     names, units, cols, lines = _read_table(path)
     if "t" not in names:
         raise _err(path, "no time column t (s) in the names row", line=1)
-    if units[names.index("t")] != "s":
-        raise _err(path, f"unit {units[names.index('t')][:12]!r} of t not understood; t is in s",
-                   2, _col_label(names, "t"))
+    _check_unit(path, names, units, "t", "s")
     if "T" in names and "Set" in names:
         raise _err(path, "columns T and Set: raw relaxation tests, not a master curve (shift "
                    "them first)", line=1)
     kind, rel = _kind(path, names, ("relax",))
     t = _check_axis(path, names, cols, lines, "t", "time")
-    G = _check_modulus(path, names, cols, lines, rel, _modulus_unit(path, names, units, rel),
-                       units[names.index(rel)], positive=True) * _to_shear(kind, nu, path)
+    G = _check_modulus(path, names, units, cols, lines, rel, positive=True)
+    G = G * _to_shear(kind, nu, path)
     prony, info = fit_prony(_tau_grid(t[0], t[-1], per_decade, EXTEND_RELAXATION), t=t,
                             G_relax=G)
     info["per_decade"] = per_decade
     return MaterialData(prony, str(path), "relaxation", kind, nu, (float(t[0]), float(t[-1])),
                         info, {"t": t, "G_relax": G},
-                        (f"{kind}(t) from column {rel}"
-                         + (f", shear G = E/(2(1+nu)) with nu = {nu:g}" if kind == "E" else ""),
+                        (f"{kind}(t) from column {rel}{_shear_note(kind, nu)}",
                          f"Prony fit: NNLS on {info['grid']} relaxation times, {info['modes']} "
                          f"modes kept, rms relative residual {info['residual']:.3g}",
                          *_merged_note(info)))
@@ -102,9 +92,7 @@ def _read_prony(path, nu):
     names, units, cols, lines = _read_table(path)
     if "tau_i" not in names:
         raise _err(path, "no column tau_i (s) in the names row", line=1)
-    if units[names.index("tau_i")] != "s":
-        raise _err(path, f"unit {units[names.index('tau_i')][:12]!r} of tau_i not understood; "
-                   "tau_i is in s", 2, _col_label(names, "tau_i"))
+    _check_unit(path, names, units, "tau_i", "s")
     kind = "G" if any(n.startswith("G_") for n in names) else "E"
     tau = cols["tau_i"]
     tcol = _col_label(names, "tau_i")
@@ -120,9 +108,7 @@ def _read_prony(path, nu):
     e0, ei, einf = f"{kind}_0", f"{kind}_i", f"{kind}_inf"
 
     def one(name):
-        f = _modulus_unit(path, names, units, name)
-        v = _check_modulus(path, names, cols, lines, name, f, units[names.index(name)],
-                           positive=name != ei)
+        v = _check_modulus(path, names, units, cols, lines, name, positive=name != ei)
         if name != ei and np.ptp(v) > 1e-9 * abs(v[0]):
             raise _err(path, f"{name} must be the same on every row", lines[0],
                        _col_label(names, name))
@@ -167,5 +153,4 @@ def _read_prony(path, nu):
     order = np.argsort(tau)
     return MaterialData(Prony(float(ginf * s), Gk[order] * s, tau[order]), str(path), "prony",
                         kind, nu, None, None, {},
-                        (f"{tau.size} Prony terms"
-                         + (f", shear G = E/(2(1+nu)) with nu = {nu:g}" if kind == "E" else ""),))
+                        (f"{tau.size} Prony terms{_shear_note(kind, nu)}",))

@@ -58,8 +58,7 @@ def draw_br_full(ds: xr.Dataset) -> matplotlib.figure.Figure:
                     (ax_g, r"$G_i/G_e$", "(a) $G_i(t_i)/G_e$, Eq. (10)"),
                     (ax_e, r"$\eta_i$ (Pa s)", r"(b) $\eta_i(t_i)$, Eq. (10)"),
                     (ax_h, r"$H$ (Pa)", r"(c) spectrum $H(t_i)$, Eq. (10)")):
-                ax.set_xscale("log")
-                ax.set_yscale("log")
+                ax.set(xscale="log", yscale="log")
                 ax.set_xlabel(r"$t_i$ (ms)")
                 ax.set_ylabel(ylab)
                 ax.set_title(title, loc="left", fontsize=8)
@@ -92,15 +91,13 @@ def draw_br_full(ds: xr.Dataset) -> matplotlib.figure.Figure:
                 rt = ds["t_fit"].sel(reading=r).values / ds["t_data"].values
                 ax_r.plot(t_data, np.log(rt), color=st["color"], ls="none", marker="s",
                           ms=3, mfc="none", label=f"ln(t fit/t), C T {r}")
-            ax_k.set_xscale("log")
-            ax_k.set_yscale("log")
+            ax_k.set(xscale="log", yscale="log")
             ax_k.set_xlabel(r"$t_i$ (ms)")
             ax_k.set_ylabel("restitution coefficient K")
             ax_k.set_title("(d) K against $t_i$ (stand-in data, not measurements)",
                            loc="left", fontsize=8)
             ax_k.legend(fontsize=6, loc="lower right")
-            ax_t.set_xscale("log")
-            ax_t.set_yscale("log")
+            ax_t.set(xscale="log", yscale="log")
             ax_t.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
             ax_t.set_xlabel(r"$(M^2/(R U_0))^{1/5}$ (SI)")
             ax_t.set_ylabel(r"$t_i$ (ms)")

@@ -69,8 +69,6 @@ def draw_and_save(draw: Callable[[T], matplotlib.figure.Figure], data: T,
             plt.close(fig)
 
 
-
-
 #: the x range of Fig. 3 (a), (b): the speeds of the data, widened by these factors below
 #: and above (35-200 m/s -> 25-300 m/s)
 FIG3_DATA_MARGIN = (1.4, 1.5)
@@ -101,8 +99,7 @@ def _fit_label(c, c_se, n=None, n_se=None) -> str:
 
 def log_axes(ax, xlabel: str, ylabel: str, title: str) -> None:
     """Log-log axes with their labels and a title at the left."""
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    ax.set(xscale="log", yscale="log")
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title, loc="left")

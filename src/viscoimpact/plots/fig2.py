@@ -43,8 +43,7 @@ def _draw_fig2(ds: xr.Dataset):
     ax_lin.set_title("(a)", loc="left")
     ax_lin.legend(loc="upper right")
 
-    ax_log.set_xscale("log")
-    ax_log.set_yscale("log")
+    ax_log.set(xscale="log", yscale="log")
     ax_log.set_xlim(float(beta.min()), float(beta.max()))
     k_all = 100.0 * ds["K"].values
     k_pos = k_all[np.isfinite(k_all) & (k_all > 0)]

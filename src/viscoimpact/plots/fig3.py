@@ -71,8 +71,7 @@ def _material_panel(ax, ds: xr.Dataset, mat: str, tag: str, xlim: tuple) -> None
                       + ", ".join(f"{float(ds['eta_i'][k]):.3g}" for k in samples) + " Pa s")
     ax.plot(u0[dx], ds["Ed_full"][k0][dx], color=_C["full"], lw=1.6,
             label=r"full solver at the same $\eta_i$: $(1-K)\,U_0^2/2$")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    ax.set(xscale="log", yscale="log")
     ax.set_xlim(*xlim)
     _plain_log_ticks(ax, [30, 50, 100, 200, 300])
     ax.set_xlabel(r"impact speed $U_0$ (m/s)")

@@ -45,8 +45,7 @@ def _draw_fig4(ds: xr.Dataset):
     u_lo, u_hi = (float(u) for u in ds["speed_experiments"].values)
     ax_a.plot([], [], color="tab:green", lw=2.0,
               label=f"X of the balls at {u_lo:g}-{u_hi:g} m/s (thick: in Fig. 4a)")
-    ax_a.set_xscale("log")
-    ax_a.set_yscale("log")
+    ax_a.set(xscale="log", yscale="log")
     ax_a.set_xlim(X[0], X[-1] * 1.6)
     ax_a.set_ylim(ymin, 1e3 * float(ds["t"].max()) * 1.5)
     _plain_log_ticks(ax_a, [0.1, 0.2, 0.5, 1, 2, 5])
@@ -76,8 +75,7 @@ def _draw_fig4(ds: xr.Dataset):
     ax_b.text(t_ms[0] * 1.05, 1.05 * k12, f"K = {k12:g}: paper's edge of Eq. (12)",
               fontsize=6,
               color="0.3", va="bottom")
-    ax_b.set_xscale("log")
-    ax_b.set_yscale("log")
+    ax_b.set(xscale="log", yscale="log")
     ax_b.set_xlim(t_ms[0], t_ms[-1])
     ax_b.set_ylim(3e-3, 1.3)
     _plain_log_ticks(ax_b, [0.5, 1, 2, 5, 10, 20, 50, 100])

@@ -44,8 +44,7 @@ def _draw_models(ds: xr.Dataset):
             for v in (1 - lvl, 1 + lvl):
                 ax.axhline(v, color="0.6", lw=0.6, ls=ls)
     for ax in axes.ravel():
-        ax.set_xscale("log")
-        ax.set_yscale("log")
+        ax.set(xscale="log", yscale="log")
     k_min = max(1e-12, np.nanmin(ds["K_paper"].values) / 10)
     for ax in (a, b):
         ax.set_ylim(k_min, 2.0)
@@ -90,8 +89,7 @@ def _draw_approx7(br: xr.Dataset, one: xr.Dataset):
         b.plot(X, 1e3 * br["t_7"][i], "o--", mfc="none", color=col, ms=3.5, lw=0.6)
         c.plot(br["t_7"][i], 1 + br["dK"][i], "o-", color=col, ms=3.5, lw=0.8)
         c.plot(br["t_7"][i], 1 + br["dt"][i], "s:", color=col, ms=3, lw=0.6)
-    a.set_xscale("log")
-    a.set_yscale("log")
+    a.set(xscale="log", yscale="log")
     a.set_xlabel("impact duration $t_i$ (s)")
     a.set_ylabel("restitution coefficient $K$")
     a.legend(title="filled: full model; open: (7)", fontsize=6.5, title_fontsize=6.5,
@@ -108,8 +106,7 @@ def _draw_approx7(br: xr.Dataset, one: xr.Dataset):
         e.plot(x, y, "o-", ms=3, lw=0.9, label=f"$G_1/G_\\infty$ = {g1:g}")
     e.axvline(1.0, color="0.5", lw=0.6, ls=":")
     e.axhline(0.1, color="0.6", lw=0.6, ls="--")
-    e.set_xscale("log")
-    e.set_yscale("log")
+    e.set(xscale="log", yscale="log")
     e.set_xlabel(r"$\lambda / t_i$ (full model)")
     e.set_ylabel(r"$|K_{full}/K_{(7)} - 1|$, one-mode solid")
     e.legend(fontsize=7, loc="lower center")
@@ -147,8 +144,7 @@ def _draw_adequacy(ds: xr.Dataset):
                   transform=ax_a.transAxes, fontsize=7, color="k",
                   bbox={"fc": "w", "ec": "none", "alpha": 0.8})
     ax_a.add_patch(plt.Rectangle((0.03, 0.64), 1.7 - 0.03, 5.08 - 0.64, fill=False, ec="r", lw=1.0))
-    ax_a.set_xscale("log")
-    ax_a.set_yscale("log")
+    ax_a.set(xscale="log", yscale="log")
     ax_a.set_xlabel("impact speed $U_0$ (m/s)")
     ax_a.set_ylabel("steel ball diameter (cm)")
     ax_a.set_title("(a) BR: error of (7); red: balls and speeds of [11]", loc="left", fontsize=8)
@@ -160,8 +156,7 @@ def _draw_adequacy(ds: xr.Dataset):
         ax_b.plot(x[o], ds["bound_breadth"].values[k][o], color=colors[k], lw=0.8, ls="--")
     for lev in levels:
         ax_b.axhline(lev, color="0.4", ls=":", lw=0.9)
-    ax_b.set_xscale("log")
-    ax_b.set_yscale("log")
+    ax_b.set(xscale="log", yscale="log")
     ax_b.set_ylim(1e-6, 10)
     ax_b.set_xlabel(r"$t_i/\lambda$ ($t_i/T$ for the Eq. (10) laws)")
     ax_b.set_ylabel("error of (7) (solid), ladder's bound (dashed)")
