@@ -71,6 +71,11 @@ def _arrays(g1, g2) -> tuple[np.ndarray, np.ndarray, tuple]:
     return np.ascontiguousarray(b1).ravel(), np.ascontiguousarray(b2).ravel(), b1.shape
 
 
+def _outputs(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """K, tau_i and the status of ``n`` points, to be filled."""
+    return np.empty(n), np.empty(n), np.zeros(n, dtype=np.int64)
+
+
 def _result(K, tau_i, status, shape) -> dict:
     return {"K": K.reshape(shape), "tau_i": tau_i.reshape(shape),
             "status": status.reshape(shape)}
@@ -129,9 +134,7 @@ def solve_heyoka(g1, g2, rtol: float = TIGHTEST["heyoka"]) -> dict:
     """heyoka's scalar taylor_adaptive, one reused integrator per stage (module docstring)."""
     f1, f2, shape = _arrays(g1, g2)
     ta1, ta2 = _heyoka_integrators("scalar", rtol)
-    K = np.empty(f1.size)
-    tau_i = np.empty(f1.size)
-    status = np.zeros(f1.size, dtype=np.int64)
+    K, tau_i, status = _outputs(f1.size)
     s1, s2 = ta1.state, ta2.state  # views into the integrators' state
     q1, q2 = ta1.pars, ta2.pars
     for i in range(f1.size):
@@ -190,9 +193,7 @@ def solve_heyoka_batch(g1, g2, rtol: float = TIGHTEST["heyoka_batch"], lanes: in
     ta1, ta2 = _heyoka_integrators("batch", rtol, lanes)
     m = f1.size
     order = np.argsort(f2 / f1**0.6, kind="stable")
-    K = np.empty(m)
-    tau_i = np.empty(m)
-    status = np.zeros(m, dtype=np.int64)
+    K, tau_i, status = _outputs(m)
     st1 = np.zeros((3, lanes))
     st2 = np.zeros((3, lanes))
     e1 = np.empty((3, lanes))
@@ -340,9 +341,7 @@ def _numbalsoda_kernels():
 def _solve_numbalsoda(name: str, g1, g2, rtol: float, atol: float | None) -> dict:
     f1, f2, shape = _arrays(g1, g2)
     run = _numbalsoda_kernels()[name]
-    K = np.empty(f1.size)
-    tau_i = np.empty(f1.size)
-    status = np.zeros(f1.size, dtype=np.int64)
+    K, tau_i, status = _outputs(f1.size)
     key = ("numbalsoda", name)
     if key not in COMPILE_SECONDS:
         t0 = time.perf_counter()
