@@ -379,28 +379,32 @@ def _max_rel_err(x: np.ndarray, ref: list) -> float:
 
 
 def _peer_methods(g1, g2, ours_rtol, lanes, peers) -> dict:
-    """The rows of the comparison: name -> (call on the points, rtol); the peers that are
-    installed, at their tightest tolerance."""
+    """The rows of the comparison: name -> (call on the points, rtol, key of its build time in
+    COMPILE_SECONDS or None); the peers that are installed, at their tightest tolerance."""
     from ..model import DEFAULT_RTOL
 
     methods = {}
     for r in ours_rtol:
         rt = DEFAULT_RTOL if r is None else r
-        methods[f"ours rtol={rt:g}"] = (lambda rt=rt: solve_ours(g1, g2, rt), rt)
+        methods[f"ours rtol={rt:g}"] = (lambda rt=rt: solve_ours(g1, g2, rt), rt, None)
     for name in (list(PEERS) if peers is None else list(peers)):
         if not peer_available(name):
             continue
         tol = TIGHTEST[name]
         if name == "heyoka":
-            methods["heyoka scalar"] = (lambda tol=tol: solve_heyoka(g1, g2, tol), tol)
+            methods["heyoka scalar"] = (lambda tol=tol: solve_heyoka(g1, g2, tol), tol,
+                                        ("scalar", tol, 1))
         elif name == "heyoka_batch":
             for b in lanes:
                 methods[f"heyoka batch {b}"] = (
-                    lambda tol=tol, b=b: solve_heyoka_batch(g1, g2, tol, b), tol)
+                    lambda tol=tol, b=b: solve_heyoka_batch(g1, g2, tol, b), tol,
+                    ("batch", tol, int(b)))
         elif name == "lsoda":
-            methods["numbalsoda LSODA"] = (lambda tol=tol: solve_lsoda(g1, g2, tol), tol)
+            methods["numbalsoda LSODA"] = (lambda tol=tol: solve_lsoda(g1, g2, tol), tol,
+                                           ("numbalsoda", "lsoda"))
         elif name == "dop853":
-            methods["numbalsoda DOP853"] = (lambda tol=tol: solve_dop853(g1, g2, tol), tol)
+            methods["numbalsoda DOP853"] = (lambda tol=tol: solve_dop853(g1, g2, tol), tol,
+                                            ("numbalsoda", "dop853"))
     return methods
 
 
@@ -414,7 +418,7 @@ def _time_rotated(methods: dict, rounds: int) -> tuple[dict, dict, dict]:
     try:
         t_first = {}
         results = {}
-        for name, (f, _) in methods.items():  # first call: compiles, builds integrators
+        for name, (f, *_) in methods.items():  # first call: compiles, builds integrators
             t0 = time.perf_counter()
             results[name] = f()
             t_first[name] = time.perf_counter() - t0
@@ -428,21 +432,6 @@ def _time_rotated(methods: dict, rounds: int) -> tuple[dict, dict, dict]:
     finally:
         numba.set_num_threads(threads)
     return results, t_first, best
-
-
-def _compile_seconds(methods: dict, t_first: dict) -> dict:
-    """Build time of each row's integrators (COMPILE_SECONDS); ours: its first call."""
-    out = {}
-    for m in methods:
-        key = None
-        if m == "heyoka scalar":
-            key = ("scalar", float(methods[m][1]), 1)
-        elif m.startswith("heyoka batch"):
-            key = ("batch", float(methods[m][1]), int(m.split()[-1]))
-        elif m.startswith("numbalsoda"):
-            key = ("numbalsoda", "lsoda" if "LSODA" in m else "dop853")
-        out[m] = COMPILE_SECONDS.get(key, t_first[m] if m.startswith("ours") else np.nan)
-    return out
 
 
 def compare_peers(n: int = 2000, s_min: float = 1e-6, s_max: float = 1e6, rounds: int = 11,
@@ -480,7 +469,9 @@ def compare_peers(n: int = 2000, s_min: float = 1e-6, s_max: float = 1e6, rounds
     us = {m: best[m] / n * 1e6 for m in names}
     ours = [m for m in names if m.startswith("ours") and max(eK[m], eT[m]) <= 1e-14]
     ours = min(ours, key=us.get) if ours else names[0]
-    compile_s = _compile_seconds(methods, t_first)
+    # build time of each row's integrators; ours: its first call
+    compile_s = {m: t_first[m] if key is None else COMPILE_SECONDS.get(key, np.nan)
+                 for m, (_, _, key) in methods.items()}
     return xr.Dataset(
         {
             "us_per_solve": ("solver", [us[m] for m in names]),

@@ -9,16 +9,13 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
+from matplotlib.colors import BoundaryNorm, ListedColormap
 
 from ..bench.methods import STATUS
 from .common import draw_and_save, log_axes
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.colors import BoundaryNorm, ListedColormap  # noqa: E402
 
 #: line style of each method in the work-precision chart
 METHOD_STYLE = {

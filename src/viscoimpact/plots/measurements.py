@@ -9,15 +9,11 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt
+import xarray as xr
+from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter
 
 from .common import draw_and_save, log_axes
-
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-import xarray as xr  # noqa: E402
-from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter  # noqa: E402
 
 _POINTS = {"color": "tab:blue", "marker": "o", "ls": "none", "ms": 3.5, "mfc": "none"}
 _FIT = {"color": "tab:blue", "ls": "-", "lw": 1.4}
