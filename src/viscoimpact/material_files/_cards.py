@@ -181,11 +181,10 @@ def _read_law(path, nu):
         dash = entries.get("dashpot")
         d = True if dash is None else dash[0].value.lower() in ("true", "yes", "1")
         law = Eq10Law(T=vals["T_s"], q=vals["q"], C=vals["C_Pa"], dashpot=d)
-        return MaterialData(law, str(path), "law", "G", nu, None, None, {},
-                            (f"Eq. (10): T = {law.T:g} s, q = {law.q:g}, C = {law.C:g} Pa",))
-    G, eta = vals["G_Pa"], vals["eta_Pa_s"]
-    lam = DASHPOT_LAMBDA
-    law = Prony(G, [eta / lam] if eta > 0 else [0.0], [lam])
-    return MaterialData(law, str(path), "law", "G", nu, None, None, {},
-                        (f"constant G_i = {G:g} Pa, eta_i = {eta:g} Pa s (the dashpot as one "
-                         f"mode at lambda = {lam:g} s)",))
+        note = f"Eq. (10): T = {law.T:g} s, q = {law.q:g}, C = {law.C:g} Pa"
+    else:
+        G, eta, lam = vals["G_Pa"], vals["eta_Pa_s"], DASHPOT_LAMBDA
+        law = Prony(G, [eta / lam] if eta > 0 else [0.0], [lam])
+        note = (f"constant G_i = {G:g} Pa, eta_i = {eta:g} Pa s (the dashpot as one mode at "
+                f"lambda = {lam:g} s)")
+    return MaterialData(law, str(path), "law", "G", nu, None, None, {}, (note,))
