@@ -1,13 +1,36 @@
 """Sensitivities of the full hereditary model (issue 23): dK/dG_k and dt_i/dG_k for every Prony
-weight and for g_inf, by forward differences of the fast solver
-(:mod:`viscoimpact.hereditary_fast`) in one compiled loop (the scales and l_k shared by the
-modes + 2 solves of each impact): ~1e-3 relative at rtol 1e-6 against central differences at
-rtol 1e-11 and of the Radau reference.  A tangent propagated with the solution would cost
-~2-3 solves instead of modes + 2; not done (the stage-2 history terms make it long).
+weight and d/dg_inf, of the fast solver (:mod:`viscoimpact.hereditary_fast`), by one of
+:data:`SENS_METHODS`:
+
+* ``"tangent"`` (default): forward sensitivities of the discrete solution.  The solve records
+  the node values of its steps (:func:`viscoimpact.hereditary_stages._solve_core`); a second
+  pass differentiates each converged step's collocation equations with the step sizes frozen
+  (as every ODE sensitivity code does), for all the directions at once: the weights g_p and
+  ln l (every l_k scaled together, which d/dg_inf needs since t0 depends on g_inf).  Per step:
+  the implicit-function solve ``J dz = -dF`` with the step's own Jacobian (one
+  factorisation, modes + 1 right-hand sides), the memories' tangents propagated exactly
+  (``dX_k <- exp(-h/l_k) dX_k + ...``, O(modes^2) multiply-adds per step, no exponentials),
+  the direct kernel terms of each weight and the kernels' ln-l derivatives
+  (``dJ_m/d ln l = w (J_m - J_{m+1})``, ``dI_m/d ln l = z I_{m+1}``).  The loading branch
+  that stage 2 reads (knot memories, kn_Y, kn_gL, the step polynomials) is differentiated
+  at fixed time; the event u = 0 moves tau_m by ``du/f`` (the branch's ends then add nothing
+  since u_L(tau_m) = 0), which enters stage 2 as a shift of its time against the branch
+  (``-sum_k (mode-k part)/l_k dtau_m`` in Lambda and the force); the inverse map zeta -> tau_1
+  is differentiated exactly on the loading polynomials (``dLambda/dzeta = G - 1``,
+  ``df/dzeta = -1.5 x - (G - 1) phi_L/u_L``); the detachment zeta = y_m moves tau_i by
+  ``(dy_m - dzeta)/zeta'`` and u_end by ``-f`` times that.  Result: the derivatives of the
+  solver's output with frozen steps, which match central differences of the solver at a
+  tight tolerance to ~1e-7 and those of the model to the solver's tolerance.  Cost: one
+  recording solve plus one pass of ~1.5 solves (``prony_inversion_bench``).
+* ``"difference"``: forward differences of the solver in one compiled loop (the scales and
+  l_k shared by the modes + 2 solves of each impact): ~1e-3 relative at rtol 1e-6; kept
+  for checking.
 """
+
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,8 +38,23 @@ from numba import njit
 
 from . import _numba_cache
 from .hereditary import Prony
-from .hereditary_kernels import _A, _C, _E, _LB, _LC, _OK, _P, _check_common, _status_error
-from .hereditary_stages import _solve_many, _solve_one
+from .hereditary_kernels import (
+    _A,
+    _C,
+    _E,
+    _LB,
+    _LC,
+    _OK,
+    _P,
+    SKIP,
+    _check_common,
+    _ivals,
+    _jvals,
+    _operator,
+    _status_error,
+    _update_memory,
+)
+from .hereditary_stages import _invert, _jac1, _solve_core, _solve_many, _solve_one
 from .scales import scales as _scales
 
 _numba_cache.listen()  # a notice on stderr when these kernels compile
@@ -44,11 +82,452 @@ def _solve_sens(g, lk_unit, t0, tol, eps, C, A, E, LC, LB, P, out):
             out[i, 1 + p, :] = row
 
 
+# ----------------------------------------------------------------------------- tangent
+
+
+@njit(cache=True, error_model="numpy")
+def _kernels(h, lk, C, jt, ew):
+    """Kernel values of a step of length h at the nodes i >= 1: ew[i, k] = exp(-w) and
+    jt[i, k, m] = J_m(w) = int_0^1 exp(-w (1 - t)) t^m dt for m <= s (one more than the
+    memory uses: dJ_m/d ln l_k = w (J_m - J_{m+1})), w = c_i h / l_k."""
+    s = C.size
+    for k in range(lk.size):
+        for i in range(1, s):
+            w = C[i] * h / lk[k]
+            e = math.exp(-w)
+            ew[i, k] = e
+            _jvals(w, e, s + 1, jt[i, k])
+
+
+@njit(cache=True, error_model="numpy")
+def _coef(LC, F, a):
+    """a[m]: monomial coefficients (in t = (tau - tau_a)/h) of the polynomial through the
+    node values F (columns of F: one polynomial per direction when F is 2-d)."""
+    s = LC.shape[0]
+    for m in range(s):
+        acc = 0.0
+        for j in range(s):
+            acc += F[j] * LC[j, m]
+        a[m] = acc
+
+
+@njit(cache=True, error_model="numpy")
+def _mem_tangent(h, g, lk, C, LC, X, dX, F, jt, ew, mem):
+    """Tangent of the memory sum_k X_k(tau_i) at the nodes i >= 1 of a step (forcing F at
+    the nodes held fixed, its own tangent enters through the step's Jacobian): the
+    propagated sum_k ew[i, k] dX[k, p], plus for the weight g_p the mode-p kernel applied to
+    F, plus for the last direction (every l_k scaled, d/d ln l) the derivative of the
+    kernels.  X: the memories at the step start (g_k included)."""
+    s = C.size
+    n = lk.size
+    D = dX.shape[1]
+    a = np.empty(s)
+    _coef(LC, F, a)
+    for i in range(1, s):
+        for p in range(D):
+            acc = 0.0
+            for k in range(n):
+                acc += ew[i, k] * dX[k, p]
+            mem[i, p] = acc
+        sc = 0.0
+        for k in range(n):
+            cp = C[i]
+            dp = 0.0
+            ds = 0.0
+            for m in range(s):
+                dp += a[m] * cp * jt[i, k, m]
+                ds += a[m] * cp * (jt[i, k, m] - jt[i, k, m + 1])
+                cp *= C[i]
+            mem[i, k] += h * dp
+            w = C[i] * h / lk[k]
+            sc += w * (ew[i, k] * X[k] + g[k] * h * ds)
+        mem[i, n] += sc
+
+
+@njit(cache=True, error_model="numpy")
+def _mem_update(h, g, lk, LC, X, dX, F, dF, jt, ew):
+    """dX at the step end (X: the memories at the step start, g_k included; F, dF: the
+    forcing at the nodes and its tangent)."""
+    s = F.size
+    n = lk.size
+    D = dX.shape[1]
+    a = np.empty(s)
+    _coef(LC, F, a)
+    da = np.zeros((s, D))
+    for m in range(s):
+        for j in range(s):
+            for p in range(D):
+                da[m, p] += dF[j, p] * LC[j, m]
+    e = s - 1
+    for k in range(n):
+        w = h / lk[k]
+        gh = g[k] * h
+        for p in range(D):
+            acc = 0.0
+            for m in range(s):
+                acc += da[m, p] * jt[e, k, m]
+            dX[k, p] = ew[e, k] * dX[k, p] + gh * acc
+        dp = 0.0
+        ds = 0.0
+        for m in range(s):
+            dp += a[m] * jt[e, k, m]
+            ds += a[m] * (jt[e, k, m] - jt[e, k, m + 1])
+        dX[k, k] += h * dp
+        dX[k, D - 1] += w * (ew[e, k] * X[k] + gh * ds)
+
+
+@njit(cache=True, error_model="numpy")
+def _solve_multi(M, B):
+    """B <- M^{-1} B (columns of B: many right-hand sides), Gaussian elimination with partial
+    pivoting; M is overwritten.  Returns False when M is singular."""
+    n = M.shape[0]
+    D = B.shape[1]
+    for c in range(n):
+        p = c
+        big = abs(M[c, c])
+        for r in range(c + 1, n):
+            if abs(M[r, c]) > big:
+                big = abs(M[r, c])
+                p = r
+        if big == 0.0:
+            return False
+        if p != c:
+            for q in range(n):
+                M[c, q], M[p, q] = M[p, q], M[c, q]
+            for q in range(D):
+                B[c, q], B[p, q] = B[p, q], B[c, q]
+        inv = 1.0 / M[c, c]
+        for r in range(c + 1, n):
+            fac = M[r, c] * inv
+            if fac != 0.0:
+                for q in range(c + 1, n):
+                    M[r, q] -= fac * M[c, q]
+                for q in range(D):
+                    B[r, q] -= fac * B[c, q]
+    for r in range(n - 1, -1, -1):
+        inv = 1.0 / M[r, r]
+        for q in range(D):
+            acc = B[r, q]
+            for c in range(r + 1, n):
+                acc -= M[r, c] * B[c, q]
+            B[r, q] = acc * inv
+    return True
+
+
+@njit(cache=True, error_model="numpy")
+def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
+    """One impact and its tangent: out as :func:`_solve_one`; dtau[p], du_end[p] the
+    derivatives of tau_i and u_end with respect to g_p (p < modes) and to ln l (every l_k
+    scaled together, the last entry), steps frozen and the two events (u = 0, zeta = y_m)
+    moved to first order (the module docstring gives the equations)."""
+    s = C.size
+    ns = s - 1
+    n = lk.size
+    D = n + 1
+    (nst, kn_tau, kn_R, st_h, st_beta, st_gamma, kn_Y, kn_gL, rec1, rec2,
+     st2) = _solve_core(g, lk, tol, C, A, E, LC, LB, P, out, True)
+    if out[7] != _OK:
+        return
+    S, Wt, cX, ewo, Jend, jtmp = (np.zeros((s, s)), np.zeros((s, s)), np.zeros(s),
+                                  np.zeros((s, n)), np.zeros((n, s)), np.zeros(s))
+    jt = np.zeros((s, n, s + 1))
+    ew = np.zeros((s, n))
+    mem = np.zeros((s, D))
+    Jm = np.zeros((2 * ns, 2 * ns))
+    B = np.zeros((2 * ns, D))
+    J1 = np.zeros((ns, ns))
+    B1 = np.zeros((ns, D))
+    du = np.zeros((s, D))
+    dy = np.zeros((s, D))
+    dphi = np.zeros((s, D))
+    sy = np.zeros(s)
+    dfe = np.zeros((s, D))
+    dphie = np.zeros((s, D))
+    # ---- stage 1, steps frozen
+    dR = np.zeros((n, D))
+    dKR = np.zeros((nst + 1, n, D))
+    dbeta = np.zeros((nst, s, D))
+    dgam = np.zeros((nst, s, D))
+    dua = np.zeros(D)
+    dya = np.zeros(D)
+    dfa = np.zeros(D)
+    dpa = np.zeros(D)
+    for js in range(nst):
+        h = st_h[js]
+        u = rec1[js, 0]
+        y = rec1[js, 1]
+        phi = rec1[js, 2]
+        R = kn_R[js]
+        _operator(h, lk, g, R, C, LC, S, Wt, cX, ewo, Jend, jtmp)
+        _kernels(h, lk, C, jt, ew)
+        _mem_tangent(h, g, lk, C, LC, R, dR, phi, jt, ew, mem)
+        for i in range(1, s):
+            sy[i] = math.sqrt(max(y[i], 1e-300))
+        for p in range(D):
+            dphie[0, p] = dpa[p]
+            for i in range(1, s):
+                dphie[i, p] = 0.75 * u[i] / sy[i] * (dya[p] + h * A[i, 0] * dua[p])
+            for i in range(1, s):
+                acc = 1.5 * sy[i] * (dya[p] + h * A[i, 0] * dua[p]) + mem[i, p]
+                for j in range(s):
+                    acc += Wt[i, j] * dphie[j, p]
+                dfe[i, p] = acc
+            for i in range(1, s):
+                acc = -dua[p] + h * A[i, 0] * dfa[p]
+                for j in range(1, s):
+                    acc += h * A[i, j] * dfe[j, p]
+                B1[i - 1, p] = -acc
+        _jac1(h, u, sy, A, Wt, J1)
+        _solve_multi(J1, B1)
+        for p in range(D):
+            du[0, p] = dua[p]
+            for i in range(1, s):
+                du[i, p] = B1[i - 1, p]
+            dy[0, p] = dya[p]
+            dphi[0, p] = dpa[p]
+            for i in range(1, s):
+                acc = dya[p]
+                for j in range(s):
+                    acc += h * A[i, j] * du[j, p]
+                dy[i, p] = acc
+                dphi[i, p] = 0.75 * u[i] / sy[i] * acc + 1.5 * sy[i] * du[i, p]
+            e = s - 1
+            acc = 1.5 * sy[e] * dy[e, p] + mem[e, p]
+            for j in range(s):
+                acc += Wt[e, j] * dphi[j, p]
+            dua[p] = du[e, p]
+            dya[p] = dy[e, p]
+            dfa[p] = acc
+            dpa[p] = dphi[s - 1, p]
+        _mem_update(h, g, lk, LC, R, dR, phi, dphi, jt, ew)
+        dKR[js + 1] = dR
+        for m in range(s):
+            for p in range(D):
+                bb = 0.0
+                gg = 0.0
+                for j in range(s):
+                    bb += du[j, p] * LB[j, m]
+                    gg += dphi[j, p] * LB[j, m]
+                dbeta[js, m, p] = bb
+                dgam[js, m, p] = gg
+    # ---- the event u = 0: tau_m moves, the branch (held at fixed tau) does not
+    f_end = rec1[nst - 1, 3, s - 1]
+    phi_end = rec1[nst - 1, 2, s - 1]
+    y_m = out[1]
+    tau_m = out[0]
+    dtm = dua / f_end
+    dym = dya.copy()
+    dfm = 1.5 * math.sqrt(y_m) * dym
+    for k in range(n):
+        rate = -kn_R[nst, k] / lk[k] + g[k] * phi_end
+        for p in range(D):
+            dfm[p] += dR[k, p] + rate * dtm[p]
+    # ---- the history tables' tangents (kn_Y, kn_gL at fixed tau)
+    dKY = np.zeros((nst + 1, D))
+    dGL = np.zeros((nst + 1, n, D))
+    Eb = np.ones(n)
+    iv = np.zeros(s + 1)
+    for js in range(nst - 1, -1, -1):
+        hj = st_h[js]
+        for p in range(D):
+            acc = 0.0
+            for m in range(s):
+                acc += dbeta[js, m, p] / (m + 1)
+            dKY[js, p] = dKY[js + 1, p] + hj * acc
+        Tm = tau_m - kn_tau[js + 1]
+        for k in range(n):
+            z = hj / lk[k]
+            ez = math.exp(-z)
+            _ivals(z, ez, s + 1, iv)
+            base = 0.0
+            dsc = 0.0
+            for m in range(s):
+                base += st_beta[js, m] * iv[m]
+                dsc += st_beta[js, m] * z * iv[m + 1]
+            fac = g[k] * Eb[k] * hj
+            for p in range(D):
+                acc = 0.0
+                for m in range(s):
+                    acc += dbeta[js, m, p] * iv[m]
+                dGL[js, k, p] = dGL[js + 1, k, p] + fac * acc
+            dGL[js, k, k] += Eb[k] * hj * base
+            dGL[js, k, n] += fac * (Tm / lk[k] * base + dsc)
+            Eb[k] *= ez
+    # ---- stage 2, steps frozen
+    gA = np.zeros(n)
+    dgA = np.zeros((n, D))
+    Ea = np.ones(n)
+    Ei = np.zeros(n)
+    ej = np.zeros(n)
+    ivk = np.zeros((n, s + 1))
+    dlk = np.zeros(n)
+    dfk = np.zeros(n)
+    Wm = np.zeros(s)
+    lamk = np.zeros(n)
+    fmk = np.zeros(n)
+    Gn = np.zeros(s)
+    fz = np.zeros(s)
+    dle = np.zeros((s, D))
+    dua[:] = 0.0
+    dya[:] = dym
+    dfa[:] = dfm
+    dze = np.zeros(D)
+    sig = 0.0
+    jc = nst - 1
+    h = 0.0
+    for js in range(st2):
+        h = rec2[js, 0, 0]
+        u = rec2[js, 1]
+        zeta = rec2[js, 3]
+        _operator(h, lk, g, gA, C, LC, S, Wt, cX, ewo, Jend, jtmp)
+        _kernels(h, lk, C, jt, ew)
+        _mem_tangent(h, g, lk, C, LC, gA, dgA, u, jt, ew, mem)
+        for i in range(1, s):
+            sig_i = sig + C[i] * h
+            tau = tau_m + sig_i
+            for k in range(n):
+                Ei[k] = Ea[k] * ew[i, k]
+            j, r = _invert(zeta[i], nst, kn_Y, st_h, st_beta, jc)
+            jc = j
+            hj = st_h[j]
+            d = r * hj
+            uL = 0.0
+            pL = 0.0
+            rp = 1.0
+            for m in range(s):
+                uL += st_beta[j, m] * rp
+                pL += st_gamma[j, m] * rp
+                rp *= r
+            x2 = y_m - zeta[i]
+            x = math.sqrt(x2) if x2 > 0.0 else 0.0
+            G1 = 0.0
+            for m in range(s):
+                Wm[m] = 0.0
+            shl = 0.0
+            shf = 0.0
+            scl = 0.0
+            scf = 0.0
+            for k in range(n):
+                a = (tau - kn_tau[j + 1]) / lk[k]
+                lamk[k] = Ei[k] * kn_gL[j + 1, k]
+                scl += sig_i / lk[k] * lamk[k]
+                if a < SKIP:
+                    ej[k] = math.exp(-a)
+                    z = d / lk[k]
+                    ez = math.exp(-z)
+                    _ivals(z, ez, s + 1, ivk[k])
+                    sb = 0.0
+                    sg = 0.0
+                    sbz = 0.0
+                    sgz = 0.0
+                    rp = 1.0
+                    for m in range(s):
+                        Wm[m] += g[k] * ej[k] * d * ivk[k, m] * rp
+                        sb += st_beta[j, m] * rp * ivk[k, m]
+                        sg += st_gamma[j, m] * rp * ivk[k, m]
+                        sbz += st_beta[j, m] * rp * z * ivk[k, m + 1]
+                        sgz += st_gamma[j, m] * rp * z * ivk[k, m + 1]
+                        rp *= r
+                    loc = g[k] * ej[k] * d * sb
+                    lamk[k] += loc
+                    fmk[k] = ej[k] * (kn_R[j + 1, k] - g[k] * d * sg)
+                    G1 += g[k] * ej[k] * ez
+                    scl += a * loc + g[k] * ej[k] * d * sbz
+                    scf += a * fmk[k] - g[k] * ej[k] * d * sgz
+                    dlk[k] = ej[k] * d * sb  # the direct terms of the weight g_k
+                    dfk[k] = -ej[k] * d * sg
+                else:
+                    ej[k] = 0.0
+                    fmk[k] = 0.0
+                    dlk[k] = 0.0
+                    dfk[k] = 0.0
+                shl += lamk[k] / lk[k]
+                shf += fmk[k] / lk[k]
+            Gn[i] = 1.0 + G1
+            ratio = pL / uL if uL != 0.0 else 1.5 * x
+            fz[i] = -1.5 * x - G1 * ratio
+            for p in range(D):
+                acc = dKY[j + 1, p]
+                rp = r
+                for m in range(s):
+                    acc += hj * dbeta[j, m, p] * rp / (m + 1)
+                    rp *= r
+                dl = -G1 * acc - dtm[p] * shl
+                dfv = G1 * ratio * acc - dtm[p] * shf + 1.5 * x * dym[p]
+                for m in range(s):
+                    dl += Wm[m] * dbeta[j, m, p]
+                    dfv -= Wm[m] * dgam[j, m, p]
+                for k in range(n):
+                    dl += Ei[k] * dGL[j + 1, k, p]
+                    dfv += ej[k] * dKR[j + 1, k, p]
+                dle[i, p] = dl
+                dfe[i, p] = dfv
+            for k in range(n):
+                dle[i, k] += dlk[k]
+                dfe[i, k] += dfk[k]
+            dle[i, n] += scl
+            dfe[i, n] += scf
+        for p in range(D):
+            for i in range(1, s):
+                acc = -dua[p] + h * A[i, 0] * dfa[p]
+                for j in range(1, s):
+                    acc += h * A[i, j] * dfe[j, p]
+                B[i - 1, p] = -acc
+                B[ns + i - 1, p] = -(dle[i, p] - dym[p] + dya[p] + h * A[i, 0] * dua[p]
+                                     + mem[i, p] + Wt[i, 0] * dua[p])
+        Jm[:, :] = 0.0
+        for i in range(1, s):
+            Jm[i - 1, i - 1] = 1.0
+            Jm[ns + i - 1, ns + i - 1] = Gn[i]
+            for m in range(1, s):
+                Jm[i - 1, ns + m - 1] = h * A[i, m] * fz[m]
+                Jm[ns + i - 1, m - 1] = h * A[i, m] + Wt[i, m]
+        _solve_multi(Jm, B)
+        for p in range(D):
+            du[0, p] = dua[p]
+            for i in range(1, s):
+                du[i, p] = B[i - 1, p]
+            acc = dya[p]
+            for j in range(s):
+                acc += h * A[s - 1, j] * du[j, p]
+            dya[p] = acc
+            dfa[p] = dfe[s - 1, p] + fz[s - 1] * B[2 * ns - 1, p]
+            dze[p] = B[2 * ns - 1, p]
+            dua[p] = du[s - 1, p]
+        _mem_update(h, g, lk, LC, gA, dgA, u, du, jt, ew)
+        _update_memory(h, g, gA, u, LC, ewo, Jend)
+        for k in range(n):
+            Ea[k] *= ew[s - 1, k]
+        sig += h
+    # ---- the event zeta = y_m: tau_i moves
+    zl = rec2[st2 - 1, 3]
+    zdot = 0.0
+    for j in range(s):
+        for m in range(1, s):
+            zdot += zl[j] * LC[j, m] * m
+    zdot /= h
+    f_last = rec2[st2 - 1, 4, s - 1]
+    for p in range(D):
+        dsig = (dym[p] - dze[p]) / zdot
+        dtau[p] = dtm[p] + dsig
+        du_end[p] = dua[p] - f_last * dsig
+
+
+@njit(cache=True, error_model="numpy")
+def _tangent_many(g, lk_unit, t0, tol, C, A, E, LC, LB, P, out, dtau, du_end):
+    """:func:`_tangent_one` for impact i with l_k = lk_unit / t0[i]."""
+    row = np.zeros(8)
+    for i in range(t0.size):
+        _tangent_one(g, lk_unit / t0[i], tol, C, A, E, LC, LB, P, row, dtau[i], du_end[i])
+        out[i, :] = row
+
+
 @dataclass(frozen=True)
 class HereditarySensitivity:
     """K, t_i (s) of many impacts and their derivatives with respect to every Prony weight
     ``G_k`` (``dK_dG`` 1/Pa, ``dt_dG`` s/Pa, shape (impacts, modes)) and to ``g_inf``
-    (``dK_dginf`` 1/Pa, ``dt_dginf`` s/Pa, shape (impacts,)); ``step``: the difference step."""
+    (``dK_dginf`` 1/Pa, ``dt_dginf`` s/Pa, shape (impacts,)); ``step``: the difference step
+    (0 for the tangent); ``method``: the route (:data:`SENS_METHODS`)."""
 
     K: np.ndarray
     t_i: np.ndarray
@@ -57,22 +536,11 @@ class HereditarySensitivity:
     dK_dginf: np.ndarray
     dt_dginf: np.ndarray
     step: float
+    method: str = "difference"
 
 
-def hereditary_sensitivities(prony: Prony, M, R, U0, nu: float, rtol: float = 1e-6,
-                             step: float = SENS_STEP) -> HereditarySensitivity:
-    """Sensitivities of K and t_i of the full hereditary model to every Prony weight.
-
-    Forward differences of :func:`solve_hereditary_fast` in one compiled loop: each weight
-    ``G_k`` is raised by ``step * g_inf`` (Pa; weights may be 0, so the step is absolute) and
-    ``g_inf`` by the factor ``1 + step``.  ``M`` (kg), ``R`` (m), ``U0`` (m/s): 1-d arrays (or
-    scalars) broadcast together.  The error is O(step) from the curvature plus O(solver
-    error / step): ~1e-3 relative at the defaults (rtol 1e-6: ~3e-8 in K and t_i).
-    Costs ``modes + 2`` solves per impact.
-    """
+def _impacts(prony, M, R, U0, nu, rtol):
     g_inf, G, lam = _check_common(prony, nu, rtol)
-    if not (isinstance(step, (int, float)) and 1e-8 <= step <= 0.1):
-        raise ValueError(f"step must lie in [1e-8, 0.1]; got {step!r}")
     arrs = []
     for name, v in (("M", M), ("R", R), ("U0", U0)):
         a = np.atleast_1d(np.asarray(v, dtype=float))
@@ -80,9 +548,48 @@ def hereditary_sensitivities(prony: Prony, M, R, U0, nu: float, rtol: float = 1e
             raise ValueError(f"{name} must be a 1-d array (or scalar), finite and > 0; "
                              f"got {v!r}")
         arrs.append(a)
-    Mb, Rb, Ub = np.broadcast_arrays(*arrs)
+    return g_inf, G, lam, np.broadcast_arrays(*arrs)
+
+
+def _t0(g_inf, Mb, Rb, Ub, nu):
     sc = _scales(g_inf, Rb, Ub, nu, M=Mb)
-    t0 = np.ascontiguousarray(np.asarray(sc.t0, dtype=float).ravel())
+    return np.ascontiguousarray(np.asarray(sc.t0, dtype=float).ravel())
+
+
+def _by_tangent(prony, M, R, U0, nu, rtol, step):
+    """Exact derivatives of the discrete solution (steps frozen, events moved), one tangent
+    pass per impact with the modes + 1 directions (the weights and ln l) together."""
+    g_inf, G, lam, (Mb, Rb, Ub) = _impacts(prony, M, R, U0, nu, rtol)
+    t0 = _t0(g_inf, Mb, Rb, Ub, nu)
+    n = G.size
+    out = np.zeros((t0.size, 8))
+    dtau = np.zeros((t0.size, n + 1))
+    du = np.zeros((t0.size, n + 1))
+    _tangent_many(G / g_inf, lam, t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out, dtau, du)
+    bad = out[:, 7] != _OK
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise _status_error(int(out[i, 7]), f"impact {i}")
+    tau, ue = out[:, 2], out[:, 3]
+    dK = 2.0 * ue[:, None] * du
+    dt = dtau * t0[:, None]
+    # t0 is a power of g_inf (Eqs. 8-9 scales): d ln t0 / d ln g_inf, exactly
+    q = float(np.log(_t0(2.0 * g_inf, Mb[:1], Rb[:1], Ub[:1], nu)[0] / t0[0]) / np.log(2.0))
+    # g_inf at fixed G_k: every g_k = G_k / g_inf and every l_k = lam_k / t0 change
+    gk = G / g_inf
+    dK_dginf = (-(dK[:, :n] @ gk) - q * dK[:, n]) / g_inf
+    dt_dginf = (-(dt[:, :n] @ gk) - q * dt[:, n]) / g_inf + q * tau * t0 / g_inf
+    return HereditarySensitivity(
+        K=ue * ue, t_i=tau * t0, dK_dG=dK[:, :n] / g_inf, dt_dG=dt[:, :n] / g_inf,
+        dK_dginf=dK_dginf, dt_dginf=dt_dginf, step=0.0, method="tangent")
+
+
+def _by_difference(prony, M, R, U0, nu, rtol, step):
+    """Forward differences of the solver (modes + 2 solves per impact, ~1e-3 relative)."""
+    if not (isinstance(step, (int, float)) and 1e-8 <= step <= 0.1):
+        raise ValueError(f"step must lie in [1e-8, 0.1]; got {step!r}")
+    g_inf, G, lam, (Mb, Rb, Ub) = _impacts(prony, M, R, U0, nu, rtol)
+    t0 = _t0(g_inf, Mb, Rb, Ub, nu)
     n = G.size
     out = np.zeros((t0.size, n + 1, 8))
     _solve_sens(G / g_inf, lam, t0, float(rtol), float(step), _C, _A, _E, _LC, _LB, _P, out)
@@ -95,8 +602,7 @@ def hereditary_sensitivities(prony: Prony, M, R, U0, nu: float, rtol: float = 1e
     dG = step * g_inf
     # g_inf raised: new scales, every g_k = G_k / g_inf lowered
     g2 = g_inf * (1.0 + step)
-    sc2 = _scales(g2, Rb, Ub, nu, M=Mb)
-    t02 = np.ascontiguousarray(np.asarray(sc2.t0, dtype=float).ravel())
+    t02 = _t0(g2, Mb, Rb, Ub, nu)
     out2 = np.zeros((t0.size, 8))
     _solve_many(G / g2, lam, t02, float(rtol), _C, _A, _E, _LC, _LB, _P, out2)
     if np.any(out2[:, 7] != _OK):
@@ -106,4 +612,33 @@ def hereditary_sensitivities(prony: Prony, M, R, U0, nu: float, rtol: float = 1e
     return HereditarySensitivity(
         K=K[:, 0], t_i=t[:, 0], dK_dG=(K[:, 1:] - K[:, :1]) / dG,
         dt_dG=(t[:, 1:] - t[:, :1]) / dG, dK_dginf=(K2 - K[:, 0]) / (g2 - g_inf),
-        dt_dginf=(tt2 - t[:, 0]) / (g2 - g_inf), step=float(step))
+        dt_dginf=(tt2 - t[:, 0]) / (g2 - g_inf), step=float(step), method="difference")
+
+
+#: the routes of :func:`hereditary_sensitivities`, by ``method=``
+SENS_METHODS = {"tangent": _by_tangent, "difference": _by_difference}
+
+
+def hereditary_sensitivities(prony: Prony, M, R, U0, nu: float, rtol: float = 1e-6,
+                             step: float = SENS_STEP,
+                             method: str = "tangent") -> HereditarySensitivity:
+    """Sensitivities of K and t_i of the full hereditary model to every Prony weight.
+
+    ``M`` (kg), ``R`` (m), ``U0`` (m/s): 1-d arrays (or scalars) broadcast together; ``rtol``
+    the solver's tolerance (:func:`viscoimpact.hereditary_fast.solve_hereditary_fast`).
+
+    ``method="tangent"`` (default): forward sensitivities of the discrete solution, all
+    weights and ln l (every l_k scaled together) propagated with it in one pass (module
+    docstring); exact derivatives of the solver's output with its steps frozen, i.e. of
+    the model to the solver's tolerance; d/dg_inf by the chain rule through the scales
+    (g_k = G_k/g_inf, l_k = lam_k/t0, t0 a power of g_inf).  ~2-3 solves per impact.
+
+    ``method="difference"``: forward differences of the solver in one compiled loop (kept
+    for checking): each ``G_k`` raised by ``step * g_inf`` (Pa; weights may be 0, so the step
+    is absolute) and ``g_inf`` by the factor ``1 + step``; the error is O(step) from the
+    curvature plus O(solver error / step): ~1e-3 relative at the defaults.  ``modes + 2``
+    solves per impact.  ``step`` is used by this method only.
+    """
+    if method not in SENS_METHODS:
+        raise ValueError(f"method must be one of {sorted(SENS_METHODS)}; got {method!r}")
+    return SENS_METHODS[method](prony, M, R, U0, nu, rtol, step)

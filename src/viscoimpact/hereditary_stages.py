@@ -184,10 +184,11 @@ def _newton(two, h, tau_a, ua, ya, fa, pa, za, y_m, u, y, f, phi, zeta, Gs, A, c
 
 
 @njit(cache=True, error_model="numpy")
-def _stage1(g, lk, tol, C, A, E, LC, LB, P, kn_tau, kn_R, st_h, st_beta, st_gamma):
+def _stage1(g, lk, tol, C, A, E, LC, LB, P, kn_tau, kn_R, st_h, st_beta, st_gamma, rec):
     """Loading from u = 1 to u = 0.  Fills the knots (kn_tau[j], kn_R[j, k]) and the step
     polynomials (st_h, st_beta: u_L(tau_{j+1} - r h_j) = sum beta_m r^m, st_gamma: the same
-    for phi).  Returns (number of steps, y_m, status, attempts)."""
+    for phi); when ``rec`` has rows, rec[j] = the node values u, y, phi, f of step j (for the
+    sensitivities).  Returns (number of steps, y_m, status, attempts)."""
     s = C.size
     n = lk.size
     S, Wt, cX, ew, Jend, jtmp, u, y, f, up = _workspace(s, n)
@@ -220,6 +221,11 @@ def _stage1(g, lk, tol, C, A, E, LC, LB, P, kn_tau, kn_R, st_h, st_beta, st_gamm
             continue
         _update_memory(h, g, R, phi, LC, ew, Jend)
         st_h[nst] = h
+        if rec.shape[0] > 0:
+            rec[nst, 0, :] = u
+            rec[nst, 1, :] = y
+            rec[nst, 2, :] = phi
+            rec[nst, 3, :] = f
         for m in range(s):
             bb = 0.0
             gg = 0.0
@@ -338,9 +344,11 @@ def _history(tau, zeta, y_m, nst, kn_tau, kn_Y, kn_R, kn_gL, st_h, st_beta, st_g
 
 @njit(cache=True, error_model="numpy")
 def _stage2(g, lk, tol, y_m, f_m, tau_m, nst, kn_tau, kn_Y, kn_R, kn_gL, st_h, st_beta,
-            st_gamma, C, A, E, LC, P, h):
-    """Unloading from u = 0, zeta = 0 at tau_m to detachment zeta = y_m.
-    Returns (tau_i, u_end, y_end, max constraint residual, steps, status, attempts)."""
+            st_gamma, C, A, E, LC, P, h, record, rec):
+    """Unloading from u = 0, zeta = 0 at tau_m to detachment zeta = y_m; when ``record``,
+    rec[j] = h, then the node values u, y, zeta, f of step j (status _FULL when rec is too
+    short).  Returns (tau_i, u_end, y_end, max constraint residual, steps, status,
+    attempts)."""
     s = C.size
     n = lk.size
     S, Wt, cX, ew, Jend, jtmp, u, y, f, up = _workspace(s, n)
@@ -392,6 +400,14 @@ def _stage2(g, lk, tol, y_m, f_m, tau_m, nst, kn_tau, kn_Y, kn_R, kn_gL, st_h, s
         for k in range(n):
             Ea[k] *= ew[s - 1, k]
         cmax = max(cmax, cres)
+        if record:
+            if steps >= rec.shape[0]:
+                return tau, ua, ya, cmax, steps, _FULL, attempts
+            rec[steps, 0, :] = h
+            rec[steps, 1, :] = u
+            rec[steps, 2, :] = y
+            rec[steps, 3, :] = zeta
+            rec[steps, 4, :] = f
         tau += h
         steps += 1
         ua, ya, fa, za = u[s - 1], y[s - 1], f[s - 1], zeta[s - 1]
@@ -439,8 +455,11 @@ def _history_tables(g, lk, nst, kn_tau, st_h, st_beta, kn_Y, kn_gL):
 
 
 @njit(cache=True, error_model="numpy")
-def _solve_one(g, lk, tol, C, A, E, LC, LB, P, out):
-    """Both stages; out = [tau_m, y_m, tau_i, u_end, y_end, constraint, steps, status]."""
+def _solve_core(g, lk, tol, C, A, E, LC, LB, P, out, record):
+    """Both stages; out = [tau_m, y_m, tau_i, u_end, y_end, constraint, steps, status].
+    Returns the loading branch (nst, kn_tau, kn_R, st_h, st_beta, st_gamma, kn_Y, kn_gL) and,
+    when ``record``, the node values of the steps of both stages (rec1, rec2, stage-2
+    steps); the sensitivities (:mod:`viscoimpact.hereditary_sens`) read them."""
     s = C.size
     n = lk.size
     cap = _CAPACITY
@@ -450,8 +469,9 @@ def _solve_one(g, lk, tol, C, A, E, LC, LB, P, out):
         st_h = np.empty(cap)
         st_beta = np.empty((cap, s))
         st_gamma = np.empty((cap, s))
+        rec1 = np.empty((cap if record else 0, 4, s))
         nst, y_m, stat, _ = _stage1(g, lk, tol, C, A, E, LC, LB, P, kn_tau, kn_R, st_h,
-                                    st_beta, st_gamma)
+                                    st_beta, st_gamma, rec1)
         if stat != _FULL:
             break
         if cap > MAX_STEPS:
@@ -461,26 +481,41 @@ def _solve_one(g, lk, tol, C, A, E, LC, LB, P, out):
     out[0] = kn_tau[nst]
     out[1] = y_m
     out[7] = stat
-    if stat != _OK:
-        return
-    # u_L(tau_m) = 0 exactly: the event was located to EVENT_TOL
-    st_beta[nst - 1, 0] = 0.0
     kn_Y = np.zeros(nst + 1)
     kn_gL = np.zeros((nst + 1, n))
+    rec2 = np.empty((0, 5, s))
+    st2 = 0
+    if stat != _OK:
+        return nst, kn_tau, kn_R, st_h, st_beta, st_gamma, kn_Y, kn_gL, rec1, rec2, st2
+    # u_L(tau_m) = 0 exactly: the event was located to EVENT_TOL
+    st_beta[nst - 1, 0] = 0.0
     _history_tables(g, lk, nst, kn_tau, st_h, st_beta, kn_Y, kn_gL)
     f_m = y_m**1.5
     for k in range(n):
         f_m += kn_R[nst, k]
-    tau_i, ue, ye, cmax, st2, stat, _ = _stage2(g, lk, tol, y_m, f_m, kn_tau[nst], nst,
-                                                kn_tau, kn_Y, kn_R, kn_gL, st_h, st_beta,
-                                                st_gamma, C, A, E, LC, P,
-                                                0.5 * st_h[max(nst - 2, 0)])
+    cap2 = 2 * nst + 16
+    while True:
+        rec2 = np.empty((cap2 if record else 0, 5, s))
+        tau_i, ue, ye, cmax, st2, stat, _ = _stage2(g, lk, tol, y_m, f_m, kn_tau[nst], nst,
+                                                    kn_tau, kn_Y, kn_R, kn_gL, st_h, st_beta,
+                                                    st_gamma, C, A, E, LC, P,
+                                                    0.5 * st_h[max(nst - 2, 0)], record, rec2)
+        if stat != _FULL:
+            break
+        cap2 *= 2
     out[2] = tau_i
     out[3] = ue
     out[4] = ye
     out[5] = cmax
     out[6] = nst + st2
     out[7] = stat
+    return nst, kn_tau, kn_R, st_h, st_beta, st_gamma, kn_Y, kn_gL, rec1, rec2, st2
+
+
+@njit(cache=True, error_model="numpy")
+def _solve_one(g, lk, tol, C, A, E, LC, LB, P, out):
+    """Both stages; out = [tau_m, y_m, tau_i, u_end, y_end, constraint, steps, status]."""
+    _solve_core(g, lk, tol, C, A, E, LC, LB, P, out, False)
 
 
 @njit(cache=True, error_model="numpy")
