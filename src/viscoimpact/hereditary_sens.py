@@ -50,7 +50,6 @@ from .hereditary_kernels import (
     _check_common,
     _ivals,
     _jvals,
-    _operator,
     _status_error,
     _update_memory,
 )
@@ -124,11 +123,11 @@ def _mem_tangent(h, g, lk, C, LC, X, dX, F, jt, ew, mem):
     a = np.empty(s)
     _coef(LC, F, a)
     for i in range(1, s):
-        for p in range(D):
-            acc = 0.0
-            for k in range(n):
-                acc += ew[i, k] * dX[k, p]
-            mem[i, p] = acc
+        mem[i, :] = 0.0
+        for k in range(n):
+            e = ew[i, k]
+            for p in range(D):
+                mem[i, p] += e * dX[k, p]
         sc = 0.0
         for k in range(n):
             cp = C[i]
@@ -163,10 +162,11 @@ def _mem_update(h, g, lk, LC, X, dX, F, dF, jt, ew):
         w = h / lk[k]
         gh = g[k] * h
         for p in range(D):
-            acc = 0.0
-            for m in range(s):
-                acc += da[m, p] * jt[e, k, m]
-            dX[k, p] = ew[e, k] * dX[k, p] + gh * acc
+            dX[k, p] *= ew[e, k]
+        for m in range(s):
+            c = gh * jt[e, k, m]
+            for p in range(D):
+                dX[k, p] += c * da[m, p]
         dp = 0.0
         ds = 0.0
         for m in range(s):
@@ -228,8 +228,6 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
      st2) = _solve_core(g, lk, tol, C, A, E, LC, LB, P, out, True)
     if out[7] != _OK:
         return
-    S, Wt, cX, ewo, Jend, jtmp = (np.zeros((s, s)), np.zeros((s, s)), np.zeros(s),
-                                  np.zeros((s, n)), np.zeros((n, s)), np.zeros(s))
     jt = np.zeros((s, n, s + 1))
     ew = np.zeros((s, n))
     mem = np.zeros((s, D))
@@ -257,8 +255,8 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
         u = rec1[js, 0]
         y = rec1[js, 1]
         phi = rec1[js, 2]
+        Wt = rec1[js, 4:]
         R = kn_R[js]
-        _operator(h, lk, g, R, C, LC, S, Wt, cX, ewo, Jend, jtmp)
         _kernels(h, lk, C, jt, ew)
         _mem_tangent(h, g, lk, C, LC, R, dR, phi, jt, ew, mem)
         for i in range(1, s):
@@ -345,11 +343,11 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
                 base += st_beta[js, m] * iv[m]
                 dsc += st_beta[js, m] * z * iv[m + 1]
             fac = g[k] * Eb[k] * hj
-            for p in range(D):
-                acc = 0.0
-                for m in range(s):
-                    acc += dbeta[js, m, p] * iv[m]
-                dGL[js, k, p] = dGL[js + 1, k, p] + fac * acc
+            dGL[js, k, :] = dGL[js + 1, k, :]
+            for m in range(s):
+                c = fac * iv[m]
+                for p in range(D):
+                    dGL[js, k, p] += c * dbeta[js, m, p]
             dGL[js, k, k] += Eb[k] * hj * base
             dGL[js, k, n] += fac * (Tm / lk[k] * base + dsc)
             Eb[k] *= ez
@@ -379,7 +377,7 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
         h = rec2[js, 0, 0]
         u = rec2[js, 1]
         zeta = rec2[js, 3]
-        _operator(h, lk, g, gA, C, LC, S, Wt, cX, ewo, Jend, jtmp)
+        Wt = rec2[js, 5:]
         _kernels(h, lk, C, jt, ew)
         _mem_tangent(h, g, lk, C, LC, gA, dgA, u, jt, ew, mem)
         for i in range(1, s):
@@ -457,11 +455,13 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
                 for m in range(s):
                     dl += Wm[m] * dbeta[j, m, p]
                     dfv -= Wm[m] * dgam[j, m, p]
-                for k in range(n):
-                    dl += Ei[k] * dGL[j + 1, k, p]
-                    dfv += ej[k] * dKR[j + 1, k, p]
                 dle[i, p] = dl
                 dfe[i, p] = dfv
+            for k in range(n):
+                a, b = Ei[k], ej[k]
+                for p in range(D):
+                    dle[i, p] += a * dGL[j + 1, k, p]
+                    dfe[i, p] += b * dKR[j + 1, k, p]
             for k in range(n):
                 dle[i, k] += dlk[k]
                 dfe[i, k] += dfk[k]
@@ -495,7 +495,7 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
             dze[p] = B[2 * ns - 1, p]
             dua[p] = du[s - 1, p]
         _mem_update(h, g, lk, LC, gA, dgA, u, du, jt, ew)
-        _update_memory(h, g, gA, u, LC, ewo, Jend)
+        _update_memory(h, g, gA, u, LC, ew, jt[s - 1])
         for k in range(n):
             Ea[k] *= ew[s - 1, k]
         sig += h

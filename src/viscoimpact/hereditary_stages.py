@@ -187,8 +187,9 @@ def _newton(two, h, tau_a, ua, ya, fa, pa, za, y_m, u, y, f, phi, zeta, Gs, A, c
 def _stage1(g, lk, tol, C, A, E, LC, LB, P, kn_tau, kn_R, st_h, st_beta, st_gamma, rec):
     """Loading from u = 1 to u = 0.  Fills the knots (kn_tau[j], kn_R[j, k]) and the step
     polynomials (st_h, st_beta: u_L(tau_{j+1} - r h_j) = sum beta_m r^m, st_gamma: the same
-    for phi); when ``rec`` has rows, rec[j] = the node values u, y, phi, f of step j (for the
-    sensitivities).  Returns (number of steps, y_m, status, attempts)."""
+    for phi); when ``rec`` has rows, rec[j] = the node values u, y, phi, f of step j, then its
+    memory operator Wt (for the sensitivities).  Returns (number of steps, y_m, status,
+    attempts)."""
     s = C.size
     n = lk.size
     S, Wt, cX, ew, Jend, jtmp, u, y, f, up = _workspace(s, n)
@@ -226,6 +227,7 @@ def _stage1(g, lk, tol, C, A, E, LC, LB, P, kn_tau, kn_R, st_h, st_beta, st_gamm
             rec[nst, 1, :] = y
             rec[nst, 2, :] = phi
             rec[nst, 3, :] = f
+            rec[nst, 4:, :] = Wt
         for m in range(s):
             bb = 0.0
             gg = 0.0
@@ -346,9 +348,9 @@ def _history(tau, zeta, y_m, nst, kn_tau, kn_Y, kn_R, kn_gL, st_h, st_beta, st_g
 def _stage2(g, lk, tol, y_m, f_m, tau_m, nst, kn_tau, kn_Y, kn_R, kn_gL, st_h, st_beta,
             st_gamma, C, A, E, LC, P, h, record, rec):
     """Unloading from u = 0, zeta = 0 at tau_m to detachment zeta = y_m; when ``record``,
-    rec[j] = h, then the node values u, y, zeta, f of step j (status _FULL when rec is too
-    short).  Returns (tau_i, u_end, y_end, max constraint residual, steps, status,
-    attempts)."""
+    rec[j] = h, then the node values u, y, zeta, f of step j, then its memory operator Wt
+    (status _FULL when rec is too short).  Returns (tau_i, u_end, y_end, max constraint
+    residual, steps, status, attempts)."""
     s = C.size
     n = lk.size
     S, Wt, cX, ew, Jend, jtmp, u, y, f, up = _workspace(s, n)
@@ -408,6 +410,7 @@ def _stage2(g, lk, tol, y_m, f_m, tau_m, nst, kn_tau, kn_Y, kn_R, kn_gL, st_h, s
             rec[steps, 2, :] = y
             rec[steps, 3, :] = zeta
             rec[steps, 4, :] = f
+            rec[steps, 5:, :] = Wt
         tau += h
         steps += 1
         ua, ya, fa, za = u[s - 1], y[s - 1], f[s - 1], zeta[s - 1]
@@ -469,7 +472,7 @@ def _solve_core(g, lk, tol, C, A, E, LC, LB, P, out, record):
         st_h = np.empty(cap)
         st_beta = np.empty((cap, s))
         st_gamma = np.empty((cap, s))
-        rec1 = np.empty((cap if record else 0, 4, s))
+        rec1 = np.empty((cap if record else 0, 4 + s, s))
         nst, y_m, stat, _ = _stage1(g, lk, tol, C, A, E, LC, LB, P, kn_tau, kn_R, st_h,
                                     st_beta, st_gamma, rec1)
         if stat != _FULL:
@@ -483,7 +486,7 @@ def _solve_core(g, lk, tol, C, A, E, LC, LB, P, out, record):
     out[7] = stat
     kn_Y = np.zeros(nst + 1)
     kn_gL = np.zeros((nst + 1, n))
-    rec2 = np.empty((0, 5, s))
+    rec2 = np.empty((0, 5 + s, s))
     st2 = 0
     if stat != _OK:
         return nst, kn_tau, kn_R, st_h, st_beta, st_gamma, kn_Y, kn_gL, rec1, rec2, st2
@@ -495,7 +498,7 @@ def _solve_core(g, lk, tol, C, A, E, LC, LB, P, out, record):
         f_m += kn_R[nst, k]
     cap2 = 2 * nst + 16
     while True:
-        rec2 = np.empty((cap2 if record else 0, 5, s))
+        rec2 = np.empty((cap2 if record else 0, 5 + s, s))
         tau_i, ue, ye, cmax, st2, stat, _ = _stage2(g, lk, tol, y_m, f_m, kn_tau[nst], nst,
                                                     kn_tau, kn_Y, kn_R, kn_gL, st_h, st_beta,
                                                     st_gamma, C, A, E, LC, P,
