@@ -2,13 +2,17 @@
 tangent (``method="tangent"``) against independent references: central differences of the fast
 solver at a tight tolerance, central differences of the Radau reference, and two closed forms
 (an all-elastic series is Hertz's impact, t_i proportional to G^{-2/5}; a mode much slower than
-the impact is elastic too), for a one-mode, a two-peak and the 37-mode BR series, impacts from
+the impact is elastic too; the first-order perturbation of Hertz's impact by one weak mode, by
+quadrature on Hertz's path), for a one-mode, a two-peak and the 37-mode BR series, impacts from
 fast (l/t small) to slow."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
+from scipy.integrate import quad, solve_ivp
 
 from viscoimpact.hereditary import Prony, solve_hereditary_reference
 from viscoimpact.hereditary_fast import (
@@ -165,6 +169,56 @@ def test_slow_mode_is_elastic():
     for d in (s.dt_dG[0, 0], s.dt_dginf[0]):
         assert abs(d / (-0.4 * t_i / 3e6) - 1) < 1e-5
     assert abs(s.dK_dG[0, 0]) * 3e6 < 1e-6 and abs(s.dK_dginf[0]) * 3e6 < 1e-6
+
+
+def _weak_mode_dK(lk):
+    """dK/dg at g = 0 for one mode of relaxation time lk (units of t0): the first-order
+    perturbation of Hertz's impact (u' = -y^{3/2}, y' = u, contact time 2 tau_m, symmetric).
+    K = 1 - 2 int f dy; along Hertz's path the loading adds the memory R = int_0^tau
+    exp(-(tau - t)/lk) phi dt (phi = 1.5 sqrt(y) u), and the unloading at tau = 2 tau_m - s (s =
+    tau_1, the mirror time) adds 1.5 sqrt(y) (Lambda + A) (Ting's x^2 = y + Lambda + A) and the
+    memory exp(-2 (tau_m - s)/lk) R(s), with Lambda + A = F2 - F1 on the loading
+    branch: F1(s) = int_s^tau_m exp(-(t - s)/lk) u dt, F2(s) = int_s^tau_m exp(-(2 tau_m - s -
+    t)/lk) u dt.  DOP853 and adaptive quadrature at 1e-12."""
+    def load_rhs(_t, z):
+        sy = math.sqrt(max(z[0], 0.0))
+        return [z[1], -sy**3, -z[2] / lk + 1.5 * sy * z[1]]
+
+    def stop(_t, z):
+        return z[1]
+
+    stop.terminal = True
+    a = solve_ivp(load_rhs, (0.0, 10.0), [0.0, 1.0, 0.0], method="DOP853", rtol=1e-13,
+                  atol=1e-14, events=stop, dense_output=True)
+    tm = float(a.t_events[0][0])
+
+    def back_rhs(s, F):
+        u = a.sol(s)[1]
+        return [-u + F[0] / lk, -math.exp(-2.0 * (tm - s) / lk) * u + F[1] / lk]
+
+    b = solve_ivp(back_rhs, (tm, 0.0), [0.0, 0.0], method="DOP853", rtol=1e-13, atol=1e-15,
+                  dense_output=True)
+
+    def load(s):
+        _y, u, R = a.sol(s)
+        return R * u
+
+    def unload(s):
+        y, u, R = a.sol(s)
+        F1, F2 = b.sol(s)
+        return (1.5 * math.sqrt(max(y, 0.0)) * (F2 - F1) + math.exp(-2.0 * (tm - s) / lk) * R) * u
+
+    kw = {"epsabs": 1e-14, "epsrel": 1e-12, "limit": 200}
+    return -2.0 * (quad(load, 0.0, tm, **kw)[0] - quad(unload, 0.0, tm, **kw)[0])
+
+
+@pytest.mark.parametrize("lk", [0.03, 0.3, 3.0, 30.0])
+def test_weak_mode_is_the_first_order_perturbation_of_hertz(lk):
+    M, R, U0 = (float(v[1]) for v in IMPACTS)
+    t0 = float(scales(1e6, R, U0, NU, M=M).t0)
+    s = hereditary_sensitivities(Prony(1e6, np.zeros(1), np.array([lk * t0])), M, R, U0, NU,
+                                 rtol=1e-11)
+    assert abs(s.dK_dG[0, 0] * 1e6 / _weak_mode_dK(lk) - 1) < 1e-5
 
 
 def test_bad_method():

@@ -223,8 +223,8 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
     * the 36 impacts of the Southern-Thomas balls (0.64-5.08 cm) and speeds (0.03-1.7 m/s)
       in one batch, per impact, against one at a time;
     * the sensitivities of K and t_i to ``n_weights`` weights
-      (:func:`viscoimpact.hereditary_fast.hereditary_sensitivities`) against one solve, at
-      the 36 impacts;
+      (:func:`viscoimpact.hereditary_fast.hereditary_sensitivities`, the tangent) against one
+      solve, at the 36 impacts, and the forward differences (``method="difference"``) beside;
     * the Prony inversion (:func:`viscoimpact.measurements.prony_fit.invert_prony`, GCV
       included) of those 36 impacts (synthesised by the full model from the BR series, 1 %
       noise) with a grid of ``n_weights`` weights.
@@ -264,8 +264,9 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
                                                      rtol=rtol)) / d.size
     grid_one = best(lambda: solve_hereditary_fast_batch(grid, Mb, d / 2, u, nu,
                                                         rtol=rtol)) / d.size
-    sens = best(lambda: hereditary_sensitivities(grid, Mb, d / 2, u, nu, rtol=rtol),
-                max(1, repeats // 3)) / d.size
+    sens = best(lambda: hereditary_sensitivities(grid, Mb, d / 2, u, nu, rtol=rtol)) / d.size
+    sens_fd = best(lambda: hereditary_sensitivities(grid, Mb, d / 2, u, nu, rtol=rtol,
+                                                    method="difference"), 1) / d.size
     rng = np.random.default_rng(23)
     K = base.K * np.exp(0.01 * rng.standard_normal(d.size))
     t = base.t_i * np.exp(0.01 * rng.standard_normal(d.size))
@@ -279,6 +280,7 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
         "single_per_impact_ms": 1e3 * singles, "batch_per_impact_ms": 1e3 * batch,
         "sensitivity_weights": float(n_weights),
         "sensitivity_ratio": sens / grid_one, "sensitivity_ratio_target": 3.0,
+        "sensitivity_ratio_difference": sens_fd / grid_one,
         "inversion_cpu_s": inv_cpu, "inversion_wall_s": inv_wall,
         "inversion_weights": float(f.lam.size), "inversion_impacts": float(d.size),
         "inversion_target_s": 30.0, "inversion_jacobians": float(f.n_jacobians),
