@@ -44,6 +44,7 @@ from .hereditary_kernels import (
     _E,
     _LB,
     _LC,
+    _NEWTON,
     _OK,
     _P,
     SKIP,
@@ -276,7 +277,9 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
                     acc += h * A[i, j] * dfe[j, p]
                 B1[i - 1, p] = -acc
         _jac1(h, u, sy, A, Wt, J1)
-        _solve_multi(J1, B1)
+        if not _solve_multi(J1, B1):
+            out[7] = _NEWTON
+            return
         for p in range(D):
             du[0, p] = dua[p]
             for i in range(1, s):
@@ -482,7 +485,9 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
             for m in range(1, s):
                 Jm[i - 1, ns + m - 1] = h * A[i, m] * fz[m]
                 Jm[ns + i - 1, m - 1] = h * A[i, m] + Wt[i, m]
-        _solve_multi(Jm, B)
+        if not _solve_multi(Jm, B):
+            out[7] = _NEWTON
+            return
         for p in range(D):
             du[0, p] = dua[p]
             for i in range(1, s):
