@@ -44,7 +44,6 @@ from .hereditary_kernels import (
     _E,
     _LB,
     _LC,
-    _NEWTON,
     _OK,
     _P,
     SKIP,
@@ -178,44 +177,6 @@ def _mem_update(h, g, lk, LC, X, dX, F, dF, jt, ew):
 
 
 @njit(cache=True, error_model="numpy")
-def _solve_multi(M, B):
-    """B <- M^{-1} B (columns of B: many right-hand sides), Gaussian elimination with partial
-    pivoting; M is overwritten.  Returns False when M is singular."""
-    n = M.shape[0]
-    D = B.shape[1]
-    for c in range(n):
-        p = c
-        big = abs(M[c, c])
-        for r in range(c + 1, n):
-            if abs(M[r, c]) > big:
-                big = abs(M[r, c])
-                p = r
-        if big == 0.0:
-            return False
-        if p != c:
-            for q in range(n):
-                M[c, q], M[p, q] = M[p, q], M[c, q]
-            for q in range(D):
-                B[c, q], B[p, q] = B[p, q], B[c, q]
-        inv = 1.0 / M[c, c]
-        for r in range(c + 1, n):
-            fac = M[r, c] * inv
-            if fac != 0.0:
-                for q in range(c + 1, n):
-                    M[r, q] -= fac * M[c, q]
-                for q in range(D):
-                    B[r, q] -= fac * B[c, q]
-    for r in range(n - 1, -1, -1):
-        inv = 1.0 / M[r, r]
-        for q in range(D):
-            acc = B[r, q]
-            for c in range(r + 1, n):
-                acc -= M[r, c] * B[c, q]
-            B[r, q] = acc * inv
-    return True
-
-
-@njit(cache=True, error_model="numpy")
 def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
     """One impact and its tangent: out as :func:`_solve_one`; dtau[p], du_end[p] the
     derivatives of tau_i and u_end with respect to g_p (p < modes) and to ln l (every l_k
@@ -277,13 +238,11 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
                     acc += h * A[i, j] * dfe[j, p]
                 B1[i - 1, p] = -acc
         _jac1(h, u, sy, A, Wt, J1)
-        if not _solve_multi(J1, B1):
-            out[7] = _NEWTON
-            return
+        X = np.linalg.solve(J1, B1)
         for p in range(D):
             du[0, p] = dua[p]
             for i in range(1, s):
-                du[i, p] = B1[i - 1, p]
+                du[i, p] = X[i - 1, p]
             dy[0, p] = dya[p]
             dphi[0, p] = dpa[p]
             for i in range(1, s):
@@ -485,19 +444,17 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
             for m in range(1, s):
                 Jm[i - 1, ns + m - 1] = h * A[i, m] * fz[m]
                 Jm[ns + i - 1, m - 1] = h * A[i, m] + Wt[i, m]
-        if not _solve_multi(Jm, B):
-            out[7] = _NEWTON
-            return
+        X = np.linalg.solve(Jm, B)
         for p in range(D):
             du[0, p] = dua[p]
             for i in range(1, s):
-                du[i, p] = B[i - 1, p]
+                du[i, p] = X[i - 1, p]
             acc = dya[p]
             for j in range(s):
                 acc += h * A[s - 1, j] * du[j, p]
             dya[p] = acc
-            dfa[p] = dfe[s - 1, p] + fz[s - 1] * B[2 * ns - 1, p]
-            dze[p] = B[2 * ns - 1, p]
+            dfa[p] = dfe[s - 1, p] + fz[s - 1] * X[2 * ns - 1, p]
+            dze[p] = X[2 * ns - 1, p]
             dua[p] = du[s - 1, p]
         _mem_update(h, g, lk, LC, gA, dgA, u, du, jt, ew)
         _update_memory(h, g, gA, u, LC, ew, jt[s - 1])
