@@ -8,6 +8,8 @@ fast (l/t small) to slow."""
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
 
 import numpy as np
@@ -28,6 +30,14 @@ NU = 0.5
 ONE = Prony(1e6, np.array([3e6]), np.array([1e-4]))
 # two peaks, one faster and one slower than the impacts, and a weight of zero
 TWO = Prony(1e6, np.array([4e6, 2e6, 0.0, 3e6, 1e6]), np.array([1e-6, 3e-6, 1e-4, 3e-3, 1e-2]))
+
+
+def _full(solve):
+    """The solver on every mode of the series (the tangent's model): without the reduction
+    of the series where the solver offers one."""
+    if "reduce" in inspect.signature(solve).parameters:
+        return functools.partial(solve, reduce=False)
+    return solve
 
 
 def _impacts(d, u):
@@ -70,7 +80,7 @@ def _columns(s, ks):
 
 def _fd_columns(prony, ks, impacts, rtol=1e-11, rel=1e-4):
     def solve(p):
-        return solve_hereditary_fast_batch(p, *impacts, NU, rtol=rtol)
+        return _full(solve_hereditary_fast_batch)(p, *impacts, NU, rtol=rtol)
 
     cols = [_central(solve, prony, k, rel) for k in ks]
     return np.stack([c[0] for c in cols], axis=1), np.stack([c[1] for c in cols], axis=1)
@@ -122,7 +132,7 @@ def test_tangent_at_the_working_tolerance(br):
     assert old.method == "difference"
     assert np.all(_rel_err(oK, fK) < 1e-2) and np.all(_rel_err(ot, ft) < 1e-2)
     # the same K and t_i, bit for bit, as the plain solve: recording changes nothing
-    b = solve_hereditary_fast_batch(br, *IMPACTS, NU, rtol=1e-6)
+    b = _full(solve_hereditary_fast_batch)(br, *IMPACTS, NU, rtol=1e-6)
     s = hereditary_sensitivities(br, *IMPACTS, NU, rtol=1e-6)
     assert np.array_equal(s.K, b.K) and np.array_equal(s.t_i, b.t_i)
 
@@ -162,7 +172,7 @@ def test_slow_mode_is_elastic():
     Hertz's with G_inf + G_1, so dt_i/dG_1 = dt_i/dG_inf = -(2/5) t_i/(G_inf + G_1) and K = 1
     with dK/dG_1 = 0, up to O(t_i/lam) = 1e-8."""
     M, R, U0 = (float(v[1]) for v in IMPACTS)
-    t_i = solve_hereditary_fast(Prony(3e6, np.zeros(0), np.zeros(0)), M, R, U0, NU).t_i
+    t_i = _full(solve_hereditary_fast)(Prony(3e6, np.zeros(0), np.zeros(0)), M, R, U0, NU).t_i
     p = Prony(1e6, np.array([2e6]), np.array([1e8 * t_i]))
     s = hereditary_sensitivities(p, M, R, U0, NU, rtol=1e-9)
     assert abs(s.t_i[0] / t_i - 1) < 1e-7
