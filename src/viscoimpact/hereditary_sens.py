@@ -19,14 +19,15 @@ weight and d/dg_inf, of the fast solver (:mod:`viscoimpact.hereditary_fast`), by
   is differentiated exactly on the loading polynomials (``dLambda/dzeta = G - 1``,
   ``df/dzeta = -1.5 x - (G - 1) phi_L/u_L``); the detachment zeta = y_m moves tau_i by
   ``(dy_m - dzeta)/zeta'`` and u_end by ``-f`` times that.  Result: the derivatives of the
-  solver's output with frozen steps, which match central differences of the solver at a
-  tight tolerance to ~1e-7 and those of the model to the solver's tolerance.  Cost: one
-  recording solve plus one pass of ~1.5 solves (``prony_inversion_bench``).
+  solver's output with frozen steps (the events moved to first order along the step
+  polynomials, where the solver re-solves its last steps), which match central differences
+  of the solver at a tight tolerance to ~1e-8 and those of the model to the solver's error
+  (~1e-5 at rtol 1e-6).  Cost: one recording solve plus a pass of ~0.8 solve for 40 weights
+  (``prony_inversion_bench``: 1.8 solves, against 44 for the differences).
 * ``"difference"``: forward differences of the solver in one compiled loop (the scales and
   l_k shared by the modes + 2 solves of each impact): ~1e-3 relative at rtol 1e-6; kept
   for checking.
 """
-
 
 from __future__ import annotations
 
@@ -548,8 +549,6 @@ def _by_tangent(prony, M, R, U0, nu, rtol, step):
 
 def _by_difference(prony, M, R, U0, nu, rtol, step):
     """Forward differences of the solver (modes + 2 solves per impact, ~1e-3 relative)."""
-    if not (isinstance(step, (int, float)) and 1e-8 <= step <= 0.1):
-        raise ValueError(f"step must lie in [1e-8, 0.1]; got {step!r}")
     g_inf, G, lam, (Mb, Rb, Ub) = _impacts(prony, M, R, U0, nu, rtol)
     t0 = _t0(g_inf, Mb, Rb, Ub, nu)
     n = G.size
@@ -593,7 +592,7 @@ def hereditary_sensitivities(prony: Prony, M, R, U0, nu: float, rtol: float = 1e
     weights and ln l (every l_k scaled together) propagated with it in one pass (module
     docstring); exact derivatives of the solver's output with its steps frozen, i.e. of
     the model to the solver's tolerance; d/dg_inf by the chain rule through the scales
-    (g_k = G_k/g_inf, l_k = lam_k/t0, t0 a power of g_inf).  ~2-3 solves per impact.
+    (g_k = G_k/g_inf, l_k = lam_k/t0, t0 a power of g_inf).  ~2 solves per impact.
 
     ``method="difference"``: forward differences of the solver in one compiled loop (kept
     for checking): each ``G_k`` raised by ``step * g_inf`` (Pa; weights may be 0, so the step
@@ -603,4 +602,6 @@ def hereditary_sensitivities(prony: Prony, M, R, U0, nu: float, rtol: float = 1e
     """
     if method not in SENS_METHODS:
         raise ValueError(f"method must be one of {sorted(SENS_METHODS)}; got {method!r}")
+    if not (isinstance(step, (int, float)) and 1e-8 <= step <= 0.1):
+        raise ValueError(f"step must lie in [1e-8, 0.1]; got {step!r}")
     return SENS_METHODS[method](prony, M, R, U0, nu, rtol, step)

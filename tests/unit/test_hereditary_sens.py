@@ -236,3 +236,5 @@ def test_bad_method():
     with pytest.raises(ValueError, match=r"method must be one of \['difference', 'tangent'\]; "
                        r"got 'adjoint'"):
         hereditary_sensitivities(ONE, *IMPACTS, NU, method="adjoint")
+    with pytest.raises(ValueError, match=r"step must lie in \[1e-8, 0\.1\]; got 0\.5"):
+        hereditary_sensitivities(ONE, *IMPACTS, NU, step=0.5)
