@@ -112,12 +112,13 @@ def _coef(LC, F, a):
 
 
 @njit(cache=True, error_model="numpy")
-def _mem_tangent(h, g, lk, C, LC, X, dX, F, jt, ew, mem):
+def _mem_tangent(h, g, lk, C, LC, X, dX, F, jt, ew, mem, cols):
     """Tangent of the memory sum_k X_k(tau_i) at the nodes i >= 1 of a step (forcing F at
     the nodes held fixed, its own tangent enters through the step's Jacobian): the
     propagated sum_k ew[i, k] dX[k, p], plus for the weight g_p the mode-p kernel applied to
-    F, plus for the last direction (every l_k scaled, d/d ln l) the derivative of the
-    kernels.  X: the memories at the step start (g_k included)."""
+    F, plus in column cols[k] the derivative of mode k's kernel in ln l_k (cols[k] = modes
+    for all: d/d ln l with every l_k scaled).  X: the memories at the step start (g_k
+    included)."""
     s = C.size
     n = lk.size
     D = dX.shape[1]
@@ -129,7 +130,6 @@ def _mem_tangent(h, g, lk, C, LC, X, dX, F, jt, ew, mem):
             e = ew[i, k]
             for p in range(D):
                 mem[i, p] += e * dX[k, p]
-        sc = 0.0
         for k in range(n):
             cp = C[i]
             dp = 0.0
@@ -140,12 +140,11 @@ def _mem_tangent(h, g, lk, C, LC, X, dX, F, jt, ew, mem):
                 cp *= C[i]
             mem[i, k] += h * dp
             w = C[i] * h / lk[k]
-            sc += w * (ew[i, k] * X[k] + g[k] * h * ds)
-        mem[i, n] += sc
+            mem[i, cols[k]] += w * (ew[i, k] * X[k] + g[k] * h * ds)
 
 
 @njit(cache=True, error_model="numpy")
-def _mem_update(h, g, lk, LC, X, dX, F, dF, jt, ew):
+def _mem_update(h, g, lk, LC, X, dX, F, dF, jt, ew, cols):
     """dX at the step end (X: the memories at the step start, g_k included; F, dF: the
     forcing at the nodes and its tangent)."""
     s = F.size
@@ -174,19 +173,20 @@ def _mem_update(h, g, lk, LC, X, dX, F, dF, jt, ew):
             dp += a[m] * jt[e, k, m]
             ds += a[m] * (jt[e, k, m] - jt[e, k, m + 1])
         dX[k, k] += h * dp
-        dX[k, D - 1] += w * (ew[e, k] * X[k] + gh * ds)
+        dX[k, cols[k]] += w * (ew[e, k] * X[k] + gh * ds)
 
 
 @njit(cache=True, error_model="numpy")
-def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
+def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end, cols):
     """One impact and its tangent: out as :func:`_solve_one`; dtau[p], du_end[p] the
-    derivatives of tau_i and u_end with respect to g_p (p < modes) and to ln l (every l_k
-    scaled together, the last entry), steps frozen and the two events (u = 0, zeta = y_m)
-    moved to first order (the module docstring gives the equations)."""
+    derivatives of tau_i and u_end with respect to g_p (p < modes) and, in column cols[k],
+    to ln l_k (cols[k] = modes for every k: d/d ln l with all l_k scaled together; modes + k:
+    each on its own), steps frozen and the two events (u = 0, zeta = y_m) moved to first
+    order (the module docstring gives the equations)."""
     s = C.size
     ns = s - 1
     n = lk.size
-    D = n + 1
+    D = dtau.size
     (nst, kn_tau, kn_R, st_h, st_beta, st_gamma, kn_Y, kn_gL, rec1, rec2,
      st2) = _solve_core(g, lk, tol, C, A, E, LC, LB, P, out, True)
     if out[7] != _OK:
@@ -221,7 +221,7 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
         Wt = rec1[js, 4:]
         R = kn_R[js]
         _kernels(h, lk, C, jt, ew)
-        _mem_tangent(h, g, lk, C, LC, R, dR, phi, jt, ew, mem)
+        _mem_tangent(h, g, lk, C, LC, R, dR, phi, jt, ew, mem, cols)
         for i in range(1, s):
             sy[i] = math.sqrt(max(y[i], 1e-300))
         for p in range(D):
@@ -260,7 +260,7 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
             dya[p] = dy[e, p]
             dfa[p] = acc
             dpa[p] = dphi[s - 1, p]
-        _mem_update(h, g, lk, LC, R, dR, phi, dphi, jt, ew)
+        _mem_update(h, g, lk, LC, R, dR, phi, dphi, jt, ew, cols)
         dKR[js + 1] = dR
         for m in range(s):
             for p in range(D):
@@ -312,7 +312,7 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
                 for p in range(D):
                     dGL[js, k, p] += c * dbeta[js, m, p]
             dGL[js, k, k] += Eb[k] * hj * base
-            dGL[js, k, n] += fac * (Tm / lk[k] * base + dsc)
+            dGL[js, k, cols[k]] += fac * (Tm / lk[k] * base + dsc)
             Eb[k] *= ez
     # ---- stage 2, steps frozen
     gA = np.zeros(n)
@@ -323,6 +323,8 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
     ivk = np.zeros((n, s + 1))
     dlk = np.zeros(n)
     dfk = np.zeros(n)
+    scl = np.zeros(n)
+    scf = np.zeros(n)
     Wm = np.zeros(s)
     lamk = np.zeros(n)
     fmk = np.zeros(n)
@@ -342,7 +344,7 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
         zeta = rec2[js, 3]
         Wt = rec2[js, 5:]
         _kernels(h, lk, C, jt, ew)
-        _mem_tangent(h, g, lk, C, LC, gA, dgA, u, jt, ew, mem)
+        _mem_tangent(h, g, lk, C, LC, gA, dgA, u, jt, ew, mem, cols)
         for i in range(1, s):
             sig_i = sig + C[i] * h
             tau = tau_m + sig_i
@@ -366,12 +368,11 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
                 Wm[m] = 0.0
             shl = 0.0
             shf = 0.0
-            scl = 0.0
-            scf = 0.0
             for k in range(n):
                 a = (tau - kn_tau[j + 1]) / lk[k]
                 lamk[k] = Ei[k] * kn_gL[j + 1, k]
-                scl += sig_i / lk[k] * lamk[k]
+                scl[k] = sig_i / lk[k] * lamk[k]
+                scf[k] = 0.0
                 if a < SKIP:
                     ej[k] = math.exp(-a)
                     z = d / lk[k]
@@ -393,8 +394,8 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
                     lamk[k] += loc
                     fmk[k] = ej[k] * (kn_R[j + 1, k] - g[k] * d * sg)
                     G1 += g[k] * ej[k] * ez
-                    scl += a * loc + g[k] * ej[k] * d * sbz
-                    scf += a * fmk[k] - g[k] * ej[k] * d * sgz
+                    scl[k] += a * loc + g[k] * ej[k] * d * sbz
+                    scf[k] = a * fmk[k] - g[k] * ej[k] * d * sgz
                     dlk[k] = ej[k] * d * sb  # the direct terms of the weight g_k
                     dfk[k] = -ej[k] * d * sg
                 else:
@@ -428,8 +429,8 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
             for k in range(n):
                 dle[i, k] += dlk[k]
                 dfe[i, k] += dfk[k]
-            dle[i, n] += scl
-            dfe[i, n] += scf
+                dle[i, cols[k]] += scl[k]
+                dfe[i, cols[k]] += scf[k]
         for p in range(D):
             for i in range(1, s):
                 acc = -dua[p] + h * A[i, 0] * dfa[p]
@@ -457,7 +458,7 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
             dfa[p] = dfe[s - 1, p] + fz[s - 1] * X[2 * ns - 1, p]
             dze[p] = X[2 * ns - 1, p]
             dua[p] = du[s - 1, p]
-        _mem_update(h, g, lk, LC, gA, dgA, u, du, jt, ew)
+        _mem_update(h, g, lk, LC, gA, dgA, u, du, jt, ew, cols)
         _update_memory(h, g, gA, u, LC, ew, jt[s - 1])
         for k in range(n):
             Ea[k] *= ew[s - 1, k]
@@ -477,11 +478,12 @@ def _tangent_one(g, lk, tol, C, A, E, LC, LB, P, out, dtau, du_end):
 
 
 @njit(cache=True, error_model="numpy")
-def _tangent_many(g, lk_unit, t0, tol, C, A, E, LC, LB, P, out, dtau, du_end):
+def _tangent_many(g, lk_unit, t0, tol, C, A, E, LC, LB, P, out, dtau, du_end, cols):
     """:func:`_tangent_one` for impact i with l_k = lk_unit / t0[i]."""
     row = np.zeros(8)
     for i in range(t0.size):
-        _tangent_one(g, lk_unit / t0[i], tol, C, A, E, LC, LB, P, row, dtau[i], du_end[i])
+        _tangent_one(g, lk_unit / t0[i], tol, C, A, E, LC, LB, P, row, dtau[i], du_end[i],
+                     cols)
         out[i, :] = row
 
 
@@ -490,7 +492,9 @@ class HereditarySensitivity:
     """K, t_i (s) of many impacts and their derivatives with respect to every Prony weight
     ``G_k`` (``dK_dG`` 1/Pa, ``dt_dG`` s/Pa, shape (impacts, modes)) and to ``g_inf``
     (``dK_dginf`` 1/Pa, ``dt_dginf`` s/Pa, shape (impacts,)); ``step``: the difference step
-    (0 for the tangent); ``method``: the route (:data:`SENS_METHODS`)."""
+    (0 for the tangent); ``method``: the route (:data:`SENS_METHODS`); ``dK_dlam`` (1/s),
+    ``dt_dlam`` (1): with respect to every relaxation time (shape (impacts, modes)), when
+    asked for (``times=True``), else None."""
 
     K: np.ndarray
     t_i: np.ndarray
@@ -500,6 +504,8 @@ class HereditarySensitivity:
     dt_dginf: np.ndarray
     step: float
     method: str = "difference"
+    dK_dlam: np.ndarray | None = None
+    dt_dlam: np.ndarray | None = None
 
 
 def _impacts(prony, M, R, U0, nu, rtol):
@@ -519,16 +525,20 @@ def _t0(g_inf, Mb, Rb, Ub, nu):
     return np.ascontiguousarray(np.asarray(sc.t0, dtype=float).ravel())
 
 
-def _by_tangent(prony, M, R, U0, nu, rtol, step):
+def _by_tangent(prony, M, R, U0, nu, rtol, step, times):
     """Exact derivatives of the discrete solution (steps frozen, events moved), one tangent
-    pass per impact with the modes + 1 directions (the weights and ln l) together."""
+    pass per impact with all the directions together: the weights and ln l (modes + 1), or
+    the weights and every ln l_k (2 modes) with ``times``."""
     g_inf, G, lam, (Mb, Rb, Ub) = _impacts(prony, M, R, U0, nu, rtol)
     t0 = _t0(g_inf, Mb, Rb, Ub, nu)
     n = G.size
+    cols = n + np.arange(n) if times else np.full(n, n)
+    D = 2 * n if times else n + 1
     out = np.zeros((t0.size, 8))
-    dtau = np.zeros((t0.size, n + 1))
-    du = np.zeros((t0.size, n + 1))
-    _tangent_many(G / g_inf, lam, t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out, dtau, du)
+    dtau = np.zeros((t0.size, D))
+    du = np.zeros((t0.size, D))
+    _tangent_many(G / g_inf, lam, t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out, dtau, du,
+                  cols)
     bad = out[:, 7] != _OK
     if np.any(bad):
         i = int(np.argmax(bad))
@@ -536,18 +546,20 @@ def _by_tangent(prony, M, R, U0, nu, rtol, step):
     tau, ue = out[:, 2], out[:, 3]
     dK = 2.0 * ue[:, None] * du
     dt = dtau * t0[:, None]
+    dK_l, dt_l = dK[:, n:].sum(axis=1), dt[:, n:].sum(axis=1)  # every l_k scaled
     # t0 is a power of g_inf (Eqs. 8-9 scales): d ln t0 / d ln g_inf, exactly
     q = float(np.log(_t0(2.0 * g_inf, Mb[:1], Rb[:1], Ub[:1], nu)[0] / t0[0]) / np.log(2.0))
     # g_inf at fixed G_k: every g_k = G_k / g_inf and every l_k = lam_k / t0 change
     gk = G / g_inf
-    dK_dginf = (-(dK[:, :n] @ gk) - q * dK[:, n]) / g_inf
-    dt_dginf = (-(dt[:, :n] @ gk) - q * dt[:, n]) / g_inf + q * tau * t0 / g_inf
+    dK_dginf = (-(dK[:, :n] @ gk) - q * dK_l) / g_inf
+    dt_dginf = (-(dt[:, :n] @ gk) - q * dt_l) / g_inf + q * tau * t0 / g_inf
     return HereditarySensitivity(
         K=ue * ue, t_i=tau * t0, dK_dG=dK[:, :n] / g_inf, dt_dG=dt[:, :n] / g_inf,
-        dK_dginf=dK_dginf, dt_dginf=dt_dginf, step=0.0, method="tangent")
+        dK_dginf=dK_dginf, dt_dginf=dt_dginf, step=0.0, method="tangent",
+        dK_dlam=dK[:, n:] / lam if times else None, dt_dlam=dt[:, n:] / lam if times else None)
 
 
-def _by_difference(prony, M, R, U0, nu, rtol, step):
+def _by_difference(prony, M, R, U0, nu, rtol, step, times):
     """Forward differences of the solver (modes + 2 solves per impact, ~1e-3 relative)."""
     g_inf, G, lam, (Mb, Rb, Ub) = _impacts(prony, M, R, U0, nu, rtol)
     t0 = _t0(g_inf, Mb, Rb, Ub, nu)
@@ -581,8 +593,8 @@ SENS_METHODS = {"tangent": _by_tangent, "difference": _by_difference}
 
 
 def hereditary_sensitivities(prony: Prony, M, R, U0, nu: float, rtol: float = 1e-6,
-                             step: float = SENS_STEP,
-                             method: str = "tangent") -> HereditarySensitivity:
+                             step: float = SENS_STEP, method: str = "tangent",
+                             times: bool = False) -> HereditarySensitivity:
     """Sensitivities of K and t_i of the full hereditary model to every Prony weight.
 
     ``M`` (kg), ``R`` (m), ``U0`` (m/s): 1-d arrays (or scalars) broadcast together; ``rtol``
@@ -599,9 +611,14 @@ def hereditary_sensitivities(prony: Prony, M, R, U0, nu: float, rtol: float = 1e
     is absolute) and ``g_inf`` by the factor ``1 + step``; the error is O(step) from the
     curvature plus O(solver error / step): ~1e-3 relative at the defaults.  ``modes + 2``
     solves per impact.  ``step`` is used by this method only.
+
+    ``times=True`` (tangent only) adds ``dK_dlam``, ``dt_dlam``: the derivatives with respect
+    to every relaxation time lam_k (a tangent direction per mode: ~twice the cost).
     """
     if method not in SENS_METHODS:
         raise ValueError(f"method must be one of {sorted(SENS_METHODS)}; got {method!r}")
     if not (isinstance(step, (int, float)) and 1e-8 <= step <= 0.1):
         raise ValueError(f"step must lie in [1e-8, 0.1]; got {step!r}")
-    return SENS_METHODS[method](prony, M, R, U0, nu, rtol, step)
+    if method != "tangent" and times:
+        raise ValueError(f"times=True needs method='tangent'; got method={method!r}")
+    return SENS_METHODS[method](prony, M, R, U0, nu, rtol, step, bool(times))

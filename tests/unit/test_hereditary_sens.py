@@ -232,9 +232,38 @@ def test_weak_mode_is_the_first_order_perturbation_of_hertz(lk):
     assert abs(s.dK_dG[0, 0] * 1e6 / _weak_mode_dK(lk) - 1) < 1e-5
 
 
+def test_relaxation_times():
+    """``times=True``: the derivatives in every lam_k against central differences of the solver
+    (step 1e-4 lam_k, rtol 1e-11), the two-peak series; the other fields as without it."""
+    s = hereditary_sensitivities(TWO, *IMPACTS, NU, rtol=1e-10, times=True)
+    base = hereditary_sensitivities(TWO, *IMPACTS, NU, rtol=1e-10)
+    assert base.dK_dlam is None
+    assert np.allclose(s.dK_dG, base.dK_dG, rtol=1e-12, atol=0)
+    assert np.allclose(s.dt_dginf, base.dt_dginf, rtol=1e-10, atol=0)
+    solve = _full(solve_hereditary_fast_batch)
+    fK = np.zeros_like(s.dK_dlam)
+    ft = np.zeros_like(s.dt_dlam)
+    for k in range(TWO.lam.size):
+        h = 1e-4 * TWO.lam[k]
+        r = []
+        for sgn in (1, -1):
+            lam = TWO.lam.copy()
+            lam[k] += sgn * h
+            r.append(solve(Prony(TWO.g_inf, TWO.G, lam), *IMPACTS, NU, rtol=1e-11))
+        fK[:, k] = (r[0].K - r[1].K) / (2 * h)
+        ft[:, k] = (r[0].t_i - r[1].t_i) / (2 * h)
+    # derivatives in lam_k scaled by lam_k (the weight-0 mode has none)
+    lam = TWO.lam[None, :]
+    assert np.all(_rel_err(s.dK_dlam * lam, fK * lam) < 2e-6)
+    assert np.all(_rel_err(s.dt_dlam * lam, ft * lam) < 2e-6)
+    assert np.all(s.dK_dlam[:, 2] == 0.0)
+
+
 def test_bad_method():
     with pytest.raises(ValueError, match=r"method must be one of \['difference', 'tangent'\]; "
                        r"got 'adjoint'"):
         hereditary_sensitivities(ONE, *IMPACTS, NU, method="adjoint")
     with pytest.raises(ValueError, match=r"step must lie in \[1e-8, 0\.1\]; got 0\.5"):
         hereditary_sensitivities(ONE, *IMPACTS, NU, step=0.5)
+    with pytest.raises(ValueError, match=r"times=True needs method='tangent'"):
+        hereditary_sensitivities(ONE, *IMPACTS, NU, method="difference", times=True)
