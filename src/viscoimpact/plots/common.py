@@ -69,8 +69,6 @@ def draw_and_save(draw: Callable[[T], matplotlib.figure.Figure], data: T,
             plt.close(fig)
 
 
-
-
 #: the x range of Fig. 3 (a), (b): the speeds of the data, widened by these factors below
 #: and above (35-200 m/s -> 25-300 m/s)
 FIG3_DATA_MARGIN = (1.4, 1.5)
@@ -97,6 +95,14 @@ def _fit_label(c, c_se, n=None, n_se=None) -> str:
     if n is None:
         return rf"fit $c\,U_0^{{2.2}}$: $c$ = {_pm(c, c_se, 4)}"
     return rf"fit $c\,U_0^n$: $c$ = {c:.4f}, $n$ = {_pm(n, n_se, 3)}"
+
+
+def log_axes(ax, xlabel: str, ylabel: str, title: str) -> None:
+    """Log-log axes with their labels and a title at the left."""
+    ax.set(xscale="log", yscale="log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, loc="left")
 
 
 def _plain_log_ticks(ax, ticks, axis: str = "x") -> None:
