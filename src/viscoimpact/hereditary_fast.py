@@ -97,11 +97,17 @@ from .hereditary_sens import (  # noqa: F401  (re-exported)
     hereditary_sensitivities,
 )
 from .hereditary_stages import _solve_many, _solve_one  # noqa: F401
+from .prony_reduce import _solve_many_reduced, _solve_one_reduced
+from .scales import HERTZ_TAU_I
 from .scales import scales as _scales
+
+#: default of the solvers' ``reduce``: the series reduced to the modes the impact can tell
+#: apart (:mod:`viscoimpact.prony_reduce`; K and t_i within ~1e-2 rtol of the full series)
+REDUCE = True
 
 
 def solve_hereditary_fast(prony: Prony, M: float, R: float, U0: float, nu: float,
-                          rtol: float = 1e-8) -> HereditaryResult:
+                          rtol: float = 1e-8, reduce: bool = REDUCE) -> HereditaryResult:
     """Full hereditary impact, Eqs. (1)-(6), by exponential collocation (module docstring).
 
     The problem of :func:`viscoimpact.hereditary.solve_hereditary_reference`: a ball of mass M
@@ -110,24 +116,37 @@ def solve_hereditary_fast(prony: Prony, M: float, R: float, U0: float, nu: float
     impact).  ``rtol``: local error tolerance of a step on the dimensionless u and y (in
     [1e-12, 1e-2]).  ``constraint`` of the result is the largest residual of Eq. (5) (Ting's
     form) at the collocation nodes relative to x_m^2 (held to the Newton tolerance);
-    ``steps`` counts the accepted steps of both stages.
+    ``steps`` counts the accepted steps of both stages.  ``reduce``: solve on the series
+    reduced to the modes this impact can tell apart (:mod:`viscoimpact.prony_reduce`,
+    kernel tolerance ``rtol``); False solves on every mode.
     """
     g_inf, G, lam = _check_common(prony, nu, rtol)
     for name, v in (("M", M), ("R", R), ("U0", U0)):
-        if np.ndim(v) != 0:
-            raise ValueError(f"{name} must be a scalar; got {v!r}")
-        _check_positive(name, v)
-    sc = _scales(g_inf, R, U0, nu, M=M)
-    t0 = float(sc.t0)
+        if not (isinstance(v, float) and 0.0 < v < math.inf):  # the common case, checked fast
+            if np.ndim(v) != 0:
+                raise ValueError(f"{name} must be a scalar; got {v!r}")
+            _check_positive(name, v)
+    t0, h0, a0 = _scalar_scales(g_inf, float(M), float(R), float(U0), float(nu))
     out = np.zeros(8)
-    _solve_one(G / g_inf, lam / t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out)
+    if reduce:
+        _solve_one_reduced(G / g_inf, lam / t0, float(rtol), HERTZ_TAU_I, _C, _A, _E, _LC,
+                           _LB, _P, out)
+    else:
+        _solve_one(G / g_inf, lam / t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out)
     if out[7] != _OK:
         raise _status_error(int(out[7]), "stage 1" if out[2] == 0 else "stage 2")
-    return _result(out, t0, float(sc.h0), float(sc.a0))
+    return _result(out, t0, h0, a0)
+
+
+def _scalar_scales(g_inf: float, M: float, R: float, U0: float, nu: float):
+    """t0, h0, a0 of :func:`viscoimpact.scales.scales` for floats (its formulas, without the
+    arrays: the dimensional wrapper of one solve is a few microseconds)."""
+    w = (3.0 * M / (4.0 * R**3) * (1.0 - nu) * U0**2 / (2.0 * g_inf)) ** 0.4
+    return w * R / U0, w * R, math.sqrt(w) * R
 
 
 def _result(out, t0, h0, a0) -> HereditaryResult:
-    tau_m, y_m, tau_i, ue, ye, cmax, steps = (float(v) for v in out[:7])
+    tau_m, y_m, tau_i, ue, ye, cmax, steps = out[:7].tolist()
     return HereditaryResult(
         t_i=tau_i * t0, t_m=tau_m * t0, h_m=y_m * h0, a_m=math.sqrt(y_m) * a0, K=ue * ue,
         u_end=ue, h_end=ye * h0, constraint=cmax / y_m, steps=int(steps), t0=t0, tau_i=tau_i,
@@ -153,9 +172,10 @@ class HereditaryBatch:
 
 
 def solve_hereditary_fast_batch(prony: Prony, M, R, U0, nu: float,
-                                rtol: float = 1e-8) -> HereditaryBatch:
+                                rtol: float = 1e-8, reduce: bool = REDUCE) -> HereditaryBatch:
     """:func:`solve_hereditary_fast` for arrays ``M`` (kg), ``R`` (m), ``U0`` (m/s) broadcast
-    together, one Prony series and ``nu``; one compiled loop (one thread)."""
+    together, one Prony series and ``nu``; one compiled loop (one thread); ``reduce`` as
+    there (each impact its own reduced series)."""
     g_inf, G, lam = _check_common(prony, nu, rtol)
     arrs = {}
     for name, v in (("M", M), ("R", R), ("U0", U0)):
@@ -167,7 +187,11 @@ def solve_hereditary_fast_batch(prony: Prony, M, R, U0, nu: float,
     sc = _scales(g_inf, Rb, Ub, nu, M=Mb)
     t0 = np.ascontiguousarray(np.asarray(sc.t0, dtype=float).ravel())
     out = np.zeros((t0.size, 8))
-    _solve_many(G / g_inf, lam, t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out)
+    if reduce:
+        _solve_many_reduced(G / g_inf, lam, t0, float(rtol), HERTZ_TAU_I, _C, _A, _E, _LC,
+                            _LB, _P, out)
+    else:
+        _solve_many(G / g_inf, lam, t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out)
     bad = out[:, 7] != _OK
     if np.any(bad):
         i = int(np.argmax(bad))

@@ -285,6 +285,15 @@ def _control(ok, h, final, tol, E, f, u, ev, target, sign, cross, short, LC, P):
 # ----------------------------------------------------------------------------- checks
 
 
+@njit(cache=True)
+def _series_ok(G, lam):
+    """All G finite and >= 0, all lam finite and > 0 (one compiled pass)."""
+    for k in range(G.size):
+        if not (0.0 <= G[k] < np.inf and 0.0 < lam[k] < np.inf):
+            return False
+    return True
+
+
 def _check_prony(prony) -> tuple[float, np.ndarray, np.ndarray]:
     if not isinstance(prony, Prony):
         raise ValueError(f"prony must be a viscoimpact.hereditary.Prony; got {prony!r}")
@@ -295,7 +304,7 @@ def _check_prony(prony) -> tuple[float, np.ndarray, np.ndarray]:
         raise ValueError(f"prony.g_inf must be finite and > 0; got {g_inf!r}")
     if G.ndim != 1 or G.shape != lam.shape:
         raise ValueError("prony.G and prony.lam must be 1-d arrays of the same length")
-    if np.any(~np.isfinite(G) | (G < 0)) or np.any(~np.isfinite(lam) | (lam <= 0)):
+    if not _series_ok(G, lam):
         raise ValueError("prony: G must be >= 0 and lam > 0, all finite")
     return float(g_inf), G, lam
 
