@@ -269,8 +269,8 @@ def _control(ok, h, final, tol, E, f, u, ev, target, sign, cross, short, LC, P):
         eu += E[j] * f[j]
         ey += E[j] * u[j]
     err = h * max(abs(eu), abs(ey)) / tol
-    if err > 1.0 and not final:
-        return False, h * max(0.2, 0.9 * err ** (-1.0 / P)), final, err
+    if err > 1.0:
+        return False, h * max(0.2, 0.9 * err ** (-1.0 / P)), False, err
     if sign * ev[s - 1] > sign * cross:
         t = _root01(ev, target, LC, 0.0, 1.0)
         return False, h * max(t, 1e-3), True, err

@@ -406,7 +406,9 @@ def _stage2(g, lk, tol, y_m, f_m, tau_m, nst, kn_tau, kn_Y, kn_R, kn_gL, st_h, s
         if zpred > y_m:
             hi = 1.0 + hn / h
             tcross = _root01(zp, y_m, LC, 1.0, hi) if _lagrange(zp, LC, 1.0) < y_m else 1.0
-            hn = max(h * (tcross - 1.0) * 1.02, 1e-6 * h)
+            # short of it (a Newton past detachment fails): the final step, extended to it
+            hn = max(h * (tcross - 1.0) * 0.97, 1e-6 * h)
+            final = True
         h = hn
     return tau, ua, ya, cmax, steps, _STEPS, attempts
 
