@@ -91,15 +91,29 @@ def _series(x, s, out):
             break
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _series_top(x, m):
+    """sum_n x^n / (n! (m + n + 1)) (|x| < 1), to 1e-17 in the terms."""
+    acc = 0.0
+    term = 1.0
+    for n in range(40):
+        acc += term * _RECIP[m + n + 1]
+        term *= x * _RECIP[n + 1]
+        if abs(term) < 1e-17:
+            break
+    return acc
+
+
 @njit(cache=True, error_model="numpy")
 def _jvals(w, ew, s, out):
-    """out[m] = int_0^1 exp(-w (1 - t)) t^m dt, m < s (w >= 0, ew = exp(-w)): the positive
-    series e^{-w} sum_n w^n / (n! (m + n + 1)) for w < 1, else the upward recurrence
-    J_m = (1 - m J_{m-1})/w (error growth at most (s-1)! there)."""
+    """out[m] = int_0^1 exp(-w (1 - t)) t^m dt, m < s (w >= 0, ew = exp(-w)): for w < 1 the
+    positive series e^{-w} sum_n w^n / (n! (s + n)) for m = s - 1 and the downward recurrence
+    J_{m-1} = (1 - w J_m)/m (stable there), else the upward recurrence J_m = (1 - m J_{m-1})/w
+    (error growth at most (s-1)! there)."""
     if w < 1.0:
-        _series(w, s, out)
-        for m in range(s):
-            out[m] *= ew
+        out[s - 1] = ew * _series_top(w, s - 1)
+        for m in range(s - 1, 0, -1):
+            out[m - 1] = (1.0 - w * out[m]) * _RECIP[m]
     else:
         rw = 1.0 / w
         out[0] = (1.0 - ew) * rw
@@ -109,10 +123,13 @@ def _jvals(w, ew, s, out):
 
 @njit(cache=True, error_model="numpy")
 def _ivals(z, ez, s, out):
-    """out[m] = int_0^1 exp(-z t) t^m dt, m < s (z >= 0, ez = exp(-z)): the alternating
-    series sum_n (-z)^n / (n! (m + n + 1)) for z < 1, else I_m = (m I_{m-1} - e^{-z})/z."""
+    """out[m] = int_0^1 exp(-z t) t^m dt, m < s (z >= 0, ez = exp(-z)): for z < 1 the
+    alternating series sum_n (-z)^n / (n! (s + n)) for m = s - 1 and the downward recurrence
+    I_{m-1} = (z I_m + e^{-z})/m, else the upward one I_m = (m I_{m-1} - e^{-z})/z."""
     if z < 1.0:
-        _series(-z, s, out)
+        out[s - 1] = _series_top(-z, s - 1)
+        for m in range(s - 1, 0, -1):
+            out[m - 1] = (z * out[m] + ez) * _RECIP[m]
     else:
         rz = 1.0 / z
         out[0] = (1.0 - ez) * rz
@@ -128,13 +145,27 @@ def _operator(h, lk, g, X, C, LC, S, Wt, cX, ew, Jend, jtmp):
     Jend[k] (the integrals at the step end) for the per-mode update."""
     s = C.size
     n = lk.size
+    mid = s // 2
     S[:, :] = 0.0
     cX[:] = 0.0
     for k in range(n):
+        r = h / lk[k]
+        # exp(-c_i r): below the middle directly, above it by the symmetry c_i + c_{s-1-i} = 1
+        if s % 2 == 1:
+            em = math.exp(-C[mid] * r)
+            ew[mid, k] = em
+            ew[s - 1, k] = em * em
+        else:
+            ew[s - 1, k] = math.exp(-r)
+        for i in range(1, s - 1):
+            j = s - 1 - i
+            if i < j:
+                ew[i, k] = math.exp(-C[i] * r)
+            elif i > j:
+                ew[i, k] = ew[s - 1, k] / ew[j, k] if ew[j, k] > 0.0 else 0.0
         for i in range(1, s):
-            w = C[i] * h / lk[k]
-            e = math.exp(-w)
-            ew[i, k] = e
+            w = C[i] * r
+            e = ew[i, k]
             _jvals(w, e, s, jtmp)
             cX[i] += e * X[k]
             for m in range(s):
@@ -248,7 +279,7 @@ def _solve(A, b):
 @njit(cache=True, error_model="numpy", inline="always")
 def _grow(err, P):
     """Factor of the next step after an accepted one of scaled error ``err``."""
-    return min(3.0, max(0.2, 0.9 * max(err, 1e-10) ** (-1.0 / P)))
+    return min(5.0, max(0.2, 0.9 * max(err, 1e-10) ** (-1.0 / P)))
 
 
 @njit(cache=True, error_model="numpy", inline="always")

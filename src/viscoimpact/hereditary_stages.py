@@ -129,6 +129,7 @@ def _newton(two, h, tau_a, ua, ya, fa, pa, za, y_m, u, y, f, phi, zeta, Gs, A, c
     phi[0] = pa
     zeta[0] = za
     cres = 0.0
+    prev = np.inf
     for it in range(NEWTON_MAXITER + 1):
         if two:
             _collocate(h, ya, A, u, y)
@@ -173,10 +174,12 @@ def _newton(two, h, tau_a, ua, ya, fa, pa, za, y_m, u, y, f, phi, zeta, Gs, A, c
             if two:
                 zeta[i] -= dz[ns + i - 1]
                 step = max(step, abs(dz[ns + i - 1]) * Gs[i])
-        if step < NEWTON_TOL:
+        # converged, or the next update (quadratic convergence: step^2/prev) would be
+        if step < NEWTON_TOL or (step < 100.0 * NEWTON_TOL and step * step < NEWTON_TOL * prev):
             if not two:  # y, f, phi of the final u
                 _eval1(h, ya, u, y, f, phi, sy, A, cX, Wt)
             return True, cres
+        prev = step
     return False, cres
 
 
