@@ -97,7 +97,7 @@ from .hereditary_sens import (  # noqa: F401  (re-exported)
     hereditary_sensitivities,
 )
 from .hereditary_stages import _solve_many, _solve_one  # noqa: F401
-from .prony_reduce import _solve_many_reduced, _solve_one_reduced
+from .prony_reduce import GAUSS_POINTS, REDUCE_TOL, _reduce, _window, widened, window_holds
 from .scales import HERTZ_TAU_I
 from .scales import scales as _scales
 
@@ -129,13 +129,28 @@ def solve_hereditary_fast(prony: Prony, M: float, R: float, U0: float, nu: float
     t0, h0, a0 = _scalar_scales(g_inf, float(M), float(R), float(U0), float(nu))
     out = np.zeros(8)
     if reduce:
-        _solve_one_reduced(G / g_inf, lam / t0, float(rtol), HERTZ_TAU_I, _C, _A, _E, _LC,
-                           _LB, _P, out)
+        _solve_reduced(G / g_inf, lam / t0, float(rtol), out)
     else:
         _solve_one(G / g_inf, lam / t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out)
     if out[7] != _OK:
         raise _status_error(int(out[7]), "stage 1" if out[2] == 0 else "stage 2")
     return _result(out, t0, h0, a0)
+
+
+def _solve_reduced(g: np.ndarray, lk: np.ndarray, tol: float, out: np.ndarray) -> None:
+    """_solve_one on the series (g, lk) reduced for this impact (:mod:`viscoimpact.
+    prony_reduce`): the window from an estimate of tau_i, redone once on the tau_i found
+    when it falls outside.  (A Python driver: numba's cache of a compiled caller does not
+    follow a change of the kernels it calls.)"""
+    n = lk.size
+    og, ol, label = np.empty(n), np.empty(n), np.empty(n, dtype=np.int64)
+    lo, hi = _window(g, lk, HERTZ_TAU_I) if n else (1.0, 1.0)
+    for _ in range(2):
+        c = _reduce(g, lk, lo, hi, REDUCE_TOL * tol, GAUSS_POINTS, og, ol, label)[0] if n else 0
+        _solve_one(og[:c], ol[:c], tol, _C, _A, _E, _LC, _LB, _P, out)
+        if out[7] != _OK or window_holds(lo, hi, out[2]):
+            return
+        lo, hi = widened(lo, hi, out[2])
 
 
 def _scalar_scales(g_inf: float, M: float, R: float, U0: float, nu: float):
@@ -188,8 +203,9 @@ def solve_hereditary_fast_batch(prony: Prony, M, R, U0, nu: float,
     t0 = np.ascontiguousarray(np.asarray(sc.t0, dtype=float).ravel())
     out = np.zeros((t0.size, 8))
     if reduce:
-        _solve_many_reduced(G / g_inf, lam, t0, float(rtol), HERTZ_TAU_I, _C, _A, _E, _LC,
-                            _LB, _P, out)
+        g = G / g_inf
+        for i in range(t0.size):
+            _solve_reduced(g, lam / t0[i], float(rtol), out[i])
     else:
         _solve_many(G / g_inf, lam, t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out)
     bad = out[:, 7] != _OK
