@@ -2,7 +2,7 @@
 solvers (issue 21: the public name is the fast solver, the Radau one its explicit reference).
 
 :data:`METHODS` maps each ``method`` to its solver: ``"fast"``, the exponential collocation of
-:mod:`viscoimpact.hereditary_fast` compiled with numba (~3 ms an impact; also public as
+:mod:`viscoimpact.hereditary_fast` compiled with numba (~0.3 ms an impact; also public as
 ``solve_hereditary_fast``), and ``"radau"``, scipy's Radau IIA of :mod:`viscoimpact.hereditary`
 (0.5-3 s an impact; also public as ``solve_hereditary_reference``), the tests' independent
 reference.
@@ -20,7 +20,7 @@ METHODS = {"fast": (solve_hereditary_fast, 1e-8), "radau": (solve_hereditary_ref
 
 def solve_hereditary(prony: Prony, M: float, R: float, U0: float, nu: float,
                      rtol: float | None = None, n_steps: int | None = None, *,
-                     method: str = "fast") -> HereditaryResult:
+                     method: str = "fast", reduce: bool | None = None) -> HereditaryResult:
     """Full hereditary impact, Eqs. (1)-(6), of a rigid ball on a viscoelastic half-space.
 
     Parameters
@@ -39,8 +39,13 @@ def solve_hereditary(prony: Prony, M: float, R: float, U0: float, nu: float,
         Radau only: its stage-1 steps are at most 1/n_steps of the Hertz loading in sigma
         (default 400); the fast solver chooses its steps by ``rtol`` and refuses it.
     method : {"fast", "radau"}
-        ``"fast"`` (default): exponential collocation compiled with numba, ~3 ms an impact;
-        ``"radau"``: scipy's Radau IIA, 0.5-3 s an impact, the independent reference.
+        ``"fast"`` (default): exponential collocation compiled with numba, ~0.3 ms an impact
+        (37 BR modes, rtol 1e-6); ``"radau"``: scipy's Radau IIA, 0.5-3 s an impact, the
+        independent reference.
+    reduce : bool, optional
+        Fast only: solve on the series reduced to the modes the impact can tell apart
+        (:mod:`viscoimpact.prony_reduce`; default True, K and t_i within ~0.1 rtol of every
+        mode); False solves on every mode.
 
     Returns
     -------
@@ -63,4 +68,9 @@ def solve_hereditary(prony: Prony, M: float, R: float, U0: float, nu: float,
             raise ValueError("n_steps is an option of method='radau' only (the fast solver "
                              f"controls its steps by rtol); got n_steps={n_steps!r}")
         options["n_steps"] = n_steps
+    if reduce is not None:
+        if method != "fast":
+            raise ValueError("reduce is an option of method='fast' only (the Radau reference "
+                             f"solves on every mode); got reduce={reduce!r}")
+        options["reduce"] = bool(reduce)
     return solver(prony, M, R, U0, nu, **options)

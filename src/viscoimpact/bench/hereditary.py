@@ -219,7 +219,9 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
     process, best of ``repeats``; one thread):
 
     * one solve of the 37-mode BR series (:func:`viscoimpact.replication.approx7.br_prony`,
-      3 per decade on [1e-9, 1e3] s, Newtonian mode kept) at ``rtol``, the middle scene;
+      3 per decade on [1e-9, 1e3] s, Newtonian mode kept) at ``rtol``, the middle scene,
+      reduced (the default) and on every mode (``one_solve_full_ms``), with their max
+      relative errors in K and t_i against the Radau reference (RADAU_REFERENCE);
     * the 36 impacts of the Southern-Thomas balls (0.64-5.08 cm) and speeds (0.03-1.7 m/s)
       in one batch, per impact, against one at a time;
     * the sensitivities of K and t_i to ``n_weights`` weights
@@ -258,6 +260,12 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
 
     one = best(lambda: [solve_hereditary_fast(prony, M, R, U0, nu, rtol=rtol)
                         for _ in range(20)]) / 20
+    solve_hereditary_fast(prony, M, R, U0, nu, rtol=rtol, reduce=False)
+    one_full = best(lambda: [solve_hereditary_fast(prony, M, R, U0, nu, rtol=rtol, reduce=False)
+                             for _ in range(20)]) / 20
+    ref = solve_hereditary_reference(prony, M, R, U0, nu, **RADAU_REFERENCE)
+    errs = [max(abs(r.K / ref.K - 1), abs(r.t_i / ref.t_i - 1)) for r in (
+        solve_hereditary_fast(prony, M, R, U0, nu, rtol=rtol, reduce=red) for red in (True, False))]
     singles = best(lambda: [solve_hereditary_fast(prony, float(m), r, v, nu, rtol=rtol)
                             for m, r, v in zip(Mb, d / 2, u, strict=True)]) / d.size
     batch = best(lambda: solve_hereditary_fast_batch(prony, Mb, d / 2, u, nu,
@@ -276,6 +284,8 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
     inv_cpu, inv_wall = time.process_time() - c, time.perf_counter() - w
     out = {
         "one_solve_ms": 1e3 * one, "one_solve_target_ms": 0.3,
+        "one_solve_err": errs[0], "one_solve_full_ms": 1e3 * one_full,
+        "one_solve_full_err": errs[1],
         "single_per_impact_ms": 1e3 * singles, "batch_per_impact_ms": 1e3 * batch,
         "sensitivity_weights": float(n_weights),
         "sensitivity_ratio": sens / grid_one, "sensitivity_ratio_target": 3.0,
