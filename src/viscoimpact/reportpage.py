@@ -136,27 +136,27 @@ def csv_table(df: pd.DataFrame, table_id: str) -> str:
         parts.append(f'<div class="filter">Show verdicts: {boxes} — '
                      f'<span id="{table_id}-count">{len(df)}</span> rows shown</div>')
     head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
-    shown = [[_cell(x.item() if hasattr(x, "item") else x)[0] for x in col]
-             for _, col in df.items()]
+    raw = [list(col) for _, col in df.items()]
+    cells = [[_cell(x.item() if hasattr(x, "item") else x) for x in col] for col in raw]
     # column widths in proportion to what they hold (a long note wide, a verdict narrow)
-    weights = [_width(str(c), col) for c, col in zip(df.columns, shown, strict=True)]
+    weights = [_width(str(c), [t for t, _ in col]) for c, col in zip(df.columns, cells,
+                                                                      strict=True)]
     cols = "".join(f'<col style="width:{100 * w / sum(weights):.1f}%">' for w in weights)
-    short = {c for c, col in zip(df.columns, shown, strict=True)
-             if max([len(t) for t in col] or [0]) <= 16}  # units, codes: never broken
+    short = [max([len(t) for t, _ in col] or [0]) <= 16 for col in cells]  # units, codes
     rows = []
-    for rec in df.itertuples(index=False, name=None):
-        cells = []
-        for col, x in zip(df.columns, rec, strict=True):
-            text, numeric = _cell(x.item() if hasattr(x, "item") else x)
-            cls = "verdict" if col == VERDICT_COLUMN else (
-                "num" if numeric else ("short" if col in short else ""))
-            cells.append(f'<td class="{cls}">{html.escape(text)}</td>' if cls
-                         else f"<td>{html.escape(text)}</td>")
+    for i in range(len(df)):
+        tds = []
+        for c, col, is_short in zip(df.columns, cells, short, strict=True):
+            text, numeric = col[i]
+            cls = "verdict" if c == VERDICT_COLUMN else (
+                "num" if numeric else ("short" if is_short else ""))
+            tds.append(f'<td class="{cls}">{html.escape(text)}</td>' if cls
+                       else f"<td>{html.escape(text)}</td>")
         attrs = ""
         if has_verdict:
-            v = html.escape(str(rec[list(df.columns).index(VERDICT_COLUMN)]))
+            v = html.escape(str(raw[list(df.columns).index(VERDICT_COLUMN)][i]))
             attrs = f' class="{v}" data-verdict="{v}"'
-        rows.append(f"<tr{attrs}>{''.join(cells)}</tr>")
+        rows.append(f"<tr{attrs}>{''.join(tds)}</tr>")
     parts.append(f'<table id="{table_id}"><colgroup>{cols}</colgroup><thead><tr>{head}</tr></thead>'
                  f"<tbody>{''.join(rows)}</tbody></table>")
     return "\n".join(parts)
@@ -169,82 +169,93 @@ def _csv_frame(entry: dict, path: Path) -> pd.DataFrame:
     return pd.read_csv(io.BytesIO(raw))
 
 
+class _Results:
+    """The report's results as the page shows them: in the report's order, each figure's PDF
+    as a link beside its PNG, grouped into tables, figures, benchmarks and other files."""
+
+    def __init__(self, results: dict, categories: dict, work: Path):
+        self.results, self.work = results, work
+        order = [key for cat in categories.values() for files in cat.values() for key in files]
+        order += [k for k in results if k not in order]
+        self.cat_of = {key: (cat, sub) for cat, subs in categories.items()
+                       for sub, files in subs.items() for key in files}
+        self.pdf_of = {}
+        for key in results:
+            if key.endswith(".png"):
+                pdf = key.removesuffix(".png") + ".pdf"
+                if pdf in results or (work / pdf).is_file():
+                    self.pdf_of[key] = pdf
+        shown_as_link = set(self.pdf_of.values())
+        self.groups: dict[str, list[str]] = {"table": [], "figure": [], "bench": [], "file": []}
+        for key in order:
+            if key not in shown_as_link:
+                group = "bench" if key.startswith(BENCH_PREFIX) else self.kind(key)
+                self.groups[group].append(key)
+
+    def kind(self, key: str) -> str:
+        mime = self.results[key]["mime_type"]
+        return "table" if mime == "text/csv" else ("figure" if mime.startswith("image/")
+                                                   else "file")
+
+    def title(self, key: str) -> str:
+        cat, sub = self.cat_of.get(key, ("", ""))
+        label = " / ".join(x for x in (cat, sub) if x and x != "Other")
+        return f"{html.escape(label)}: {html.escape(Path(key).name)}" if label \
+            else html.escape(Path(key).name)
+
+    def render(self, key: str) -> str:
+        """One result: a table in full, a figure with its PDF linked, or a file's link."""
+        entry, k = self.results[key], self.kind(key)
+        caption = entry["caption"] if k == "figure" else _without_tables(entry["caption"])
+        if k == "table":
+            df = _csv_frame(entry, self.work / key)
+            inner = (f'<div class="caption">{caption}</div><p class="files">{_link(key)} '
+                     f"(every digit; {len(df)} rows)</p>{csv_table(df, 't-' + _anchor(key))}")
+        elif k == "figure":
+            links = ([_link(self.pdf_of[key], "PDF")] if key in self.pdf_of else []) \
+                + [_link(key, "PNG")]
+            inner = (f'<img src="{html.escape(_rel(key))}" alt="{html.escape(key)}">'
+                     f'<p class="files">{" ".join(links)}</p><div class="caption">{caption}'
+                     "</div>")
+        else:
+            inner = (f'<p class="files">{_link(key)} ({html.escape(entry["size"])})</p>'
+                     f'<div class="caption">{caption}</div>')
+        return (f'<section class="item" id="{_anchor(key)}"><h3>{self.title(key)}</h3>{inner}'
+                "</section>")
+
+    def toc(self, group: str) -> str:
+        return "".join(f'<li><a href="#{_anchor(k)}">{self.title(k)}</a></li>'
+                       for k in self.groups[group])
+
+
+def _rel(key: str) -> str:
+    """A result's link from the page in results/ (the report's keys are relative to the
+    run's folder)."""
+    return Path(key).relative_to("results").as_posix() if key.startswith("results/") \
+        else Path("..", key).as_posix()
+
+
+def _link(key: str, text: str | None = None) -> str:
+    return f'<a href="{html.escape(_rel(key))}">{html.escape(text or key)}</a>'
+
+
 def build_page(report_html: str | Path, dest: str | Path) -> Path:
     """Write the readable page at ``dest`` from the Snakemake report ``report_html`` (both
     in results/; the links are relative to ``dest``'s folder, the report's keys to its
     parent's)."""
     report_html, dest = Path(report_html), Path(dest)
     results, categories, _front = read_report(report_html)
-    here = dest.parent.resolve()
-    work = here.parent  # the report's keys (results/...) are relative to the run's folder
-
-    def rel(key: str) -> str:
-        return Path(key).relative_to("results").as_posix() if key.startswith("results/") \
-            else Path("..", key).as_posix()
-
-    order = [key for cat in categories.values() for files in cat.values() for key in files]
-    order += [k for k in results if k not in order]
-    cat_of = {key: (cat, sub) for cat, subs in categories.items()
-              for sub, files in subs.items() for key in files}
-    pdf_of = {}
-    for key in results:
-        if key.endswith(".png"):
-            pdf = key.removesuffix(".png") + ".pdf"
-            if pdf in results or (work / pdf).is_file():
-                pdf_of[key] = pdf
-    shown_as_link = set(pdf_of.values())
-
-    def kind(key: str) -> str:
-        mime = results[key]["mime_type"]
-        return "table" if mime == "text/csv" else ("figure" if mime.startswith("image/")
-                                                   else "file")
-
-    groups: dict[str, list[str]] = {"table": [], "figure": [], "bench": [], "file": []}
-    for key in order:
-        if key not in shown_as_link:
-            groups["bench" if key.startswith(BENCH_PREFIX) else kind(key)].append(key)
-    tables, figures = groups["table"], groups["figure"]
-
-    def title(key: str) -> str:
-        cat, sub = cat_of.get(key, ("", ""))
-        label = " / ".join(x for x in (cat, sub) if x and x != "Other")
-        return f"{html.escape(label)}: {html.escape(Path(key).name)}" if label \
-            else html.escape(Path(key).name)
-
-    def link(key: str, text: str | None = None) -> str:
-        return f'<a href="{html.escape(rel(key))}">{html.escape(text or key)}</a>'
-
-    def render(key: str) -> str:
-        """One result: a table in full, a figure with its PDF linked, or a file's link."""
-        entry, k = results[key], kind(key)
-        caption = entry["caption"] if k == "figure" else _without_tables(entry["caption"])
-        if k == "table":
-            df = _csv_frame(entry, work / key)
-            inner = (f'<div class="caption">{caption}</div><p class="files">{link(key)} '
-                     f"(every digit; {len(df)} rows)</p>{csv_table(df, 't-' + _anchor(key))}")
-        elif k == "figure":
-            links = ([link(pdf_of[key], "PDF")] if key in pdf_of else []) + [link(key, "PNG")]
-            inner = (f'<img src="{html.escape(rel(key))}" alt="{html.escape(key)}">'
-                     f'<p class="files">{" ".join(links)}</p><div class="caption">{caption}'
-                     "</div>")
-        else:
-            inner = (f'<p class="files">{link(key)} ({html.escape(entry["size"])})</p>'
-                     f'<div class="caption">{caption}</div>')
-        return (f'<section class="item" id="{_anchor(key)}"><h3>{title(key)}</h3>{inner}'
-                "</section>")
-
+    # the report's keys (results/...) are relative to the run's folder
+    res = _Results(results, categories, dest.parent.resolve().parent)
+    groups = res.groups
     blocks = [
-        ("tables", "Tables", "".join(map(render, tables))),
-        ("figures", "Figures", "".join(map(render, figures))),
+        ("tables", "Tables", "".join(map(res.render, groups["table"]))),
+        ("figures", "Figures", "".join(map(res.render, groups["figure"]))),
         ("benchmarks", "Benchmarks",
-         "".join(map(render, groups["bench"])) or f'<p id="no-bench">{NO_BENCH}</p>'),
+         "".join(map(res.render, groups["bench"])) or f'<p id="no-bench">{NO_BENCH}</p>'),
     ]
     if groups["file"]:
-        blocks.append(("files", "Other results", "".join(map(render, groups["file"]))))
-
-    def toc(keys):
-        return "".join(f'<li><a href="#{_anchor(k)}">{title(k)}</a></li>' for k in keys)
-
+        blocks.append(("files", "Other results", "".join(map(res.render, groups["file"]))))
     nav = "".join(f'<li><a href="#{bid}">{name}</a></li>' for bid, name, _ in blocks)
     body = "".join(f'<h2 id="{bid}">{name}</h2>{content}' for bid, name, content in blocks)
     page = f"""<!DOCTYPE html>
@@ -258,7 +269,7 @@ def build_page(report_html: str | Path, dest: str | Path) -> Path:
 its caption and PDF, the benchmarks. The record of the run (rules, code, run times,
 configuration) is Snakemake's report, <a href="{html.escape(report_html.name)}">{
 html.escape(report_html.name)}</a>.</p>
-<nav><ul>{nav}</ul><ul>{toc(tables)}</ul><ul>{toc(figures)}</ul></nav>
+<nav><ul>{nav}</ul><ul>{res.toc("table")}</ul><ul>{res.toc("figure")}</ul></nav>
 </header><main>{body}</main>
 <script>{_FILTER_JS}</script></body></html>
 """
