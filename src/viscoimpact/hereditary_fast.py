@@ -137,18 +137,19 @@ def solve_hereditary_fast(prony: Prony, M: float, R: float, U0: float, nu: float
     return _result(out, t0, h0, a0)
 
 
-def _solve_reduced(g: np.ndarray, lk: np.ndarray, tol: float, out: np.ndarray) -> None:
+def _solve_reduced(g: np.ndarray, lk: np.ndarray, tol: float, out: np.ndarray,
+                   scratch: tuple | None = None) -> None:
     """_solve_one on the series (g, lk) reduced for this impact (:mod:`viscoimpact.
     prony_reduce`): the window from an estimate of tau_i, redone once on the tau_i found
     when it falls outside.  (A Python driver: numba's cache of a compiled caller does not
     follow a change of the kernels it calls.)"""
     n = lk.size
-    og, ol, label = np.empty(n), np.empty(n), np.empty(n, dtype=np.int64)
+    og, ol, label = scratch or (np.empty(n), np.empty(n), np.empty(n, dtype=np.int64))
     lo, hi = _window(g, lk, HERTZ_TAU_I) if n else (1.0, 1.0)
     for _ in range(2):
         c = _reduce(g, lk, lo, hi, REDUCE_TOL * tol, GAUSS_POINTS, og, ol, label)[0] if n else 0
         _solve_one(og[:c], ol[:c], tol, _C, _A, _E, _LC, _LB, _P, out)
-        if out[7] != _OK or window_holds(lo, hi, out[2]):
+        if c == n or out[7] != _OK or window_holds(lo, hi, out[2]):  # c == n: every mode
             return
         lo, hi = widened(lo, hi, out[2])
 
@@ -204,8 +205,9 @@ def solve_hereditary_fast_batch(prony: Prony, M, R, U0, nu: float,
     out = np.zeros((t0.size, 8))
     if reduce:
         g = G / g_inf
+        scratch = (np.empty(g.size), np.empty(g.size), np.empty(g.size, dtype=np.int64))
         for i in range(t0.size):
-            _solve_reduced(g, lam / t0[i], float(rtol), out[i])
+            _solve_reduced(g, lam / t0[i], float(rtol), out[i], scratch)
     else:
         _solve_many(G / g_inf, lam, t0, float(rtol), _C, _A, _E, _LC, _LB, _P, out)
     bad = out[:, 7] != _OK
