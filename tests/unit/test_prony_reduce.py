@@ -38,20 +38,23 @@ def scenes(mat):
 
 
 @pytest.mark.parametrize("which", ["br", "two_peak"])
-def test_reduced_solve_agrees_with_the_full_series(br, which):
-    """36 impacts (balls 0.64-5.08 cm, 0.03-1.7 m/s): the reduced solve within 1e-6 of the
-    full series solved tightly (rtol 1e-10, every mode), at rtol 1e-6."""
+@pytest.mark.parametrize("rtol", [1e-6, 1e-8])
+def test_reduced_solve_agrees_with_the_full_series(br, which, rtol):
+    """36 impacts (balls 0.64-5.08 cm, 0.03-1.7 m/s): the reduced solve within rtol of the
+    full series solved tightly (rtol 1e-11, every mode), at rtol 1e-6 and 1e-8 (measured:
+    3e-7 and 3e-9; on every mode 3e-7 and 3e-9 too)."""
     mat, prony = br
     p = prony if which == "br" else two_peak()
     M, R, U = scenes(mat)
-    full = solve_hereditary_fast_batch(p, M, R, U, NU, rtol=1e-10, reduce=False)
-    red = solve_hereditary_fast_batch(p, M, R, U, NU, rtol=1e-6, reduce=True)
-    assert np.max(np.abs(red.K / full.K - 1)) < 1e-6
-    assert np.max(np.abs(red.t_i / full.t_i - 1)) < 1e-6
-    one = solve_hereditary_fast(p, float(M[7]), float(R[7]), float(U[7]), NU, rtol=1e-6)
+    full = solve_hereditary_fast_batch(p, M, R, U, NU, rtol=1e-11, reduce=False)
+    red = solve_hereditary_fast_batch(p, M, R, U, NU, rtol=rtol, reduce=True)
+    assert np.max(np.abs(red.K / full.K - 1)) < rtol
+    assert np.max(np.abs(red.t_i / full.t_i - 1)) < rtol
+    one = solve_hereditary_fast(p, float(M[7]), float(R[7]), float(U[7]), NU, rtol=rtol)
     assert one.K == red.K[7] and one.t_i == red.t_i[7]
 
 
+@pytest.mark.slow  # Radau references: make test, not make test-unit
 def test_reduced_solve_against_radau(br):
     """The reduced solve of the 37-mode BR series at rtol 1e-6 against the Radau reference
     at rtol 1e-11 (another formulation and method, every mode), two extreme scenes."""
