@@ -41,6 +41,12 @@ the mechanics left for the collocation is non-stiff.  The loading history that s
 at ``tau_1`` is evaluated exactly from the same per-step polynomials and knot memories (no
 spline), so both stages use one consistent representation.
 
+Reduction (``reduce=True``, the default): each impact is solved on its series reduced to the
+modes it can tell apart (:mod:`viscoimpact.prony_reduce`: the runs of modes much faster and
+much slower than the impact replaced by two-point Gauss rules of their moments, to a leading
+error ``rtol``); K and t_i stay within ~0.1 rtol of every mode's (37 BR modes -> 13-17:
+0.9 -> 0.27 ms an impact at rtol 1e-6, with the kernel changes of issue 23).
+
 Sensitivities to every Prony weight: :func:`hereditary_sensitivities` (forward differences
 of this solver in one compiled loop, :mod:`viscoimpact.hereditary_sens`).
 
