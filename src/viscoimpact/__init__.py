@@ -42,7 +42,7 @@ API = {
     "invert_file": "runs",
     # the spectrum from impacts without a family (issue 23)
     "invert_prony": "measurements.prony_fit", "read_prony": "measurements.prony_fit",
-    "hereditary_sensitivities": "hereditary_fast",
+    "hereditary_sensitivities": "hereditary_fast", "reduce_prony": "prony_reduce",
     # the independent high-precision reference of Eqs. (8)-(9)
     "reference_impact": "reference",
 }
