@@ -248,7 +248,8 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
     base = solve_hereditary_fast_batch(prony, Mb, d / 2, u, nu, rtol=rtol)
     lam = np.geomspace(base.t_i.min() / PAD, base.t_i.max() * PAD, n_weights)
     grid = Prony(prony.g_inf, np.interp(np.log(lam), np.log(prony.lam), prony.G), lam)
-    hereditary_sensitivities(grid, Mb[:1], d[:1] / 2, u[:1], nu, rtol=rtol)
+    for method in ("tangent", "difference"):  # compile / load the caches
+        hereditary_sensitivities(grid, Mb[:1], d[:1] / 2, u[:1], nu, rtol=rtol, method=method)
 
     def best(fn, n=repeats):
         out = np.inf
