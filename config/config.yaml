@@ -93,8 +93,8 @@ hereditary:
   # keep the Newtonian part C T that Eq. (10) implies (eta_i -> C T as t -> 0)
   dashpot: true
   # local tolerance of the fast solver (viscoimpact.solve_hereditary_fast): 1e-8 gives K, t_i
-  # within ~3e-10 of Radau at rtol 1e-11 in ~4 ms an impact (make bench: results/bench/
-  # hereditary.nc); 1e-6 is ~3e-8 in ~3 ms.  Far below the (7)-vs-full differences (>= 1e-2)
+  # within ~3e-10 of Radau at rtol 1e-11 in ~0.5 ms an impact (make bench: results/bench/
+  # hereditary.nc); 1e-6 is ~3e-8 in ~0.3 ms.  Far below the (7)-vs-full differences (>= 1e-2)
   # and the 1e-6 of Fig. 4b, for a cost that is no longer what limits the grid
   rtol: 1.0e-8
   # relative difference within which (7) "agrees" in the table verdicts

@@ -38,7 +38,7 @@ where ``E_k = D_k + l_k u`` and ``D_k`` is the difference of the memories of ``c
 
 Solvers.  ``viscoimpact.solve_hereditary`` (:mod:`viscoimpact.hereditary_methods`)
 solves this problem with the compiled exponential collocation of
-:mod:`viscoimpact.hereditary_fast` by default (``method="fast"``, ~3 ms an impact); the Radau
+:mod:`viscoimpact.hereditary_fast` by default (``method="fast"``, ~0.3-0.5 ms an impact); the Radau
 solver of this module is its independent reference, :func:`solve_hereditary_reference` or
 ``method="radau"`` (0.5-3 s an impact).
 

@@ -47,8 +47,8 @@ much slower than the impact replaced by two-point Gauss rules of their moments, 
 error ``rtol``); K and t_i stay within ~0.1 rtol of every mode's (37 BR modes -> 13-17:
 0.9 -> 0.27 ms an impact at rtol 1e-6, with the kernel changes of issue 23).
 
-Sensitivities to every Prony weight: :func:`hereditary_sensitivities` (forward differences
-of this solver in one compiled loop, :mod:`viscoimpact.hereditary_sens`).
+Sensitivities to every Prony weight: :func:`hereditary_sensitivities` (the exact tangent of
+this solver along its recorded steps, :mod:`viscoimpact.hereditary_sens`).
 
 Steps are controlled by an embedded quadrature (the Lobatto rule without its middle node) on
 ``u`` and ``y`` in absolute terms (both are O(1)); ``rtol`` is that local tolerance.  Events
