@@ -129,6 +129,7 @@ def _newton(two, h, tau_a, ua, ya, fa, pa, za, y_m, u, y, f, phi, zeta, Gs, A, c
     phi[0] = pa
     zeta[0] = za
     cres = 0.0
+    prev = np.inf
     for it in range(NEWTON_MAXITER + 1):
         if two:
             _collocate(h, ya, A, u, y)
@@ -173,10 +174,12 @@ def _newton(two, h, tau_a, ua, ya, fa, pa, za, y_m, u, y, f, phi, zeta, Gs, A, c
             if two:
                 zeta[i] -= dz[ns + i - 1]
                 step = max(step, abs(dz[ns + i - 1]) * Gs[i])
-        if step < NEWTON_TOL:
+        # converged, or the next update (quadratic convergence: step^2/prev) would be
+        if step < NEWTON_TOL or (step < 100.0 * NEWTON_TOL and step * step < NEWTON_TOL * prev):
             if not two:  # y, f, phi of the final u
                 _eval1(h, ya, u, y, f, phi, sy, A, cX, Wt)
             return True, cres
+        prev = step
     return False, cres
 
 
@@ -425,7 +428,9 @@ def _stage2(g, lk, tol, y_m, f_m, tau_m, nst, kn_tau, kn_Y, kn_R, kn_gL, st_h, s
         if zpred > y_m:
             hi = 1.0 + hn / h
             tcross = _root01(zp, y_m, LC, 1.0, hi) if _lagrange(zp, LC, 1.0) < y_m else 1.0
-            hn = max(h * (tcross - 1.0) * 1.02, 1e-6 * h)
+            # short of it (a Newton past detachment fails): the final step, extended to it
+            hn = max(h * (tcross - 1.0) * 0.97, 1e-6 * h)
+            final = True
         h = hn
     return tau, ua, ya, cmax, steps, _STEPS, attempts
 
