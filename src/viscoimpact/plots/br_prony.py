@@ -12,6 +12,7 @@ import matplotlib.figure
 import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
+from matplotlib.lines import Line2D
 
 from .br_full import STAND_IN_LABEL
 from .common import STYLE, draw_and_save, save_figure
@@ -20,6 +21,8 @@ _STYLE = {"paper": {"color": "k", "ls": "-", "label": "paper, Eq. (10) with (7)"
           "eq10_full": {"color": "tab:red", "ls": "--",
                         "label": "Eq. (10) fitted through the full model"},
           "prony": {"color": "tab:blue", "ls": "-", "label": "Prony inversion, full model"}}
+#: the colour of the marker keys of panel (f), none of the models' colours
+_KEY_GREY = "0.5"
 
 
 def plot_br_prony(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
@@ -90,12 +93,17 @@ def draw_br_prony(ds: xr.Dataset) -> matplotlib.figure.Figure:
         rt = np.log(ds["t_model"].sel(model=m).values / td)
         aF.semilogx(td, 100 * rK, ls="none", marker="o", ms=3, mfc="none", color=st["color"])
         aF.semilogx(td, 100 * rt, ls="none", marker="x", ms=3, color=st["color"])
-    aF.plot([], [], "ko", mfc="none", ms=3, label="K")
-    aF.plot([], [], "kx", ms=3, label=r"$t_i$")
     aF.set(xlabel=r"$t_i$ (stand-in), s", ylabel="ln(model/data), %",
            title="(f) residuals (stand-in data)")
-    aF.plot([], [], ls="none", label=STAND_IN_LABEL)
-    aF.legend(loc="center right", fontsize=7)
+    # the colour is the model, the marker the quantity: one legend column each
+    keys = [Line2D([], [], ls="none", marker="s", ms=5, color=st["color"], label=st["label"])
+            for st in _STYLE.values()]
+    keys += [Line2D([], [], ls="none", marker="o", mfc="none", ms=4, color=_KEY_GREY,
+                    label="K"),
+             Line2D([], [], ls="none", marker="x", ms=4, color=_KEY_GREY, label=r"$t_i$"),
+             Line2D([], [], ls="none", label=" ")]
+    aF.legend(handles=keys, loc="center", bbox_to_anchor=(0.5, 0.6), ncol=2, fontsize=7,
+              title=STAND_IN_LABEL, title_fontsize=7)
     fig.suptitle("BR spectrum from impacts without Eq. (10) - STAND-IN DATA (the paper's "
                  "curves, not measurements)", fontsize=10)
     return fig
