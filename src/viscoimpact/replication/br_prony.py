@@ -175,3 +175,91 @@ def br_prony_rows(ds: xr.Dataset, tol: float = 0.1) -> pd.DataFrame:
                         f"{100 * rms['paper']:.2g} %; STAND-IN DATA: the paper's Fig. 4 curves "
                         "at its balls and speeds, not the measurements"})
     return pd.DataFrame(rows)
+
+
+# --- the round trip from the pyvisco material's Prony series (issue 23 item 5) -------------
+
+#: the scenes of the pyvisco material's round trip: steel balls of 2-50 mm (t_i ~ R: a factor
+#: 25 in t_i) at 0.05-0.5 m/s.  On this stiff polymer (G ~ 0.3-1 GPa at the impacts' times)
+#: the impacts last 3e-5-1.6e-3 s, on the slow side of its glass transition, where the
+#: spectrum falls by ~3 over the range; no steel ball reaches much shorter (t_i ~ 1.5e-5 s at
+#: 1 mm).  The Hertz peak pressure grows as U0^(2/5) and barely depends on the ball:
+#: 30-140 MPa over these scenes (135 MPa at 0.5 m/s), below or at a glassy polymer's onset of
+#: yield (1.6 Y with Y ~ 50-100 MPa); 2 m/s would give 250 MPa, a plastic impact the linear
+#: model does not describe
+PYVISCO_DIAMETERS_M = tuple(float(x) for x in np.geomspace(2e-3, 50e-3, 6))
+PYVISCO_SPEEDS = tuple(float(x) for x in np.geomspace(0.05, 0.5, 6))
+#: log-normal noise put on K and t_i, and its seed
+PYVISCO_NOISE, PYVISCO_SEED = 0.01, 1
+#: the joint trip's master curve, synthesised from the series: 1e-4-1e8 Hz (12 of the measured
+#: 26 decades; the whole curve costs 5x: 78 weights, ~55 s), points per decade, noise seed
+PYVISCO_DMA_HZ, PYVISCO_DMA_PER_DECADE, PYVISCO_DMA_SEED = (1e-4, 1e8), 4, 5
+#: Prony-grid modes per decade of the joint trip (the grid spans the curve's 1/omega too)
+PYVISCO_JOINT_PER_DECADE = 3.0
+
+
+def hertz_peak_pressure(G, M, R, U0, nu: float) -> np.ndarray:
+    """Hertz's peak contact pressure p0 (Pa) of a rigid ball (mass ``M`` kg, radius ``R`` m)
+    striking an elastic half-space of shear modulus ``G`` (Pa) and Poisson ratio ``nu`` at
+    ``U0`` (m/s): E* = 2 G/(1 - nu), delta = (15 M U0^2/(16 E* R^(1/2)))^(2/5),
+    a = (R delta)^(1/2), p0 = 2 E* a/(pi R)."""
+    Es = 2.0 * np.asarray(G, float) / (1.0 - nu)
+    delta = (15.0 * np.asarray(M, float) * np.asarray(U0, float) ** 2
+             / (16.0 * Es * np.sqrt(R))) ** 0.4
+    return 2.0 * Es * np.sqrt(np.asarray(R, float) * delta) / (math.pi * np.asarray(R, float))
+
+
+def synthesise_impacts(truth, diameters_m, speeds, rho: float = 7.8e3, nu: float = 0.5,
+                       noise: float = PYVISCO_NOISE, seed: int = PYVISCO_SEED) -> dict:
+    """K and t_i of steel balls (every diameter, m, at every speed, m/s) on the Prony series
+    ``truth`` by the full hereditary model (solve_hereditary_fast_batch, rtol 1e-8), with
+    log-normal noise of sd ``noise`` on each: ``diameter``, ``speed``, ``K``, ``t_i`` (noisy),
+    ``K_true``, ``t_true``, ``p0`` (Hertz peak pressure with G(t_i), Pa)."""
+    from ..hereditary_fast import solve_hereditary_fast_batch
+    from ..scales import sphere_mass
+
+    d = np.repeat(np.asarray(diameters_m, float), len(speeds))
+    u = np.tile(np.asarray(speeds, float), len(diameters_m))
+    M = sphere_mass(d / 2, rho)
+    b = solve_hereditary_fast_batch(truth, M, d / 2, u, nu, rtol=1e-8)
+    rng = np.random.default_rng(seed)
+    return {"diameter": d, "speed": u, "K_true": b.K, "t_true": b.t_i,
+            "K": b.K * np.exp(noise * rng.standard_normal(d.size)),
+            "t_i": b.t_i * np.exp(noise * rng.standard_normal(d.size)),
+            "p0": hertz_peak_pressure(truth.modulus(b.t_i), M, d / 2, u, nu)}
+
+
+def pyvisco_round_trip(master_path, nu: float = 0.5, rho: float = 7.8e3, joint: bool = False,
+                       per_decade: float | None = None, log=None) -> dict:
+    """The round trip of issue 23 item 5 on the pyvisco material: its shear Prony series (the
+    materials reader's NNLS fit of the measured DMTA master curve ``master_path``, tensile,
+    G = E/(2 (1 + nu))) is the truth; the impacts of PYVISCO_DIAMETERS_M x PYVISCO_SPEEDS by
+    the full model with PYVISCO_NOISE are inverted by :func:`invert_prony` (with ``joint``,
+    jointly with the truth's G', G'' over PYVISCO_DMA_HZ with the same noise).  Returns
+    ``material`` (MaterialData), ``truth`` (Prony), ``data`` (:func:`synthesise_impacts`),
+    ``dma`` (or None) and ``fit`` (PronyFit)."""
+    from ..loss_tangent import dynamic_moduli
+    from ..material_files import read_material
+
+    mat = read_material(master_path, nu=nu)
+    truth = mat.law
+    data = synthesise_impacts(truth, PYVISCO_DIAMETERS_M, PYVISCO_SPEEDS, rho, nu)
+    dma = None
+    if joint:
+        lo, hi = PYVISCO_DMA_HZ
+        om = 2 * math.pi * np.geomspace(lo, hi, int(round(math.log10(hi / lo)
+                                                          * PYVISCO_DMA_PER_DECADE)) + 1)
+        gs, gl = dynamic_moduli(truth, om)
+        rng = np.random.default_rng(PYVISCO_DMA_SEED)
+        dma = {"omega": om,
+               "G_stor": gs * np.exp(PYVISCO_NOISE * rng.standard_normal(om.size)),
+               "G_loss": gl * np.exp(PYVISCO_NOISE * rng.standard_normal(om.size))}
+    pd_ = per_decade if per_decade is not None else (PYVISCO_JOINT_PER_DECADE if joint
+                                                      else PER_DECADE)
+    fit = invert_prony(data["diameter"], rho, data["speed"], data["K"], data["t_i"], nu=nu,
+                       per_decade=pd_, dma=dma, log=log)
+    if log is not None:
+        log.info("pyvisco material round trip%s: window %.3g-%.3g s, t_i %.3g-%.3g s, "
+                 "rms %.3g, %.1f s", " (joint with G', G'')" if joint else "", *fit.window,
+                 data["t_i"].min(), data["t_i"].max(), fit.sigma, fit.seconds)
+    return {"material": mat, "truth": truth, "data": data, "dma": dma, "fit": fit}
