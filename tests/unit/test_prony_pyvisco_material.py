@@ -112,3 +112,21 @@ def test_joint_with_the_master_curve_beyond_the_impacts_window():
     # the curve's residuals at the 1 % put in; the window stays the impacts'
     assert 0.005 < np.sqrt(np.mean(f.info["dma_residuals"] ** 2)) < 0.015
     assert f.window[1] < 10 * d["t_i"].max()
+
+
+def test_rows_judge_the_truth_by_the_tolerance_rule(impacts_trip):
+    from viscoimpact.replication.br_prony import pyvisco_round_trip_rows
+    from viscoimpact.replication.table import COLUMNS
+
+    rows = pyvisco_round_trip_rows(impacts_trip, tol=0.1)
+    assert set(COLUMNS) <= set(rows.columns)
+    f, truth, d = impacts_trip["fit"], impacts_trip["truth"], impacts_trip["data"]
+    t = np.array([f.window[0], np.sqrt(f.window[0] * d["t_i"].max() / 2),
+                  d["t_i"].max() / 2, f.window[1]])
+    np.testing.assert_allclose(rows["paper_value"], _relaxation_truth(truth, t), rtol=1e-12)
+    np.testing.assert_allclose(rows["rel_diff"], rows["reproduced_value"] /
+                               rows["paper_value"] - 1, rtol=1e-12)
+    assert list(rows["verdict"][:3]) == ["agrees"] * 3  # inside the part the impacts fix
+    assert rows["id"].is_unique and rows["id"].str.startswith("br_prony.pyvisco.").all()
+    with pytest.raises(ValueError, match="tol must lie"):
+        pyvisco_round_trip_rows(impacts_trip, tol=2)

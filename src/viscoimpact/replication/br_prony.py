@@ -263,3 +263,45 @@ def pyvisco_round_trip(master_path, nu: float = 0.5, rho: float = 7.8e3, joint: 
                  "rms %.3g, %.1f s", " (joint with G', G'')" if joint else "", *fit.window,
                  data["t_i"].min(), data["t_i"].max(), fit.sigma, fit.seconds)
     return {"material": mat, "truth": truth, "data": data, "dma": dma, "fit": fit}
+
+
+#: where the rows of the pyvisco round trip sit: the window's fast edge, the middle of the
+#: part the impacts fix, half the longest impact (the last time the trip holds with a margin),
+#: and the window's slow edge (where it does not: the row says so)
+PYVISCO_ROW_POINTS = ("window_lo", "mid", "half_t_max", "window_hi")
+
+
+def pyvisco_round_trip_rows(rt: dict, tol: float = 0.1) -> pd.DataFrame:
+    """Replication-table rows (beyond the paper; a synthetic round trip) of
+    :func:`pyvisco_round_trip`: the truth's G(t) (the pyvisco material's series) against the
+    one recovered from the impacts, at PYVISCO_ROW_POINTS of the sensed window; verdict by the
+    table's ``tolerance`` rule (``agrees`` if abs(rel_diff) <= ``tol``), the band, the window
+    and the residual scale in the note."""
+    if not (isinstance(tol, (int, float)) and 0 < tol < 1):
+        raise ValueError(f"tol must lie in (0, 1); got {tol!r}")
+    fit, truth, data = rt["fit"], rt["truth"], rt["data"]
+    lo, hi = fit.window
+    t_half = float(data["t_i"].max()) / 2
+    times = dict(zip(PYVISCO_ROW_POINTS, (lo, math.sqrt(lo * t_half), t_half, hi),
+                     strict=True))
+    g, sd = fit.relaxation(np.array(list(times.values())))
+    joint = rt["dma"] is not None
+    rows = []
+    for (where, t), gv, sv in zip(times.items(), g, sd, strict=True):
+        p = float(truth.modulus(t))
+        rel = float(gv) / p - 1
+        rows.append({
+            "id": f"br_prony.pyvisco{'_joint' if joint else ''}.G.{where}",
+            "quantity": f"G(t = {1e3 * t:.3g} ms) of the pyvisco material (its Prony series "
+                        "from the DMTA master curve) recovered by the Prony inversion of "
+                        "impacts synthesised by the full model with 1 % noise"
+                        + (" and of its master curve" if joint else "")
+                        + ", against the series",
+            "paper_value": p, "reproduced_value": float(gv), "unit": "Pa", "rel_diff": rel,
+            "verdict": "agrees" if abs(rel) <= tol else "differs",
+            "note": f"round trip (synthetic, not measured impacts); band +- {sv:.3g} Pa (1 sd, "
+                    f"{abs(float(gv) - p) / sv:.2g} sd off); rule tolerance {tol:g}; window "
+                    f"the impacts sense {1e3 * lo:.2g}-{1e3 * hi:.3g} ms, impacts "
+                    f"{1e3 * data['t_i'].min():.2g}-{1e3 * data['t_i'].max():.3g} ms; rms "
+                    f"ln residual {100 * fit.sigma:.2g} % (1 % put in)"})
+    return pd.DataFrame(rows)
