@@ -7,6 +7,15 @@ and speeds stand in for them (**STAND-IN DATA**, :func:`.br_full.stand_in_data`)
 (:func:`viscoimpact.measurements.prony_fit.invert_prony`: GCV penalty, bootstrap band, the window
 the impacts sense) and sets H(tau), G_i(t_i), eta_i(t_i) beside the paper's Eq. (10) and the
 full-model Eq. (10) fit of ``results/models/br_full.nc``, with the residuals of all three.
+
+:func:`pyvisco_round_trip` is issue 23's round trip on a real material: the shear Prony series
+the materials reader fits to pyvisco's measured DMTA master curve (../shared/data/dma, not
+needed by the pipeline) is the truth; steel-ball impacts synthesised from it by the full model
+with 1 % noise are inverted, alone or jointly with the truth's master curve;
+:func:`pyvisco_round_trip_rows` gives its table rows (tests/unit/test_prony_pyvisco_material).
+On this material the impacts fix G(t) from the window's fast edge (~t_i,min/8) to about half
+the longest impact; the window's slow edge (~2.5 t_i,max) overstates it: there G(t) is ~10 %
+(5 sd) off, the truth relaxing on beyond the impacts' times.
 """
 
 from __future__ import annotations
