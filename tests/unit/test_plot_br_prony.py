@@ -30,11 +30,14 @@ def _fake() -> xr.Dataset:
          "H_eq10": (("model10", "t"), 1e5 * pos(2, t.size)),
          "G_i_sd": (("t",), 1e5 * pos(t.size)), "eta_i_sd": (("t",), 1e2 * pos(t.size)),
          "H": (("lam",), 1e5 * pos(lam.size)), "H_sd": (("lam",), 1e4 * pos(lam.size)),
-         "resolution": (("lam",), 0.2 * pos(lam.size)), "gcv": (("alpha",), pos(al.size))}
+         "resolution": (("lam",), 0.2 * pos(lam.size)), "gcv": (("alpha",), pos(al.size)),
+         "window_misfit": (("t_window",), 0.02 * pos(t.size)),
+         "window_band_ratio": (("t_window",), pos(t.size))}
     return xr.Dataset(v, coords={"model": ["paper", "eq10_full", "prony"],
                                  "model10": ["paper", "eq10_full"], "t": t, "lam": lam,
-                                 "alpha": al},
-                      attrs={"window_lo_s": 1e-4, "window_hi_s": 1e-1, "alpha": 1.0})
+                                 "alpha": al, "t_window": t},
+                      attrs={"window_lo_s": 1e-4, "window_hi_s": 1e-1, "alpha": 1.0,
+                             "kernel_level": 0.02, "band_level": 1.5})
 
 
 def test_residual_legend_keys_the_colours_drawn():

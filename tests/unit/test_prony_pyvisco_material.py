@@ -87,11 +87,6 @@ def test_round_trip_inside_the_window(impacts_trip):
     assert 0.007 < f.sigma < 0.013
 
 
-@pytest.mark.xfail(reason="the window's slow edge, ~2.5x the longest impact, overstates what "
-                   "the impacts fix on this material: from the longest impact's duration to "
-                   "the edge G(t) is 3-11 % (4-5 sd) above the truth, whose spectrum keeps "
-                   "relaxing beyond the impacts' times (noise-free: 3.5 % at 1.6x; the same "
-                   "with G_inf known); it holds up to ~0.8x the longest impact", strict=False)
 def test_round_trip_over_the_whole_window(impacts_trip):
     f, truth = impacts_trip["fit"], impacts_trip["truth"]
     tt = np.geomspace(*f.window, 11)

@@ -27,9 +27,10 @@ _KEY_GREY = "0.5"
 
 def plot_br_prony(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
     """Six panels: (a) H, (b) G_i, (c) eta_i against relaxation time / t_i, each with the
-    Prony band and the sensed window (outside it grey: the prior); (d) the resolution
-    diagonal; (e) the GCV curve with the chosen alpha; (f) residuals ln(model/data) of K and
-    t_i.  Writes stem.png and stem.pdf."""
+    Prony band and the sensed window (outside it grey: the prior); (d) the window's criteria
+    against t (G(t)'s averaging-kernel misfit and band over their levels); (e) the GCV curve
+    with the chosen alpha; (f) residuals ln(model/data) of K and t_i.  Writes stem.png and
+    stem.pdf."""
     return draw_and_save(draw_br_prony, ds, stem)
 
 
@@ -72,14 +73,19 @@ def draw_br_prony(ds: xr.Dataset) -> matplotlib.figure.Figure:
     for ax in (aH, aG, aE):
         _window(ax, ds)
     aH.legend(loc="lower left", fontsize=7)
-    aR.semilogx(lam, ds["resolution"], color=pst["color"], marker=".")
-    aR.axhline(0.5 * float(ds["resolution"].max()), color="0.4", lw=0.8, ls=":",
-               label="half maximum: window edges")
+    tw = ds["t_window"].values
+    aR.loglog(tw, ds["window_misfit"] / ds.attrs["kernel_level"], color=pst["color"],
+              label=rf"kernel misfit / {ds.attrs['kernel_level']:g}")
+    aR.loglog(tw, ds["window_band_ratio"] / ds.attrs["band_level"], color="tab:orange",
+              ls="--", label=rf"band / ({ds.attrs['band_level']:g} $\sigma$)")
+    aR.axhline(1.0, color="0.4", lw=0.8, ls=":", label="window edges")
     _window(aR, ds)
-    aR.set(xlabel=r"relaxation time $\lambda_k$, s", ylabel=r"resolution $R_{kk}$",
+    aR.set_xlim(tw[0], tw[-1])
+    aR.set_ylim(1e-2, 1e2)
+    aR.set(xlabel=r"time $t$, s", ylabel="criterion / level",
            title=f"(d) window {1e3 * ds.attrs['window_lo_s']:.2g}-"
                  f"{1e3 * ds.attrs['window_hi_s']:.3g} ms (grey: prior)")
-    aR.legend(loc="upper right", fontsize=7)
+    aR.legend(loc="upper center", fontsize=7)
     al = ds["alpha"].values
     aV.semilogx(al, ds["gcv"] / float(ds["gcv"].min()), color="k")
     aV.axvline(ds.attrs["alpha"], color=pst["color"], ls="--",

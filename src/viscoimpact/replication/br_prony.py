@@ -13,9 +13,11 @@ the materials reader fits to pyvisco's measured DMTA master curve (../shared/dat
 needed by the pipeline) is the truth; steel-ball impacts synthesised from it by the full model
 with 1 % noise are inverted, alone or jointly with the truth's master curve;
 :func:`pyvisco_round_trip_rows` gives its table rows (tests/unit/test_prony_pyvisco_material).
-On this material the impacts fix G(t) from the window's fast edge (~t_i,min/8) to about half
-the longest impact; the window's slow edge (~2.5 t_i,max) overstates it: there G(t) is ~10 %
-(5 sd) off, the truth relaxing on beyond the impacts' times.
+On this material the window the inversion reports (G(t)'s averaging kernels, see
+:func:`viscoimpact.measurements.prony_fit.window_criteria`) runs from ~t_i,min/4 to ~0.7
+t_i,max, and G(t) is within the band over all of it; beyond the longest impact the truth keeps
+relaxing where the impacts cannot see (the former rule, half the largest diagonal element of
+the resolution matrix, reached 2.5 t_i,max, where G(t) was ~10 %, 5 sd, off).
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ import xarray as xr
 from .. import __version__
 from ..fit_full import eq10_full_model
 from ..ladder import Eq10Law
-from ..measurements.prony_fit import PER_DECADE, invert_prony
+from ..measurements.prony_fit import BAND_LEVEL, KERNEL_LEVEL, PER_DECADE, invert_prony
 from ..paper import PAPER
 from ..spectrum import spectrum as H_of
 from .br_full import stand_in_data
@@ -54,6 +56,7 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
                  "%d Jacobians, %.1f s", fit.lam.size, fit.alpha, *fit.window,
                  float(np.sqrt(np.mean(fit.residuals ** 2))), fit.n_jacobians, fit.seconds)
     Ge = float(mat["G_e"])
+    crit = fit.info["window_criteria"]
     T, q, C = (float(v) for v in br_full["params"].sel(model="kept").values)
     laws = {"paper": sd["law"], "eq10_full": Eq10Law(T, q, C, True)}
     t = np.geomspace(fit.lam[0], fit.lam[-1], n_t)
@@ -93,6 +96,10 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
         "resolution": (("lam",), fit.resolution, "diagonal of the model-resolution matrix",
                        "1"),
         "gcv": (("alpha",), fit.gcv, "generalised cross-validation function V(alpha)", "1"),
+        "window_misfit": (("t_window",), crit["misfit"], "L1 misfit of G(t)'s averaging "
+                          "kernel R^T a(t) to a(t), relative (window: <= KERNEL_LEVEL)", "1"),
+        "window_band_ratio": (("t_window",), crit["band_ratio"], "relative band of G(t) over "
+                              "the data's residual scale (window: <= BAND_LEVEL)", "1"),
     }
     ds = xr.Dataset(
         {k: (dims, val, {"long_name": ln, "units": un}) for k, (dims, val, ln, un) in v.items()},
@@ -111,6 +118,8 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
                                      "units": "s"}),
             "alpha": ("alpha", fit.alphas, {"long_name": "penalty strength / trace(J^T J) "
                       "/ trace(L^T L)", "units": "1"}),
+            "t_window": ("t_window", crit["t"], {"long_name": "time of the window's "
+                         "criteria (G(t) averaging kernels)", "units": "s"}),
         },
         attrs={
             "title": "BR relaxation spectrum from the impacts without Eq. (10): regularised "
@@ -126,6 +135,10 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
                       f"rtol {fit.info['rtol']:g})",
             "tolerance": f"fast hereditary solver rtol {fit.info['rtol']:g}",
             "alpha": fit.alpha, "window_lo_s": fit.window[0], "window_hi_s": fit.window[1],
+            "window_rule": f"G(t) averaging kernel L1 misfit <= {KERNEL_LEVEL:g}, centred "
+                           f"within a factor 2 of t, band <= {BAND_LEVEL:g} x the residual "
+                           "scale (prony_fit.window_criteria)",
+            "kernel_level": KERNEL_LEVEL, "band_level": BAND_LEVEL,
             "G_inf_Pa": fit.G_inf, "eta_Pa_s": fit.eta, "lam_fast_s": fit.lam_fast,
             "sigma_ln": fit.sigma, "dof": fit.dof, "n_jacobians": fit.n_jacobians,
             "G_e": Ge, "eq10_full_T_q_C": [T, q, C],
