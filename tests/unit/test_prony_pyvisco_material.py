@@ -3,8 +3,9 @@
 series by the materials reader is the truth; impacts of steel balls synthesised from it by the
 full hereditary model with 1 % noise are inverted (invert_prony), and the recovered relaxation
 modulus G(t) and loss modulus G''(1/tau) (H smoothed over about a decade) are checked against
-the truth's closed forms, with the band, inside the window the inversion reports; then jointly
-with the truth's master curve, beyond the impacts' window."""
+the truth's closed forms, with the band, inside the window the inversion reports (G(t)'s
+averaging kernels: over the whole window, and at a smaller penalty too); then jointly with the
+truth's master curve, beyond the impacts' window."""
 
 from __future__ import annotations
 
@@ -90,6 +91,29 @@ def test_round_trip_inside_the_window(impacts_trip):
 def test_round_trip_over_the_whole_window(impacts_trip):
     f, truth = impacts_trip["fit"], impacts_trip["truth"]
     tt = np.geomspace(*f.window, 11)
+    g, sd = f.relaxation(tt)
+    assert np.all(_within(g, sd, _relaxation_truth(truth, tt)))
+
+
+def test_window_at_a_smaller_penalty_stays_with_the_impacts():
+    # the former rule (half the largest R_kk) put the window at 0.13-0.19 s here, 100x the
+    # longest impact: the window is now G(t)'s kernels', within the searched 10x and, over it,
+    # G(t) within the band
+    from viscoimpact.material_files import read_material
+    from viscoimpact.measurements.prony_fit import WINDOW_BEYOND, invert_prony
+    from viscoimpact.replication.br_prony import (
+        PYVISCO_DIAMETERS_M,
+        PYVISCO_SPEEDS,
+        synthesise_impacts,
+    )
+
+    truth = read_material(MASTER, nu=0.5).law
+    d = synthesise_impacts(truth, PYVISCO_DIAMETERS_M, PYVISCO_SPEEDS)
+    f = invert_prony(d["diameter"], 7.8e3, d["speed"], d["K"], d["t_i"], nu=0.5, alpha=0.0562)
+    lo, hi = f.window
+    t_lo, t_hi = d["t_i"].min(), d["t_i"].max()
+    assert t_lo / WINDOW_BEYOND <= lo < 0.3 * t_lo and t_hi / 3 < hi <= t_hi * WINDOW_BEYOND
+    tt = np.geomspace(lo, hi, 11)
     g, sd = f.relaxation(tt)
     assert np.all(_within(g, sd, _relaxation_truth(truth, tt)))
 
