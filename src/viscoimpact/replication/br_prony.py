@@ -288,8 +288,8 @@ def pyvisco_round_trip(master_path, nu: float = 0.5, rho: float = 7.8e3, joint: 
 
 
 #: where the rows of the pyvisco round trip sit: the window's fast edge, the middle of the
-#: part the impacts fix, half the longest impact (the last time the trip holds with a margin),
-#: and the window's slow edge (where it does not: the row says so)
+#: part the impacts fix, half the longest impact, and the window's slow edge (~0.7 of the
+#: longest impact: G(t)'s averaging kernels, prony_fit.window_criteria)
 PYVISCO_ROW_POINTS = ("window_lo", "mid", "half_t_max", "window_hi")
 
 
