@@ -31,7 +31,13 @@ import xarray as xr
 from .. import __version__
 from ..fit_full import eq10_full_model
 from ..ladder import Eq10Law
-from ..measurements.prony_fit import BAND_LEVEL, KERNEL_LEVEL, PER_DECADE, invert_prony
+from ..measurements.prony_fit import (
+    BAND_LEVEL,
+    CENTRE_FACTOR,
+    KERNEL_LEVEL,
+    PER_DECADE,
+    invert_prony,
+)
 from ..paper import PAPER
 from ..spectrum import spectrum as H_of
 from .br_full import stand_in_data
@@ -56,7 +62,6 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
                  "%d Jacobians, %.1f s", fit.lam.size, fit.alpha, *fit.window,
                  float(np.sqrt(np.mean(fit.residuals ** 2))), fit.n_jacobians, fit.seconds)
     Ge = float(mat["G_e"])
-    crit = fit.info["window_criteria"]
     T, q, C = (float(v) for v in br_full["params"].sel(model="kept").values)
     laws = {"paper": sd["law"], "eq10_full": Eq10Law(T, q, C, True)}
     t = np.geomspace(fit.lam[0], fit.lam[-1], n_t)
@@ -96,10 +101,6 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
         "resolution": (("lam",), fit.resolution, "diagonal of the model-resolution matrix",
                        "1"),
         "gcv": (("alpha",), fit.gcv, "generalised cross-validation function V(alpha)", "1"),
-        "window_misfit": (("t_window",), crit["misfit"], "L1 misfit of G(t)'s averaging "
-                          "kernel R^T a(t) to a(t), relative (window: <= KERNEL_LEVEL)", "1"),
-        "window_band_ratio": (("t_window",), crit["band_ratio"], "relative band of G(t) over "
-                              "the data's residual scale (window: <= BAND_LEVEL)", "1"),
     }
     ds = xr.Dataset(
         {k: (dims, val, {"long_name": ln, "units": un}) for k, (dims, val, ln, un) in v.items()},
@@ -118,8 +119,6 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
                                      "units": "s"}),
             "alpha": ("alpha", fit.alphas, {"long_name": "penalty strength / trace(J^T J) "
                       "/ trace(L^T L)", "units": "1"}),
-            "t_window": ("t_window", crit["t"], {"long_name": "time of the window's "
-                         "criteria (G(t) averaging kernels)", "units": "s"}),
         },
         attrs={
             "title": "BR relaxation spectrum from the impacts without Eq. (10): regularised "
@@ -135,10 +134,6 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
                       f"rtol {fit.info['rtol']:g})",
             "tolerance": f"fast hereditary solver rtol {fit.info['rtol']:g}",
             "alpha": fit.alpha, "window_lo_s": fit.window[0], "window_hi_s": fit.window[1],
-            "window_rule": f"G(t) averaging kernel L1 misfit <= {KERNEL_LEVEL:g}, centred "
-                           f"within a factor 2 of t, band <= {BAND_LEVEL:g} x the residual "
-                           "scale (prony_fit.window_criteria)",
-            "kernel_level": KERNEL_LEVEL, "band_level": BAND_LEVEL,
             "G_inf_Pa": fit.G_inf, "eta_Pa_s": fit.eta, "lam_fast_s": fit.lam_fast,
             "sigma_ln": fit.sigma, "dof": fit.dof, "n_jacobians": fit.n_jacobians,
             "G_e": Ge, "eq10_full_T_q_C": [T, q, C],
@@ -147,6 +142,27 @@ def br_prony_dataset(br_full: xr.Dataset, n_speeds: int = 6, materials: dict | N
             "package_version": __version__,
         },
     )
+    return with_window_criteria(ds, fit)
+
+
+def with_window_criteria(ds: xr.Dataset, fit) -> xr.Dataset:
+    """``ds`` with the criteria of the sensed window of ``fit`` (a PronyFit): G(t)'s
+    averaging-kernel misfit and band ratio on the times ``t_window`` (s), the rule and its
+    levels as attributes (:func:`viscoimpact.measurements.prony_fit.window_criteria`)."""
+    crit = fit.info["window_criteria"]
+    ds = ds.assign_coords(t_window=("t_window", crit["t"], {
+        "long_name": "time of the window's criteria (G(t) averaging kernels)", "units": "s"}))
+    ds["window_misfit"] = ("t_window", crit["misfit"], {
+        "long_name": "L1 misfit of G(t)'s averaging kernel R^T a(t) to a(t), relative "
+                     "(window: <= kernel_level)", "units": "1"})
+    ds["window_band_ratio"] = ("t_window", crit["band_ratio"], {
+        "long_name": "relative band of G(t) over the data's residual scale (window: <= "
+                     "band_level)", "units": "1"})
+    ds.attrs.update({
+        "window_rule": f"G(t) averaging kernel L1 misfit <= {KERNEL_LEVEL:g}, centred within a "
+                       f"factor {CENTRE_FACTOR:g} of t, band <= {BAND_LEVEL:g} x the residual "
+                       "scale (prony_fit.window_criteria)",
+        "kernel_level": KERNEL_LEVEL, "band_level": BAND_LEVEL})
     return ds
 
 
