@@ -146,7 +146,7 @@ def test_rows_judge_the_truth_by_the_tolerance_rule(impacts_trip):
     np.testing.assert_allclose(rows["paper_value"], _relaxation_truth(truth, t), rtol=1e-12)
     np.testing.assert_allclose(rows["rel_diff"], rows["reproduced_value"] /
                                rows["paper_value"] - 1, rtol=1e-12)
-    assert list(rows["verdict"][:3]) == ["agrees"] * 3  # inside the part the impacts fix
+    assert list(rows["verdict"]) == ["agrees"] * 4  # the window's edges included
     assert rows["id"].is_unique and rows["id"].str.startswith("br_prony.pyvisco.").all()
     with pytest.raises(ValueError, match="tol must lie"):
         pyvisco_round_trip_rows(impacts_trip, tol=2)
