@@ -28,12 +28,16 @@ hereditary_sensitivities` gives the model and its Jacobian), with the Tikhonov p
   Unlike the posterior covariance ``s^2 (J^T J + alpha L^T L)^{-1}`` it carries the
   non-negativity (which constrains a spectrum far more than a small alpha does); like it, it
   does not carry the smoothing bias (the band is that of the resolved spectrum).
-* **the window the impacts sense**: the model-resolution matrix ``R = (J^T J + alpha L^T
-  L)^{-1} J^T J`` over all parameters (``G_inf`` and ``eta`` included: a slow mode the data
-  cannot tell from ``G_inf``, or a fast one from ``eta``, has a small diagonal ``R_kk``).
-  The window is the span of lambda around the largest ``R_kk`` where ``R_kk`` >= WINDOW_LEVEL
-  times it; outside, the weights are set by the penalty (the prior: the smooth continuation),
-  not by the data.
+* **the window the impacts sense**: Backus-Gilbert style, from the model-resolution matrix
+  ``R = (J^T J + alpha L^T L)^{-1} J^T J`` of the impacts' rows over all parameters
+  (``G_inf`` and ``eta`` included), not its diagonal alone: the resolved relaxation modulus
+  is ``G_hat(t) = A(t) . x_true`` with the averaging kernel ``A(t) = R^T a(t)`` (``a(t)``
+  the row mapping the weights to G(t)).  The window is the span of t, around the best time
+  inside the t_i range, where that kernel is a faithful one: ``|A(t) - a(t)|_1 / |a(t)|_1 <=
+  KERNEL_LEVEL`` (2 %), nearest to the row of a time within CENTRE_FACTOR (2) of t, and the
+  band of G(t) at most BAND_LEVEL (1.5) times the data's residual scale; never beyond
+  WINDOW_BEYOND (10) times the t_i range (:func:`window_criteria`, :func:`_window`).
+  Outside, G(t) is set by the penalty (the prior: the smooth continuation), not the data.
 """
 
 from __future__ import annotations
@@ -52,6 +56,7 @@ from ..hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_ba
 from ..scales import sphere_mass
 from .fit import FORWARD_MODELS, Parametrisation, register, scenes
 from .full import MISFIT_ABSOLUTE, MISFIT_FACTOR, law_misfit_message  # noqa: F401 (its home)
+from .prony_window import WINDOW_BEYOND, _window, window_criteria  # noqa: F401 (re-export)
 
 #: grid modes per decade and its widening beyond the data's t_i range (each side, factor)
 PER_DECADE, PAD = 6.0, 100.0
@@ -61,8 +66,6 @@ FAST_BELOW = 1e3
 RTOL = 1e-6
 #: alpha grid of the GCV scan, relative to trace(J^T J)/trace(L^T L)
 ALPHA_GRID = np.geomspace(1e-9, 1e5, 57)
-#: resolution level bounding the sensed window (fraction of the largest diagonal element)
-WINDOW_LEVEL = 0.5
 #: fewest impacts, and fewest per decade of the data's t_i range
 MIN_IMPACTS, MIN_PER_DECADE = 6, 4
 #: the t_i range must span at least this factor (one time scale gives no spectrum)
@@ -423,7 +426,8 @@ def _band(pb: _Problem, x, r, J, a):
     """A parametric bootstrap of the linearised, constrained problem at the chosen alpha
     (data redrawn with the residual scale, each draw solved by nnls: no new solves of the
     model), so the band carries the non-negativity; s^2 = |r|^2 / (m - tr A).  Returns the
-    covariance (SI: G..., G_inf, eta), tr A, s^2 and the resolution diagonal over the grid."""
+    covariance (SI: G..., G_inf, eta), tr A, s^2, the resolution diagonal over the grid and
+    the window's criteria (:func:`window_criteria`, from the impacts' rows)."""
     m, n, free = r.size, pb.n, pb.free
     act = free & ((x > pb.lb + 1e-12) | (np.arange(n + 2) >= n))
     tr = pb.influence_trace(J, act, a)
@@ -435,8 +439,10 @@ def _band(pb: _Problem, x, r, J, a):
     Jf, Lf = J[:pb.n_imp_rows][:, free], pb.L[:, free]  # the impacts' rows: the window sensed
     Rm = np.zeros((n + 2, n + 2))
     Rm[np.ix_(free, free)] = np.linalg.pinv(Jf.T @ Jf + a * Lf.T @ Lf) @ (Jf.T @ Jf)
+    sd_ln = math.sqrt(s2 * np.mean(1 / np.array([pb.wK, pb.wt if pb.timed else pb.wK]) ** 2))
+    crit = window_criteria(pb.lam, Rm, pb.t_range, x, cov_x, sd_ln)
     D = np.concatenate([np.full(n, pb.G_ref), [pb.G_ref, pb.G_ref * pb.lam_fast]])
-    return cov_x * np.outer(D, D), tr, s2, np.diag(Rm)[:n].copy()
+    return cov_x * np.outer(D, D), tr, s2, np.diag(Rm)[:n].copy(), crit
 
 
 def invert_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: float | None = None,
@@ -494,7 +500,7 @@ def invert_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: 
     x = np.concatenate([np.full(n, 0.5 / n), [1.0 if G_inf is not None else 0.5,
                                               1e-3 if newtonian else 0.0]])
     x, r, J, a, gcv, scale = _choose_alpha(pb, x, alpha, say)
-    cov, tr, s2, res = _band(pb, x, r, J, a)
+    cov, tr, s2, res, crit = _band(pb, x, r, J, a)
     _, at = pb.evaluate(x)
     k_rows = pb.n_imp_rows
     weights = np.repeat([pb.wK, pb.wt][:k_rows // pb.n_imp], pb.n_imp)
@@ -502,10 +508,10 @@ def invert_prony(diameter, density, speed, K, t_i=None, nu: float = 0.5, G_inf: 
         lam=lam, G=x[:n] * pb.G_ref, G_inf=float(x[n] * pb.G_ref),
         eta=float(x[n + 1] * pb.G_ref * pb.lam_fast), lam_fast=pb.lam_fast, cov=cov,
         alpha=float(a / scale), alphas=ALPHA_GRID.copy(), gcv=gcv, resolution=res,
-        window=_window(lam, res), K_fit=at["K"], t_fit=at["t_i"],
+        window=_window(crit), K_fit=at["K"], t_fit=at["t_i"],
         residuals=r[:k_rows] / weights, sigma=float(np.sqrt(s2)), dof=tr,
         n_jacobians=pb.n_jacobians, seconds=time.perf_counter() - t_start,
-        info={"G_ref": pb.G_ref, "rtol": rtol, "alpha_ref": scale,
+        info={"G_ref": pb.G_ref, "rtol": rtol, "alpha_ref": scale, "window_criteria": crit,
               "dma_residuals": r[k_rows:] / pb.wd if dma is not None else None})
 
 
@@ -513,17 +519,6 @@ def _hertz_duration(M, R, u, nu, G) -> np.ndarray:
     """The durations (s) of the elastic impacts on the shear modulus G (Pa)."""
     return solve_hereditary_fast_batch(Prony(float(G), np.zeros(0), np.zeros(0)), M, R, u, nu,
                                        rtol=1e-8).t_i
-
-
-def _window(lam, res) -> tuple[float, float]:
-    """The contiguous span of lambda around the largest resolution where it is >=
-    WINDOW_LEVEL times that (edges half a grid cell out, geometric)."""
-    i = int(np.argmax(res))
-    ok = np.append(res >= WINDOW_LEVEL * res[i], False)  # False: past the last mode
-    lo = i + 1 - int(np.argmin(np.append(ok[i::-1], False)))
-    hi = i - 1 + int(np.argmin(ok[i:]))
-    half = math.sqrt(lam[1] / lam[0])
-    return float(lam[lo] / half), float(lam[hi] * half)
 
 
 def prony_dataset(fit: PronyFit) -> xr.Dataset:

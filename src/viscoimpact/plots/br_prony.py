@@ -12,6 +12,7 @@ import matplotlib.figure
 import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
+from matplotlib.lines import Line2D
 
 from .br_full import STAND_IN_LABEL
 from .common import STYLE, draw_and_save, save_figure
@@ -20,13 +21,16 @@ _STYLE = {"paper": {"color": "k", "ls": "-", "label": "paper, Eq. (10) with (7)"
           "eq10_full": {"color": "tab:red", "ls": "--",
                         "label": "Eq. (10) fitted through the full model"},
           "prony": {"color": "tab:blue", "ls": "-", "label": "Prony inversion, full model"}}
+#: the colour of the marker keys of panel (f), none of the models' colours
+_KEY_GREY = "0.5"
 
 
 def plot_br_prony(ds: xr.Dataset, stem: str | os.PathLike) -> list[Path]:
     """Six panels: (a) H, (b) G_i, (c) eta_i against relaxation time / t_i, each with the
-    Prony band and the sensed window (outside it grey: the prior); (d) the resolution
-    diagonal; (e) the GCV curve with the chosen alpha; (f) residuals ln(model/data) of K and
-    t_i.  Writes stem.png and stem.pdf."""
+    Prony band and the sensed window (outside it grey: the prior); (d) the window's criteria
+    against t (G(t)'s averaging-kernel misfit and band over their levels); (e) the GCV curve
+    with the chosen alpha; (f) residuals ln(model/data) of K and t_i.  Writes stem.png and
+    stem.pdf."""
     return draw_and_save(draw_br_prony, ds, stem)
 
 
@@ -69,14 +73,19 @@ def draw_br_prony(ds: xr.Dataset) -> matplotlib.figure.Figure:
     for ax in (aH, aG, aE):
         _window(ax, ds)
     aH.legend(loc="lower left", fontsize=7)
-    aR.semilogx(lam, ds["resolution"], color=pst["color"], marker=".")
-    aR.axhline(0.5 * float(ds["resolution"].max()), color="0.4", lw=0.8, ls=":",
-               label="half maximum: window edges")
+    tw = ds["t_window"].values
+    aR.loglog(tw, ds["window_misfit"] / ds.attrs["kernel_level"], color=pst["color"],
+              label=rf"kernel misfit / {ds.attrs['kernel_level']:g}")
+    aR.loglog(tw, ds["window_band_ratio"] / ds.attrs["band_level"], color="tab:orange",
+              ls="--", label=rf"band / ({ds.attrs['band_level']:g} $\sigma$)")
+    aR.axhline(1.0, color="0.4", lw=0.8, ls=":", label="window edges")
     _window(aR, ds)
-    aR.set(xlabel=r"relaxation time $\lambda_k$, s", ylabel=r"resolution $R_{kk}$",
+    aR.set_xlim(tw[0], tw[-1])
+    aR.set_ylim(1e-2, 1e2)
+    aR.set(xlabel=r"time $t$, s", ylabel="criterion / level",
            title=f"(d) window {1e3 * ds.attrs['window_lo_s']:.2g}-"
                  f"{1e3 * ds.attrs['window_hi_s']:.3g} ms (grey: prior)")
-    aR.legend(loc="upper right", fontsize=7)
+    aR.legend(loc="upper center", fontsize=7)
     al = ds["alpha"].values
     aV.semilogx(al, ds["gcv"] / float(ds["gcv"].min()), color="k")
     aV.axvline(ds.attrs["alpha"], color=pst["color"], ls="--",
@@ -90,12 +99,17 @@ def draw_br_prony(ds: xr.Dataset) -> matplotlib.figure.Figure:
         rt = np.log(ds["t_model"].sel(model=m).values / td)
         aF.semilogx(td, 100 * rK, ls="none", marker="o", ms=3, mfc="none", color=st["color"])
         aF.semilogx(td, 100 * rt, ls="none", marker="x", ms=3, color=st["color"])
-    aF.plot([], [], "ko", mfc="none", ms=3, label="K")
-    aF.plot([], [], "kx", ms=3, label=r"$t_i$")
     aF.set(xlabel=r"$t_i$ (stand-in), s", ylabel="ln(model/data), %",
            title="(f) residuals (stand-in data)")
-    aF.plot([], [], ls="none", label=STAND_IN_LABEL)
-    aF.legend(loc="center right", fontsize=7)
+    # the colour is the model, the marker the quantity: one legend column each
+    keys = [Line2D([], [], ls="none", marker="s", ms=5, color=st["color"], label=st["label"])
+            for st in _STYLE.values()]
+    keys += [Line2D([], [], ls="none", marker="o", mfc="none", ms=4, color=_KEY_GREY,
+                    label="K"),
+             Line2D([], [], ls="none", marker="x", ms=4, color=_KEY_GREY, label=r"$t_i$"),
+             Line2D([], [], ls="none", label=" ")]
+    aF.legend(handles=keys, loc="center", bbox_to_anchor=(0.5, 0.6), ncol=2, fontsize=7,
+              title=STAND_IN_LABEL, title_fontsize=7)
     fig.suptitle("BR spectrum from impacts without Eq. (10) - STAND-IN DATA (the paper's "
                  "curves, not measurements)", fontsize=10)
     return fig
