@@ -101,6 +101,7 @@ PARTS = {
     "viscoimpact.hereditary_kernels": ("the full hereditary solver (Eqs. 1-6)", 50.0),
     "viscoimpact.hereditary_stages": ("the full hereditary solver (Eqs. 1-6)", 50.0),
     "viscoimpact.hereditary_sens": ("the full hereditary solver (Eqs. 1-6)", 50.0),
+    "viscoimpact.hereditary_tangent": ("the full hereditary solver (Eqs. 1-6)", 50.0),
     "viscoimpact.prony_reduce": ("the full hereditary solver (Eqs. 1-6)", 50.0),
 }
 

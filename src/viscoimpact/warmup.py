@@ -54,6 +54,14 @@ def _hereditary() -> str:
     return "one impact and the batch"
 
 
+def _sensitivities() -> str:
+    from .hereditary import Prony
+    from .hereditary_sens import hereditary_sensitivities
+
+    hereditary_sensitivities(Prony(1e6, [1e6], [1e-3]), [0.03], [0.01], [0.3], 0.5)
+    return "the tangent of one impact"
+
+
 def _universal() -> str:
     from .universal import k_of_s
 
@@ -67,6 +75,7 @@ STEPS: dict[str, Callable[[], str]] = {
     "impact solver, numba kernels": _impact_numba,
     "Kelvin-Voigt solver": _kelvin_voigt,
     "full hereditary solver": _hereditary,
+    "hereditary sensitivities": _sensitivities,
     "universal curve": _universal,
 }
 

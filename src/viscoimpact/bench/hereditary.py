@@ -47,15 +47,7 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
     interleaved with the fast solver's ``repeats``) and both compared with Radau at rtol 1e-11.
     ``log``: a callable for progress lines.  Returns a dataset over (per_decade, rtol, scene).
     """
-    if not per_decade or any(int(p) < 1 for p in per_decade):
-        raise ValueError(f"per_decade must be integers >= 1; got {per_decade!r}")
-    if not rtols or any(not (1e-12 <= r <= 1e-2) for r in rtols):
-        raise ValueError(f"rtols must lie in [1e-12, 1e-2]; got {rtols!r}")
-    if not scenes:
-        raise ValueError("scenes must not be empty")
-    if repeats < 1 or radau_repeats < 1:
-        raise ValueError(f"repeats and radau_repeats must be >= 1; got {repeats}, "
-                         f"{radau_repeats}")
+    _check_work_precision(per_decade, rtols, scenes, repeats, radau_repeats)
     mat = br_material()
     nu = mat["nu"]
     balls = [(float(sphere_mass(d / 2, mat["rho_steel"])), d / 2, float(v)) for d, v in scenes]
@@ -98,6 +90,33 @@ def hereditary_work_precision(per_decade: Sequence[int] = (1, 2, 3, 5),
                     rad_K[a, c], rad_t[a, c] = r.K, r.t_i
         say(f"per_decade {pd}: fast {1e3 * fast_cpu[a].min():.2f}-{1e3 * fast_cpu[a].max():.2f}"
             f" ms, Radau {1e3 * rad_cpu[a]:.0f} ms per impact")
+    m = dict(fast_K=fast_K, fast_t=fast_t, fast_steps=fast_steps, fast_cpu=fast_cpu,
+             fast_wall=fast_wall, ref_K=ref_K, ref_t=ref_t, rad_K=rad_K, rad_t=rad_t,
+             rad_cpu=rad_cpu, rad_wall=rad_wall, n_modes=n_modes)
+    return _work_precision_dataset(m, per_decade, rtols, scenes, repeats, radau_repeats,
+                                   lam_min, lam_max)
+
+
+def _check_work_precision(per_decade, rtols, scenes, repeats, radau_repeats) -> None:
+    if not per_decade or any(int(p) < 1 for p in per_decade):
+        raise ValueError(f"per_decade must be integers >= 1; got {per_decade!r}")
+    if not rtols or any(not (1e-12 <= r <= 1e-2) for r in rtols):
+        raise ValueError(f"rtols must lie in [1e-12, 1e-2]; got {rtols!r}")
+    if not scenes:
+        raise ValueError("scenes must not be empty")
+    if repeats < 1 or radau_repeats < 1:
+        raise ValueError(f"repeats and radau_repeats must be >= 1; got {repeats}, "
+                         f"{radau_repeats}")
+
+
+def _work_precision_dataset(m: dict, per_decade, rtols, scenes, repeats, radau_repeats,
+                            lam_min, lam_max) -> xr.Dataset:
+    """The measurements ``m`` of :func:`hereditary_work_precision` (times, K and t_i of the
+    fast solver, Radau and the reference) as its dataset, with the errors."""
+    fast_K, fast_t, fast_steps = m["fast_K"], m["fast_t"], m["fast_steps"]
+    fast_cpu, fast_wall, ref_K, ref_t = m["fast_cpu"], m["fast_wall"], m["ref_K"], m["ref_t"]
+    rad_K, rad_t, rad_cpu, rad_wall = m["rad_K"], m["rad_t"], m["rad_cpu"], m["rad_wall"]
+    n_modes, ns = m["n_modes"], len(scenes)
     err_fk = np.abs(fast_K / ref_K[:, None, :] - 1)
     err_ft = np.abs(fast_t / ref_t[:, None, :] - 1)
     err_rk = np.abs(rad_K / ref_K - 1)
@@ -213,6 +232,31 @@ if __name__ == "__main__":
     main()
 
 
+def _best_cpu(fn: Callable[[], object], n: int) -> float:
+    """The least CPU time (s) of ``n`` calls of ``fn``."""
+    out = np.inf
+    for _ in range(n):
+        c = time.process_time()
+        fn()
+        out = min(out, time.process_time() - c)
+    return out
+
+
+def _timed_inversion(base, d, u, mat, lam, n_weights):
+    """:func:`invert_prony` of the impacts ``base`` with 1 % noise on a grid of ``n_weights``
+    over ``lam``'s span: the fit, its CPU and wall seconds."""
+    from ..measurements.prony_fit import invert_prony
+
+    rng = np.random.default_rng(23)
+    K = base.K * np.exp(0.01 * rng.standard_normal(d.size))
+    t = base.t_i * np.exp(0.01 * rng.standard_normal(d.size))
+    per_decade = (n_weights - 0.5) / np.log10(lam[-1] / lam[0])
+    w = time.perf_counter()
+    c = time.process_time()
+    f = invert_prony(d, mat["rho_steel"], u, K, t, nu=mat["nu"], per_decade=per_decade)
+    return f, time.process_time() - c, time.perf_counter() - w
+
+
 def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1e-6,
                           log: Callable[[str], None] | None = None) -> dict[str, float]:
     """The speed targets of issue 23, measured side by side in one run (CPU seconds of the
@@ -234,7 +278,7 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
     Returns a dict of the numbers (ms, ratios, s) with the targets."""
     from ..hereditary_fast import hereditary_sensitivities, solve_hereditary_fast_batch
     from ..laws import Prony
-    from ..measurements.prony_fit import PAD, invert_prony
+    from ..measurements.prony_fit import PAD
 
     say = log or (lambda _msg: None)
     mat = br_material()
@@ -252,12 +296,7 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
         hereditary_sensitivities(grid, Mb[:1], d[:1] / 2, u[:1], nu, rtol=rtol, method=method)
 
     def best(fn, n=repeats):
-        out = np.inf
-        for _ in range(n):
-            c = time.process_time()
-            fn()
-            out = min(out, time.process_time() - c)
-        return out
+        return _best_cpu(fn, n)
 
     one = best(lambda: [solve_hereditary_fast(prony, M, R, U0, nu, rtol=rtol)
                         for _ in range(20)]) / 20
@@ -276,14 +315,7 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
     sens = best(lambda: hereditary_sensitivities(grid, Mb, d / 2, u, nu, rtol=rtol)) / d.size
     sens_fd = best(lambda: hereditary_sensitivities(grid, Mb, d / 2, u, nu, rtol=rtol,
                                                     method="difference"), 1) / d.size
-    rng = np.random.default_rng(23)
-    K = base.K * np.exp(0.01 * rng.standard_normal(d.size))
-    t = base.t_i * np.exp(0.01 * rng.standard_normal(d.size))
-    per_decade = (n_weights - 0.5) / np.log10(lam[-1] / lam[0])
-    w = time.perf_counter()
-    c = time.process_time()
-    f = invert_prony(d, mat["rho_steel"], u, K, t, nu=nu, per_decade=per_decade)
-    inv_cpu, inv_wall = time.process_time() - c, time.perf_counter() - w
+    f, inv_cpu, inv_wall = _timed_inversion(base, d, u, mat, lam, n_weights)
     out = {
         "one_solve_ms": 1e3 * one, "one_solve_target_ms": 0.3,
         "one_solve_err": errs[0], "one_solve_full_ms": 1e3 * one_full,

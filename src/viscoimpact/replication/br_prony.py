@@ -32,13 +32,8 @@ from .. import __version__
 from ..cf import cf_vars
 from ..fit_full import eq10_full_model
 from ..ladder import Eq10Law
-from ..measurements.prony_fit import (
-    BAND_LEVEL,
-    CENTRE_FACTOR,
-    KERNEL_LEVEL,
-    PER_DECADE,
-    invert_prony,
-)
+from ..measurements.prony_fit import PER_DECADE, invert_prony
+from ..measurements.prony_window import BAND_LEVEL, CENTRE_FACTOR, KERNEL_LEVEL
 from ..paper import PAPER
 from ..spectrum import spectrum as H_of
 from .br_full import stand_in_data
