@@ -244,3 +244,40 @@ def test_law_misfit_message_against_the_scatter_of_repeats():
     d1, u1 = np.geomspace(0.01, 0.05, 6), np.geomspace(0.1, 1, 6)
     assert "above 0.1" in law_misfit_message(d1, u1, np.zeros(6) + 0.2, np.zeros(6), 0.2)
     assert law_misfit_message(d1, u1, np.zeros(6), np.zeros(6), 0.05) is None
+
+
+@pytest.mark.parametrize(("gcv", "i"), [
+    ([3.0, 2.0, 1.0, 2.0, 3.0], 2),  # a strict interior minimum: itself
+    ([1.0, 1.0, 1.0, 2.0, 3.0], 2),  # flat where the penalty is inactive: the flat run's end
+    ([2.0, 1.0, 1.0 + 5e-4, 1.2, 1.0 + 5e-4], 2),  # within GCV_FLAT, but only the run up
+])
+def test_gcv_choice_takes_the_smoothest_of_the_equal_values(gcv, i):
+    """Worked out by hand: the largest alpha of the run up from V's minimum within GCV_FLAT."""
+    from viscoimpact.measurements.prony_fit import GCV_FLAT, _gcv_choice
+
+    assert GCV_FLAT == 1e-3
+    assert _gcv_choice(np.array(gcv)) == i
+
+
+@pytest.mark.slow
+def test_the_fit_does_not_depend_on_the_jacobians_route(monkeypatch):
+    """The inversion's fixed point is the penalised optimum (where J^T r + alpha L^T L x
+    meets the bounds), whatever Jacobian leads there: at a fixed alpha the exact tangent and
+    the forward differences (~1e-3 off) give the same spectrum and residuals to 1e-4 (found
+    1e-5), on data with 8 % scatter (the stand-in BR data's residuals), where a wrong
+    Jacobian's fixed point would be off by (J_wrong - J)^T r."""
+    import functools
+
+    import viscoimpact.measurements.prony_fit as pf
+
+    d, u, K, t = synthesise(two_peak(), noise=0.08)
+    fits = {}
+    for method in ("tangent", "difference"):
+        monkeypatch.setattr(pf, "hereditary_sensitivities",
+                            functools.partial(hereditary_sensitivities, method=method))
+        fits[method] = pf.invert_prony(d, RHO, u, K, t, nu=0.5, alpha=1e-2, per_decade=4)
+    a, b = fits["tangent"], fits["difference"]
+    tt = np.geomspace(*a.window, 9)
+    ga, gb = a.relaxation(tt)[0], b.relaxation(tt)[0]
+    assert np.max(np.abs(ga / gb - 1)) < 1e-4
+    assert np.max(np.abs(a.residuals - b.residuals)) < 1e-4

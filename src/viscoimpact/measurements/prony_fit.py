@@ -21,23 +21,17 @@ hereditary_sensitivities` gives the model and its Jacobian), with the Tikhonov p
   dozen data of an impact series; the L-curve's corner is ill-defined with the kinks the
   non-negativity puts into the curve, and pyReSpect's Bayesian criterion needs a prior on
   the noise and a sampling of the evidence that costs more Jacobians.  A minimum on the edge
-  of the alpha grid is "no minimum found" (an error, nothing written).
+  of the alpha grid is "no minimum found" (an error, nothing written); where V is flat (the
+  penalty inactive), the largest alpha of the flat run (:func:`_gcv_choice`).
 * **uncertainty**: a parametric bootstrap of the linearised, constrained problem at the
   chosen alpha: data redrawn with the residual scale ``s^2 = |r|^2 / (m - tr A)``, each draw
   solved by nnls (no model solves), their covariance gives the 1-sd bands on H, G_i, eta_i.
   Unlike the posterior covariance ``s^2 (J^T J + alpha L^T L)^{-1}`` it carries the
   non-negativity (which constrains a spectrum far more than a small alpha does); like it, it
   does not carry the smoothing bias (the band is that of the resolved spectrum).
-* **the window the impacts sense**: Backus-Gilbert style, from the model-resolution matrix
-  ``R = (J^T J + alpha L^T L)^{-1} J^T J`` of the impacts' rows over all parameters
-  (``G_inf`` and ``eta`` included), not its diagonal alone: the resolved relaxation modulus
-  is ``G_hat(t) = A(t) . x_true`` with the averaging kernel ``A(t) = R^T a(t)`` (``a(t)``
-  the row mapping the weights to G(t)).  The window is the span of t, around the best time
-  inside the t_i range, where that kernel is a faithful one: ``|A(t) - a(t)|_1 / |a(t)|_1 <=
-  KERNEL_LEVEL`` (2 %), nearest to the row of a time within CENTRE_FACTOR (2) of t, and the
-  band of G(t) at most BAND_LEVEL (1.5) times the data's residual scale; never beyond
-  WINDOW_BEYOND (10) times the t_i range (:func:`window_criteria`, :func:`_window`).
-  Outside, G(t) is set by the penalty (the prior: the smooth continuation), not the data.
+* **the window the impacts sense**: where the averaging kernels of G(t) from the impacts'
+  model-resolution matrix are faithful (:mod:`viscoimpact.measurements.prony_window`);
+  outside it G(t) is set by the penalty (the prior: the smooth continuation), not the data.
 """
 
 from __future__ import annotations
@@ -72,6 +66,8 @@ MIN_IMPACTS, MIN_PER_DECADE = 6, 4
 MIN_T_RATIO = 2.0
 #: chord (Gauss-Newton with a held Jacobian) iterations per alpha, and GCV rounds
 GN_ITER, GCV_ROUNDS = 8, 3
+#: GCV values within this relative distance of its minimum count as equal (:func:`_gcv_choice`)
+GCV_FLAT = 1e-3
 #: draws of the band's bootstrap and its seed (bands reproducible)
 BOOT_DRAWS, BOOT_SEED = 300, 23
 #: lower bound of G_inf relative to the modulus scale (the solver needs G_inf > 0)
@@ -355,7 +351,7 @@ class _Problem:
 
     def gauss_newton(self, x, a, r, J, iters=GN_ITER):
         """Chord iterations with the Jacobian J of the start (each costs one evaluation of
-        the model, the Jacobian ~n + 2), then the Jacobian at the end."""
+        the model, the Jacobian ~3), then the Jacobian at the end."""
         for _ in range(iters):
             xn = self.solve_linear(J, r, x, a)
             phi = self.objective(r, x, a)
@@ -392,6 +388,15 @@ class _Problem:
         return out
 
 
+def _gcv_choice(gcv) -> int:
+    """The chosen alpha's index: the largest of the run up from V's minimum within GCV_FLAT
+    of it (where the penalty no longer acts V is flat: the smoothest, not rounding's pick)."""
+    i = int(np.argmin(gcv))
+    while i + 1 < gcv.size and gcv[i + 1] <= gcv.min() * (1.0 + GCV_FLAT):
+        i += 1
+    return i
+
+
 def _choose_alpha(pb: _Problem, x, alpha, say):
     """The fit at the penalty given (``alpha``) or chosen by GCV (re-fitted until it
     settles): x, r, J at the solution, the penalty a, the GCV curve and alpha_ref."""
@@ -406,7 +411,7 @@ def _choose_alpha(pb: _Problem, x, alpha, say):
     x, r, J = pb.gauss_newton(x, a, r0, J0)
     gcv = pb.gcv_curve(J, r, x, scale)
     for rnd in range(GCV_ROUNDS):
-        i = int(np.argmin(gcv))
+        i = _gcv_choice(gcv)
         if i in (0, ALPHA_GRID.size - 1):
             raise SpectrumInversionError(
                 f"GCV has no interior minimum on alpha/alpha_ref in [{ALPHA_GRID[0]:.0e}, "

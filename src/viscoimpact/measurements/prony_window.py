@@ -1,7 +1,18 @@
-"""The window of relaxation times the impacts sense (issue 23 item 3), from a Prony
-inversion's own model-resolution matrix: Backus-Gilbert averaging kernels of G(t)
-(:func:`window_criteria`) and the span where they are faithful (:func:`_window`).  Used by
-:func:`viscoimpact.measurements.prony_fit.invert_prony`."""
+"""The window of relaxation times the impacts sense (issue 23 item 3), for
+:func:`viscoimpact.measurements.prony_fit.invert_prony`.
+
+Backus-Gilbert style, from the model-resolution matrix ``R = (J^T J + alpha L^T L)^{-1} J^T
+J`` of the impacts' rows over all parameters (``G_inf`` and ``eta`` included), not its
+diagonal alone: the resolved relaxation modulus is ``G_hat(t) = A(t) . x_true`` with the
+averaging kernel ``A(t) = R^T a(t)`` (``a(t)`` the row mapping the weights to G(t)).  The
+window is the span of t, around the best time inside the t_i range, where that kernel is a
+faithful one: ``|A(t) - a(t)|_1 / |a(t)|_1 <= KERNEL_LEVEL`` (2 %), nearest to the row of a
+time within CENTRE_FACTOR (2) of t, and the band of G(t) at most BAND_LEVEL (1.5) times the
+data's residual scale; never beyond WINDOW_BEYOND (10) times the t_i range
+(:func:`window_criteria`, :func:`_window`).  The former rule (the span where the diagonal
+of R is at least half its maximum) counted modes as sensed that were ~90 % prior on a
+material whose largest R_kk is 0.19, and could centre the window outside the t_i range.
+"""
 
 from __future__ import annotations
 
