@@ -36,10 +36,62 @@ def _user_cache() -> Path:
     return Path(base) / "numba"
 
 
+def kernel_fingerprint(root: Path | None = None) -> str:
+    """sha256 of the sources of every module that defines numba kernels (:data:`PARTS`) and
+    of numba's version: what the compiled caches beside the sources were built from."""
+    import hashlib
+
+    root = root or Path(__file__).resolve().parent
+    h = hashlib.sha256()
+    for module in sorted(PARTS):
+        path = root.joinpath(*module.split(".")[1:]).with_suffix(".py")
+        h.update(module.encode() + b"\0" + (path.read_bytes() if path.exists() else b""))
+    try:
+        from importlib.metadata import version
+
+        h.update(version("numba").encode())
+    except Exception:  # noqa: BLE001 (no metadata: the sources alone)
+        pass
+    return h.hexdigest()
+
+
+def drop_stale(root: Path | None = None) -> bool:
+    """Delete the package's numba caches beside its sources (``__pycache__/*.nbi, *.nbc``)
+    when they were built from other sources than these: numba keys a function's cache on its
+    own file only, so a kernel whose callee in another file changed would load stale machine
+    code.  The fingerprint (:func:`kernel_fingerprint`) is kept in ``__pycache__/
+    kernels.sha256``.  Returns True if caches were dropped."""
+    root = root or Path(__file__).resolve().parent
+    stamp = root / "__pycache__" / "kernels.sha256"
+    now = kernel_fingerprint(root)
+    try:
+        if stamp.read_text() == now:
+            return False
+    except OSError:
+        pass
+    dropped = False
+    for folder in (root / "__pycache__", root / "model" / "__pycache__"):
+        for f in [*folder.glob("*.nbi"), *folder.glob("*.nbc")]:
+            try:
+                f.unlink()
+                dropped = True
+            except OSError:
+                pass
+    try:
+        stamp.parent.mkdir(parents=True, exist_ok=True)
+        stamp.write_text(now)
+    except OSError:
+        pass
+    return dropped
+
+
 def configure() -> str | None:
     """Set NUMBA_CACHE_DIR to a writable temporary directory if numba has no writable cache
-    location of its own; return the directory set (None if nothing was changed)."""
+    location of its own; return the directory set (None if nothing was changed).  Caches
+    beside the sources built from other sources are dropped first (:func:`drop_stale`)."""
     given = os.environ.get("NUMBA_CACHE_DIR")
+    if not given and _can_write(Path(__file__).resolve().parent / "__pycache__"):
+        drop_stale()
     if given:
         if not _can_write(Path(given)):
             warnings.warn(

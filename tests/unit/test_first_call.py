@@ -67,3 +67,32 @@ def test_first_call_speaks_once_warm_is_silent_compile_prepares_all(tmp_path):
     assert NOTICE not in after.stderr, after.stderr
     out = json.loads(after.stdout)
     assert out["reason"] == "loaded" and out["compiling"] == 0.0, out
+
+
+def test_stale_kernel_caches_are_dropped_when_any_kernel_source_changes(tmp_path):
+    """numba keys a function's cache on its own file only; a kernel whose callee in another
+    file changed would load stale machine code.  On a copy of the kernel sources: the first
+    call stamps them, an unchanged tree keeps its caches, and a change in one kernel module
+    drops the caches of every module (here: a cache file of a module that did not change)."""
+    import shutil
+    from pathlib import Path
+
+    from viscoimpact import _numba_cache
+
+    src = Path(_numba_cache.__file__).resolve().parent
+    for module in _numba_cache.PARTS:
+        rel = Path(*module.split(".")[1:]).with_suffix(".py")
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy(src / rel, tmp_path / rel)
+    cache = tmp_path / "__pycache__"
+    cache.mkdir()
+    stale = cache / "hereditary_sens._solve_sens-66.py311.nbi"
+    stale.write_bytes(b"x")
+    assert _numba_cache.drop_stale(tmp_path)  # no stamp yet: built from unknown sources
+    assert not stale.exists()
+    stale.write_bytes(b"x")
+    assert not _numba_cache.drop_stale(tmp_path) and stale.exists()  # same sources: kept
+    with open(tmp_path / "hereditary_stages.py", "a") as f:
+        f.write("\n# a change in a callee's file\n")
+    assert _numba_cache.drop_stale(tmp_path) and not stale.exists()
+    assert (cache / "kernels.sha256").read_text() == _numba_cache.kernel_fingerprint(tmp_path)
