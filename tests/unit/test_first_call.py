@@ -1,7 +1,7 @@
 """The first call speaks (issue 24): a process that compiles a solver says so once on stderr,
 with the expected time; a warm one says nothing; after ``viscoimpact compile`` a fresh process
 compiles nothing at all (numba's compile events counted in the child, the native object loaded,
-not built)."""
+not built; the compile-everything check is a release test: make test-release)."""
 
 from __future__ import annotations
 
@@ -36,6 +36,8 @@ vi.trajectory(1.0, 0.3)
 vi.solve_kelvin_voigt(1.0, 0.3)
 vi.solve_kelvin_voigt(1.0, 0.3, end="contact")
 vi.solve_hereditary(vi.Prony(4e5, [8e5], [1e-4]), 0.0343, 0.0127, 0.3, 0.5)
+from viscoimpact.hereditary_sens import hereditary_sensitivities
+hereditary_sensitivities(vi.Prony(4e5, [8e5], [1e-4]), [0.0343], [0.0127], [0.3], 0.5)
 vi.k_of_s(0.3)
 print(json.dumps({"compiling": _numba_cache.compile_seconds(), **native.status()}))
 """
@@ -49,8 +51,8 @@ def _run(args, cache):
                           timeout=1200, check=True)
 
 
-@pytest.mark.slow  # builds the kernels from nothing twice (~1-2 min): make test
-def test_first_call_speaks_once_warm_is_silent_compile_prepares_all(tmp_path):
+@pytest.mark.slow  # builds the impact solver's kernel from nothing (~15 s): make test
+def test_first_call_speaks_once_warm_is_silent(tmp_path):
     cold = _run(["-c", IMPACT], tmp_path / "a")
     notices = [x for x in cold.stderr.splitlines() if x.startswith(NOTICE)]
     assert len(notices) == 1, cold.stderr
@@ -61,6 +63,9 @@ def test_first_call_speaks_once_warm_is_silent_compile_prepares_all(tmp_path):
     out = json.loads(warm.stdout)
     assert out["reason"] == "loaded" and out["compiling"] == 0.0
 
+
+@pytest.mark.release  # builds every solver from nothing (~1.5 min): make test-release
+def test_compile_prepares_all(tmp_path):
     comp = _run(["-m", "viscoimpact", "compile"], tmp_path / "b")
     assert "compiled in" in comp.stdout
     after = _run(["-c", EVERYTHING], tmp_path / "b")
