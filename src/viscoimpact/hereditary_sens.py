@@ -47,6 +47,7 @@ from .hereditary_kernels import (
     _OK,
     _P,
     _check_common,
+    _check_positive,
     _status_error,
 )
 from .hereditary_stages import _solve_many, _solve_one
@@ -104,13 +105,8 @@ class HereditarySensitivity:
 
 def _impacts(prony, M, R, U0, nu, rtol):
     g_inf, G, lam = _check_common(prony, nu, rtol)
-    arrs = []
-    for name, v in (("M", M), ("R", R), ("U0", U0)):
-        a = np.atleast_1d(np.asarray(v, dtype=float))
-        if a.ndim != 1 or a.size == 0 or not np.all(np.isfinite(a) & (a > 0)):
-            raise ValueError(f"{name} must be a 1-d array (or scalar), finite and > 0; "
-                             f"got {v!r}")
-        arrs.append(a)
+    arrs = [np.atleast_1d(_check_positive(name, v)) for name, v in (("M", M), ("R", R),
+                                                                   ("U0", U0))]
     return g_inf, G, lam, np.broadcast_arrays(*arrs)
 
 

@@ -24,6 +24,7 @@ from ..hereditary import solve_hereditary_reference
 from ..hereditary_fast import solve_hereditary_fast
 from ..replication.approx7 import br_material, br_prony
 from ..scales import sphere_mass
+from .timing import best_of
 
 #: BR scenes (ball diameter m, speed m/s): the smallest ball at the highest speed (shortest,
 #: most viscous impact), the largest at the lowest, and one in between
@@ -232,16 +233,6 @@ if __name__ == "__main__":
     main()
 
 
-def _best_cpu(fn: Callable[[], object], n: int) -> float:
-    """The least CPU time (s) of ``n`` calls of ``fn``."""
-    out = np.inf
-    for _ in range(n):
-        c = time.process_time()
-        fn()
-        out = min(out, time.process_time() - c)
-    return out
-
-
 def _timed_inversion(base, d, u, mat, lam, n_weights):
     """:func:`invert_prony` of the impacts ``base`` with 1 % noise on a grid of ``n_weights``
     over ``lam``'s span: the fit, its CPU and wall seconds."""
@@ -296,7 +287,7 @@ def prony_inversion_bench(repeats: int = 5, n_weights: int = 40, rtol: float = 1
         hereditary_sensitivities(grid, Mb[:1], d[:1] / 2, u[:1], nu, rtol=rtol, method=method)
 
     def best(fn, n=repeats):
-        return _best_cpu(fn, n)
+        return best_of(fn, n)[1]
 
     one = best(lambda: [solve_hereditary_fast(prony, M, R, U0, nu, rtol=rtol)
                         for _ in range(20)]) / 20

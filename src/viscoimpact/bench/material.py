@@ -18,7 +18,7 @@ import time
 from functools import partial
 from pathlib import Path
 
-import numpy as np
+from .timing import best_of as _best
 
 #: the impacts timed: steel balls (diameter m) at speeds (m/s), as the issue's measurement
 SCENES = tuple((d, u) for d in (0.002, 0.01, 0.05) for u in (0.1, 1.0))
@@ -42,16 +42,6 @@ print(t1 - t0, t2 - t1, t3 - t2, len(mat.law.G))
 
 #: the floor of any fresh process that solves: Python with the libraries the solver needs
 _FLOOR = "import numpy, scipy.integrate, scipy.optimize, numba"
-
-
-def _best(f, repeats: int, clock=time.process_time):
-    """The last result of ``repeats`` calls of ``f()`` and the shortest of them on ``clock``."""
-    best = np.inf
-    for _ in range(repeats):
-        c = clock()
-        out = f()
-        best = min(best, clock() - c)
-    return out, best
 
 
 def prony_25():

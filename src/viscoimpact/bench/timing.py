@@ -10,6 +10,16 @@ import numpy as np
 from .methods import paper_coefficients, solve_scipy
 
 
+def best_of(f, repeats: int, clock=time.process_time):
+    """The last result of ``repeats`` calls of ``f()`` and the shortest of them on ``clock``."""
+    best = np.inf
+    for _ in range(repeats):
+        c = clock()
+        out = f()
+        best = min(best, clock() - c)
+    return out, best
+
+
 def batch_pairs(n: int, s_min: float, s_max: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
     """``n`` paper coefficient pairs (g1 + g2 = 1) with s log-uniform (i.i.d.) in the range."""
     rng = np.random.default_rng(seed)
